@@ -1,0 +1,301 @@
+//! The `salto` command line: list, evaluate, export and benchmark moves. Run `salto help` for the commands.
+
+use std::process::ExitCode;
+use std::time::Instant;
+
+use salto::dynamics::{rnea, Workspace};
+use salto::io::export_trajectory;
+use salto::model::{Body, ParameterSet};
+use salto::motion::{library_move, move_ids, Motion, Move};
+use salto::objective::{evaluate, quadrature_nodes};
+use salto::optimize::paper_model_size;
+use serde::Serialize;
+
+const USAGE: &str = "usage:
+  salto moves [--json]                                   list the seven moves
+  salto eval MOVE [--params FILE] [--json]               objective of the keyframe-interpolated motion
+  salto export MOVE [--samples N] [--params FILE] --json the body and the sampled motion (salto-trajectory/1)
+  salto params                                           print the default parameter set (salto-params/1)
+  salto bench [--repeat N]                               time inverse dynamics and the objective of M7
+MOVE is a move id (M1..M7) or the path of a move file (salto-move/1).";
+
+/// Default number of samples of `export`.
+const DEFAULT_EXPORT_SAMPLES: usize = 101;
+/// Largest sample count `export` accepts (keeps the output within a few hundred megabytes).
+const MAX_EXPORT_SAMPLES: usize = 100_000;
+
+/// A command-line failure: the message and whether it was a usage mistake.
+struct Failure {
+    message: String,
+    usage: bool,
+}
+
+fn fail<T>(message: impl Into<String>) -> Result<T, Failure> {
+    Err(Failure { message: message.into(), usage: false })
+}
+
+fn usage<T>(message: impl Into<String>) -> Result<T, Failure> {
+    Err(Failure { message: message.into(), usage: true })
+}
+
+/// Parsed arguments: positionals, and flags with their values.
+struct Args {
+    positional: Vec<String>,
+    flags: Vec<(String, Option<String>)>,
+}
+
+/// Flags that take a value.
+const VALUE_FLAGS: [&str; 3] = ["--params", "--samples", "--repeat"];
+const SWITCH_FLAGS: [&str; 1] = ["--json"];
+
+impl Args {
+    fn parse(raw: &[String]) -> Result<Self, Failure> {
+        let mut positional = Vec::new();
+        let mut flags = Vec::new();
+        let mut it = raw.iter();
+        while let Some(a) = it.next() {
+            if VALUE_FLAGS.contains(&a.as_str()) {
+                let v = it.next().ok_or(Failure { message: format!("{a} needs a value"), usage: true })?;
+                flags.push((a.clone(), Some(v.clone())));
+            } else if SWITCH_FLAGS.contains(&a.as_str()) {
+                flags.push((a.clone(), None));
+            } else if a.starts_with("--") {
+                return usage(format!("unknown option {a}"));
+            } else {
+                positional.push(a.clone());
+            }
+        }
+        Ok(Self { positional, flags })
+    }
+
+    fn has(&self, flag: &str) -> bool {
+        self.flags.iter().any(|(f, _)| f == flag)
+    }
+
+    fn value(&self, flag: &str) -> Option<&str> {
+        self.flags.iter().rev().find(|(f, _)| f == flag).and_then(|(_, v)| v.as_deref())
+    }
+
+    /// Only these flags may appear for the command.
+    fn allow(&self, allowed: &[&str]) -> Result<(), Failure> {
+        match self.flags.iter().find(|(f, _)| !allowed.contains(&f.as_str())) {
+            Some((f, _)) => usage(format!("option {f} does not apply to this command")),
+            None => Ok(()),
+        }
+    }
+
+    /// The single positional argument after the command.
+    fn one_positional(&self, what: &str) -> Result<&str, Failure> {
+        match self.positional.as_slice() {
+            [x] => Ok(x),
+            [] => usage(format!("missing {what}")),
+            [_, extra, ..] => usage(format!("unexpected argument '{extra}'")),
+        }
+    }
+
+    fn count(&self, flag: &str, default: usize, max: usize) -> Result<usize, Failure> {
+        match self.value(flag) {
+            None => Ok(default),
+            Some(v) => match v.parse::<usize>() {
+                Ok(n) if (2..=max).contains(&n) => Ok(n),
+                _ => usage(format!("{flag} must be a whole number from 2 to {max}, got '{v}'")),
+            },
+        }
+    }
+}
+
+fn load_params(args: &Args) -> Result<ParameterSet, Failure> {
+    match args.value("--params") {
+        None => Ok(ParameterSet::default()),
+        Some(path) => {
+            let text = std::fs::read_to_string(path).or_else(|e| fail(format!("cannot read '{path}': {e}")))?;
+            ParameterSet::from_json(&text).or_else(|e| fail(format!("parameter file '{path}': {e}")))
+        }
+    }
+}
+
+/// A library move by id, or a move file by path.
+fn load_move(name: &str) -> Result<Move, Failure> {
+    if name.ends_with(".json") || name.contains('/') {
+        let text = std::fs::read_to_string(name).or_else(|e| fail(format!("cannot read '{name}': {e}")))?;
+        Move::from_json(&text).or_else(|e| fail(format!("'{name}': {e}")))
+    } else {
+        library_move(name).or_else(fail)
+    }
+}
+
+/// Body and keyframe-interpolated motion for a move.
+fn setup(args: &Args, move_name: &str) -> Result<(Move, Body, Motion<f64>), Failure> {
+    let params = load_params(args)?;
+    let body = Body::new(&params).or_else(|e| fail(e.to_string()))?;
+    let m = load_move(move_name)?;
+    let motion = Motion::interpolate(&m, &body).or_else(fail)?;
+    Ok((m, body, motion))
+}
+
+fn print_json<T: Serialize>(value: &T) {
+    println!("{}", serde_json::to_string_pretty(value).expect("outputs always serialise"));
+}
+
+#[derive(Serialize)]
+struct MoveEntry {
+    id: String,
+    name: String,
+    keyframes: usize,
+}
+
+fn cmd_moves(args: &Args) -> Result<(), Failure> {
+    args.allow(&["--json"])?;
+    if !args.positional.is_empty() {
+        return usage("moves takes no arguments");
+    }
+    let mut list = Vec::new();
+    for id in move_ids() {
+        let m = library_move(id).or_else(fail)?;
+        list.push(MoveEntry { id: m.spec.id.clone(), name: m.spec.name.clone(), keyframes: m.keyframe_count() });
+    }
+    if args.has("--json") {
+        print_json(&list);
+    } else {
+        for e in &list {
+            println!("{:<4} {:<48} {:>2} keyframes", e.id, e.name, e.keyframes);
+        }
+    }
+    Ok(())
+}
+
+#[derive(Serialize)]
+struct EvalReport {
+    #[serde(rename = "move")]
+    move_id: String,
+    keyframes: usize,
+    variables: usize,
+    constraints: usize,
+    objective: f64,
+    mean_root_wrench: f64,
+    mean_root_force: f64,
+    mean_root_moment: f64,
+    flight_time: f64,
+    total_mass: f64,
+}
+
+fn cmd_eval(args: &Args) -> Result<(), Failure> {
+    args.allow(&["--json", "--params"])?;
+    let (m, body, motion) = setup(args, args.one_positional("MOVE")?)?;
+    let e = evaluate(&body, &motion);
+    let size = paper_model_size(m.keyframe_count());
+    let r = EvalReport {
+        move_id: m.spec.id.clone(),
+        keyframes: m.keyframe_count(),
+        variables: size.variables,
+        constraints: size.constraints,
+        objective: e.objective,
+        mean_root_wrench: e.mean_root_wrench,
+        mean_root_force: e.mean_root_force,
+        mean_root_moment: e.mean_root_moment,
+        flight_time: m.flight_time(),
+        total_mass: body.total_mass,
+    };
+    if args.has("--json") {
+        print_json(&r);
+    } else {
+        println!("{} ({}), keyframe interpolation", m.spec.name, r.move_id);
+        println!("  keyframes {}, variables {}, constraints {}", r.keyframes, r.variables, r.constraints);
+        println!("  objective (integral of |root wrench|^2)  {:.4e}", r.objective);
+        println!(
+            "  mean root wrench {:.3}  (force {:.3e} N, moment {:.3} N m)",
+            r.mean_root_wrench, r.mean_root_force, r.mean_root_moment
+        );
+        println!("  flight {:.3} s, body mass {:.2} kg", r.flight_time, r.total_mass);
+    }
+    Ok(())
+}
+
+fn cmd_export(args: &Args) -> Result<(), Failure> {
+    args.allow(&["--json", "--params", "--samples"])?;
+    let samples = args.count("--samples", DEFAULT_EXPORT_SAMPLES, MAX_EXPORT_SAMPLES)?;
+    let (m, body, motion) = setup(args, args.one_positional("MOVE")?)?;
+    print_json(&export_trajectory(&m.spec.id, &body, &motion, samples));
+    Ok(())
+}
+
+fn cmd_params(args: &Args) -> Result<(), Failure> {
+    args.allow(&["--json"])?;
+    println!("{}", ParameterSet::default().to_json());
+    Ok(())
+}
+
+/// Median of repeated timings of `f`, in seconds per call.
+fn time_per_call(repeat: usize, calls: usize, mut f: impl FnMut()) -> f64 {
+    let mut runs: Vec<f64> = (0..repeat)
+        .map(|_| {
+            let start = Instant::now();
+            for _ in 0..calls {
+                f();
+            }
+            start.elapsed().as_secs_f64() / calls as f64
+        })
+        .collect();
+    runs.sort_by(f64::total_cmp);
+    runs[runs.len() / 2]
+}
+
+fn cmd_bench(args: &Args) -> Result<(), Failure> {
+    args.allow(&["--repeat"])?;
+    let repeat = args.count("--repeat", 15, 10_000)?;
+    let body = Body::new(&ParameterSet::default()).or_else(|e| fail(e.to_string()))?;
+    let m = library_move("M7").or_else(fail)?;
+    let motion = Motion::interpolate(&m, &body).or_else(fail)?;
+    let mut ws = Workspace::default();
+    let sample = motion.sample(&body, 1.0, &mut ws);
+    let id = time_per_call(repeat, 20_000, || {
+        std::hint::black_box(rnea(&body, std::hint::black_box(&sample), &mut ws));
+    });
+    let sample_time = time_per_call(repeat, 20_000, || {
+        std::hint::black_box(motion.sample(&body, std::hint::black_box(1.0), &mut ws));
+    });
+    let nodes = quadrature_nodes(&motion.times).len();
+    let objective = time_per_call(repeat, 50, || {
+        std::hint::black_box(evaluate(&body, std::hint::black_box(&motion)));
+    });
+    let fit = time_per_call(repeat.min(5), 3, || {
+        std::hint::black_box(Motion::interpolate(&m, &body).ok());
+    });
+    println!("salto bench (median of {repeat} runs, one thread, f64)");
+    println!("  inverse dynamics (RNEA, 14 segments), one call     {:>10.3} us", id * 1e6);
+    println!("  motion sample (14 curves + centre-of-mass pass)    {:>10.3} us", sample_time * 1e6);
+    println!("  objective of M7 ({nodes} quadrature nodes)          {:>10.3} us", objective * 1e6);
+    println!("  keyframe fit of M7 (14 curves, 13 keyframes)       {:>10.3} ms", fit * 1e3);
+    Ok(())
+}
+
+fn run(raw: &[String]) -> Result<(), Failure> {
+    let Some((cmd, rest)) = raw.split_first() else {
+        return usage("missing command");
+    };
+    let args = Args::parse(rest)?;
+    match cmd.as_str() {
+        "moves" => cmd_moves(&args),
+        "eval" => cmd_eval(&args),
+        "export" => cmd_export(&args),
+        "params" => cmd_params(&args),
+        "bench" => cmd_bench(&args),
+        "help" | "--help" | "-h" => {
+            println!("{USAGE}");
+            Ok(())
+        }
+        other => usage(format!("unknown command '{other}'")),
+    }
+}
+
+fn main() -> ExitCode {
+    let raw: Vec<String> = std::env::args().skip(1).collect();
+    match run(&raw) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(f) => {
+            let hint = if f.usage { " (run 'salto help' for usage)" } else { "" };
+            eprintln!("salto: error: {}{hint}", f.message);
+            ExitCode::from(if f.usage { 2 } else { 1 })
+        }
+    }
+}

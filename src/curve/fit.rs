@@ -1,0 +1,166 @@
+//! Fitting a curve's control points to keyframe quaternions (paper section 5.2, Fig. 7).
+//!
+//! The paper minimises the distance of q(t_i) to the keyframes over the curve's increments. With n keyframes and
+//! n + 2 control points we can do better than a best fit: we add the two natural end conditions (zero angular
+//! acceleration at the first and last keyframe) and solve the square system of 3(n + 2) equations by Newton's
+//! method over the curve's own parameters (a perturbation of c_0 and the increments r_i), so the curve passes
+//! through the keyframes to ~1e-12 rad.
+
+use super::knots::Knots;
+use super::quat_curve::QuatCurve;
+use crate::math::{exp_rv, log_rv, rotation_angle_between, Quat, Vec3};
+use nalgebra::{DMatrix, DVector};
+
+/// Largest rotation (rad) allowed between consecutive keyframes of one joint: the curve takes the shorter way
+/// between them, so steps near half a turn are ambiguous.
+pub const MAX_KEYFRAME_STEP: f64 = 170.0 * std::f64::consts::PI / 180.0;
+/// Stop when every residual is below this (rad, or rad for the scaled end conditions).
+pub const FIT_TOLERANCE: f64 = 1e-12;
+const MAX_NEWTON_STEPS: usize = 30;
+const JACOBIAN_STEP: f64 = 1e-7;
+const MIN_STEP_SCALE: f64 = 1e-4;
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum FitError {
+    /// Keyframes `index` and `index + 1` are further apart than [`MAX_KEYFRAME_STEP`].
+    StepTooLarge { index: usize, degrees: f64 },
+    /// The times are fewer than two, not finite or not strictly increasing, or do not match the keyframes.
+    BadTimes(String),
+    /// Newton's method did not reach the tolerance (largest residual left, rad).
+    NoConvergence(f64),
+}
+
+impl std::fmt::Display for FitError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            FitError::StepTooLarge { index, degrees } => write!(
+                f,
+                "keyframes {} and {} are {degrees:.0} degrees apart (at most {:.0}): add a keyframe between them",
+                index + 1,
+                index + 2,
+                MAX_KEYFRAME_STEP.to_degrees()
+            ),
+            FitError::BadTimes(m) => write!(f, "{m}"),
+            FitError::NoConvergence(r) => write!(f, "curve fit did not converge (residual {r:.2e} rad)"),
+        }
+    }
+}
+
+/// Checks keyframe times: at least two, finite, strictly increasing.
+pub fn check_times(times: &[f64]) -> Result<(), FitError> {
+    if times.len() < 2 {
+        return Err(FitError::BadTimes(format!("need at least 2 keyframes, got {}", times.len())));
+    }
+    if let Some(i) = times.iter().position(|t| !t.is_finite()) {
+        return Err(FitError::BadTimes(format!("keyframe {} has a time that is not a finite number", i + 1)));
+    }
+    if let Some(i) = times.windows(2).position(|w| w[1] <= w[0]) {
+        return Err(FitError::BadTimes(format!(
+            "keyframe times must increase: keyframe {} at {} s is not after keyframe {} at {} s",
+            i + 2,
+            times[i + 1],
+            i + 1,
+            times[i]
+        )));
+    }
+    Ok(())
+}
+
+/// Keyframes flipped onto one hemisphere after another (q and -q are the same rotation; the curve needs the
+/// representatives that are close).
+pub fn align_signs(keys: &[Quat<f64>]) -> Vec<Quat<f64>> {
+    let mut out: Vec<Quat<f64>> = Vec::with_capacity(keys.len());
+    for k in keys {
+        let k = k.normalize();
+        match out.last() {
+            Some(prev) if prev.coords.dot(&k.coords) < 0.0 => out.push(-k),
+            _ => out.push(k),
+        }
+    }
+    out
+}
+
+/// Fits a curve through the keyframe quaternions `keys` at `times`.
+pub fn fit_curve(times: &[f64], keys: &[Quat<f64>]) -> Result<QuatCurve<f64>, FitError> {
+    check_times(times)?;
+    if keys.len() != times.len() {
+        return Err(FitError::BadTimes(format!("{} keyframe times for {} rotations", times.len(), keys.len())));
+    }
+    let keys = align_signs(keys);
+    for (index, w) in keys.windows(2).enumerate() {
+        let step = rotation_angle_between(&w[0], &w[1]);
+        if step > MAX_KEYFRAME_STEP {
+            return Err(FitError::StepTooLarge { index, degrees: step.to_degrees() });
+        }
+    }
+    let knots = Knots::from_times(times);
+    let n = keys.len();
+    // Start: one control point per keyframe, plus phantom points mirroring the first and last step.
+    let mut base = Vec::with_capacity(n + 2);
+    base.push(keys[0] * exp_rv(&-log_rv(&(keys[0].conjugate() * keys[1]))));
+    base.extend_from_slice(&keys);
+    base.push(keys[n - 1] * exp_rv(&log_rv(&(keys[n - 2].conjugate() * keys[n - 1]))));
+    // Unknowns: a perturbation of c_0, then the increments r_1 .. r_{n+1} (free rotation vectors, so no step of
+    // the solution wraps around at half a turn).
+    let dim = 3 * (n + 2);
+    let mut x = DVector::<f64>::zeros(dim);
+    for (i, w) in base.windows(2).enumerate() {
+        x.fixed_rows_mut::<3>(3 * (i + 1)).copy_from(&log_rv(&(w[0].conjugate() * w[1])));
+    }
+    let curve_of = |x: &DVector<f64>| {
+        let first = base[0] * exp_rv(&x.fixed_rows::<3>(0).into_owned());
+        let incs: Vec<Vec3<f64>> = (1..n + 2).map(|i| x.fixed_rows::<3>(3 * i).into_owned()).collect();
+        QuatCurve::from_increments(first, &incs)
+    };
+    let residual = |x: &DVector<f64>| residuals(&knots, times, &keys, &curve_of(x));
+    let mut r = residual(&x);
+    for _ in 0..MAX_NEWTON_STEPS {
+        if r.amax() < FIT_TOLERANCE {
+            break;
+        }
+        let mut jac = DMatrix::<f64>::zeros(dim, dim);
+        for col in 0..dim {
+            let mut xp = x.clone();
+            xp[col] += JACOBIAN_STEP;
+            let mut xm = x.clone();
+            xm[col] -= JACOBIAN_STEP;
+            jac.set_column(col, &((residual(&xp) - residual(&xm)) / (2.0 * JACOBIAN_STEP)));
+        }
+        let step = jac.lu().solve(&-&r).ok_or(FitError::NoConvergence(r.amax()))?;
+        // Backtracking on the residual norm: full Newton steps can overshoot when keyframes are far apart.
+        let mut scale = 1.0;
+        loop {
+            let trial = &x + &step * scale;
+            let r_trial = residual(&trial);
+            if r_trial.norm() < r.norm() || scale < MIN_STEP_SCALE {
+                x = trial;
+                r = r_trial;
+                break;
+            }
+            scale *= 0.5;
+        }
+    }
+    let left = r.amax();
+    if left.is_nan() || left >= FIT_TOLERANCE * 1e3 {
+        return Err(FitError::NoConvergence(left));
+    }
+    Ok(curve_of(&x))
+}
+
+/// Keyframe misfits (rotation vectors, rad) followed by the end accelerations scaled by the squared end
+/// intervals (rad).
+fn residuals(knots: &Knots<f64>, times: &[f64], keys: &[Quat<f64>], curve: &QuatCurve<f64>) -> DVector<f64> {
+    let n = keys.len();
+    let mut out = DVector::zeros(3 * (n + 2));
+    for (k, (&t, key)) in times.iter().zip(keys).enumerate() {
+        let q = curve.eval_at(knots, t).q;
+        out.fixed_rows_mut::<3>(3 * k).copy_from(&log_rv(&(key.conjugate() * q)));
+    }
+    let h0 = times[1] - times[0];
+    let h1 = times[n - 1] - times[n - 2];
+    let a0 = curve.eval_at(knots, times[0]).omega_dot * (h0 * h0);
+    let a1 = curve.eval_at(knots, times[n - 1]).omega_dot * (h1 * h1);
+    out.fixed_rows_mut::<3>(3 * n).copy_from(&a0);
+    out.fixed_rows_mut::<3>(3 * n + 3).copy_from(&a1);
+    out
+}

@@ -1,0 +1,9 @@
+//! B-spline unit-quaternion curves (cumulative form) on keyframe-time knots, and their fitting to keyframes.
+
+pub mod fit;
+pub mod knots;
+pub mod quat_curve;
+
+pub use fit::{fit_curve, FitError};
+pub use knots::{CumulativeBasis, Knots};
+pub use quat_curve::QuatCurve;

@@ -1,0 +1,10 @@
+//! Rigid-body dynamics of the 14-segment body: one algorithm a file, plain functions over an immutable
+//! [`crate::model::Body`] and a reusable workspace.
+
+pub mod kinematics;
+pub mod rnea;
+pub mod state;
+
+pub use kinematics::{centre_of_mass, forward_pass, Gravity, Kinematics};
+pub use rnea::{rnea, Workspace, Wrench};
+pub use state::{JointState, MotionSample};

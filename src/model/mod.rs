@@ -1,0 +1,10 @@
+//! The body model: segment tree, anthropometric data, parameter sets and the derived body description.
+
+pub mod anthropometry;
+pub mod body;
+pub mod params;
+pub mod segments;
+
+pub use body::Body;
+pub use params::{ParamError, ParameterSet, SegmentParams};
+pub use segments::{joint_index, segment_index, JOINT_NAMES, NSEG, PARENT, ROOT, SEGMENT_NAMES};

@@ -1,0 +1,212 @@
+//! The parameter set: everything about the body a user may change, in one validated, serialisable value.
+
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+use super::anthropometry as anthro;
+use super::segments::{seg, segment_index, NSEG, SEGMENT_NAMES};
+
+/// Format tag of parameter files.
+pub const PARAMS_FORMAT: &str = "salto-params/1";
+
+/// Mass, principal moments of inertia about the centre of mass (segment axes x, y, z) and length of one segment.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SegmentParams {
+    pub name: String,
+    /// kg
+    pub mass: f64,
+    /// kg m^2, about the segment's x (left), y (along the segment), z (forward) axes through its centre of mass.
+    pub inertia: [f64; 3],
+    /// m, from the proximal joint to the distal end (for the foot: heel to toe).
+    pub length: f64,
+}
+
+/// The whole body's parameters. Valid values come only from [`ParameterSet::validate`] (which `from_json` runs).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParameterSet {
+    pub format: String,
+    /// m/s^2, world frame (y up).
+    pub gravity: [f64; 3],
+    /// m, between the hip joint centres.
+    pub hip_width: f64,
+    /// m, between the shoulder joint centres.
+    pub shoulder_width: f64,
+    /// One entry per segment, in the tree order of `SEGMENT_NAMES`.
+    pub segments: Vec<SegmentParams>,
+}
+
+/// A parameter that is not physically possible, naming the segment (if any) and the field.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamError {
+    pub segment: Option<String>,
+    pub field: String,
+    pub problem: String,
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match &self.segment {
+            Some(s) => write!(f, "segment '{s}', {}: {}", self.field, self.problem),
+            None => write!(f, "{}: {}", self.field, self.problem),
+        }
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+fn err(segment: Option<&str>, field: &str, problem: String) -> ParamError {
+    ParamError { segment: segment.map(str::to_owned), field: field.to_owned(), problem }
+}
+
+fn positive(segment: Option<&str>, field: &str, x: f64) -> Result<(), ParamError> {
+    if !x.is_finite() {
+        Err(err(segment, field, format!("must be a finite number, got {x}")))
+    } else if x <= 0.0 {
+        Err(err(segment, field, format!("must be positive, got {x}")))
+    } else {
+        Ok(())
+    }
+}
+
+impl Default for ParameterSet {
+    /// The paper's body: Table 2 masses and inertias, de Leva's head, lengths for 1.70 m.
+    fn default() -> Self {
+        let lengths = anthro::default_lengths();
+        let mass_inertia = anthro::default_mass_inertia();
+        let segments = (0..NSEG)
+            .map(|i| SegmentParams {
+                name: SEGMENT_NAMES[i].to_owned(),
+                mass: mass_inertia[i].0,
+                inertia: mass_inertia[i].1,
+                length: lengths[i],
+            })
+            .collect();
+        Self {
+            format: PARAMS_FORMAT.to_owned(),
+            gravity: [0.0, -9.81, 0.0],
+            hip_width: anthro::HIP_WIDTH,
+            shoulder_width: anthro::SHOULDER_WIDTH,
+            segments,
+        }
+    }
+}
+
+impl ParameterSet {
+    /// Parses and validates a parameter file. Segments may be listed in any order; each must appear once.
+    pub fn from_json(text: &str) -> Result<Self, ParamError> {
+        let mut p: Self = serde_json::from_str(text).map_err(|e| err(None, "parameter file", e.to_string()))?;
+        p.sort_segments()?;
+        p.validate()?;
+        Ok(p)
+    }
+
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("parameter sets always serialise")
+    }
+
+    /// Puts the segments into tree order, rejecting unknown, duplicated and missing names.
+    fn sort_segments(&mut self) -> Result<(), ParamError> {
+        let mut slots: [Option<SegmentParams>; NSEG] = Default::default();
+        for s in self.segments.drain(..) {
+            let i = segment_index(&s.name).ok_or_else(|| {
+                err(Some(&s.name), "name", format!("unknown segment; expected one of {}", SEGMENT_NAMES.join(", ")))
+            })?;
+            if slots[i].is_some() {
+                return Err(err(Some(&s.name), "name", "listed twice".into()));
+            }
+            slots[i] = Some(s);
+        }
+        for (i, slot) in slots.into_iter().enumerate() {
+            let s = slot.ok_or_else(|| err(Some(SEGMENT_NAMES[i]), "name", "missing from the parameter set".into()))?;
+            self.segments.push(s);
+        }
+        Ok(())
+    }
+
+    /// Checks that the parameters describe a physically possible body.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        if self.format != PARAMS_FORMAT {
+            return Err(err(None, "format", format!("expected \"{PARAMS_FORMAT}\", got \"{}\"", self.format)));
+        }
+        if let Some(g) = self.gravity.iter().find(|g| !g.is_finite()) {
+            return Err(err(None, "gravity", format!("must be finite, got {g}")));
+        }
+        positive(None, "hip_width", self.hip_width)?;
+        positive(None, "shoulder_width", self.shoulder_width)?;
+        if self.segments.len() != NSEG {
+            return Err(err(None, "segments", format!("expected {NSEG} segments, got {}", self.segments.len())));
+        }
+        for (i, s) in self.segments.iter().enumerate() {
+            let name = Some(s.name.as_str());
+            if s.name != SEGMENT_NAMES[i] {
+                return Err(err(name, "name", format!("expected '{}' at position {i}", SEGMENT_NAMES[i])));
+            }
+            positive(name, "mass", s.mass)?;
+            positive(name, "length", s.length)?;
+            for (axis, &moment) in ["inertia[x]", "inertia[y]", "inertia[z]"].iter().zip(&s.inertia) {
+                positive(name, axis, moment)?;
+            }
+            check_triangle_inequality(s)?;
+        }
+        Ok(())
+    }
+
+    /// Total body mass (kg).
+    pub fn total_mass(&self) -> f64 {
+        self.segments.iter().map(|s| s.mass).sum()
+    }
+
+    /// Height of the vertex above the soles in the reference pose (m).
+    pub fn standing_height(&self) -> f64 {
+        let l = |i: usize| self.segments[i].length;
+        anthro::FOOT_SOLE_BELOW_ANKLE * l(seg::FOOT_L)
+            + [seg::SHANK_L, seg::THIGH_L, seg::PELVIS, seg::ABDOMEN, seg::THORAX, seg::HEAD].map(l).iter().sum::<f64>()
+    }
+
+    /// Nominal stature (m): the standing height scaled so that the default body measures `anthropometry::STATURE`
+    /// (the model has no neck between C7 and the suprasternale, so its vertex sits a little low).
+    pub fn stature(&self) -> f64 {
+        self.standing_height() * anthro::STATURE / Self::default().standing_height()
+    }
+
+    /// The same body scaled to another stature and mass: lengths by the height ratio, masses by the mass ratio,
+    /// inertias by both (mass times length squared).
+    pub fn scaled(&self, height: f64, mass: f64) -> Result<Self, ParamError> {
+        positive(None, "height", height)?;
+        positive(None, "mass", mass)?;
+        let lr = height / self.stature();
+        let mr = mass / self.total_mass();
+        let mut out = self.clone();
+        out.hip_width *= lr;
+        out.shoulder_width *= lr;
+        for s in &mut out.segments {
+            s.mass *= mr;
+            s.length *= lr;
+            s.inertia = s.inertia.map(|i| i * mr * lr * lr);
+        }
+        out.validate()?;
+        Ok(out)
+    }
+}
+
+/// A rigid body's principal moments satisfy I_a <= I_b + I_c for every ordering (equality: a flat lamina).
+fn check_triangle_inequality(s: &SegmentParams) -> Result<(), ParamError> {
+    let [a, b, c] = s.inertia;
+    // Relative slack for values that went through decimal text.
+    let slack = 1e-12 * (a + b + c);
+    for (big, x, y, axis) in [(a, b, c, 'x'), (b, a, c, 'y'), (c, a, b, 'z')] {
+        if big > x + y + slack {
+            return Err(err(
+                Some(&s.name),
+                "inertia",
+                format!(
+                    "principal moments [{a}, {b}, {c}] are not physically possible: the {axis} moment exceeds the sum \
+                     of the other two (triangle inequality)"
+                ),
+            ));
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,147 @@
+//! Moves as human-readable data: keyframe times and joint angles (format "salto-move/1", see docs/move-format.md).
+
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+use super::angles::{joint_quaternion, root_quaternion};
+use crate::curve::fit::check_times;
+use crate::math::{Quat, Vec3};
+use crate::model::{joint_index, JOINT_NAMES, NSEG};
+
+pub const MOVE_FORMAT: &str = "salto-move/1";
+/// Keyframe times within this of the flight's ends count as on them (s).
+const TIME_SLACK: f64 = 1e-9;
+
+/// Root orientation of a keyframe, degrees (see `angles`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RootAngles {
+    pub somersault: f64,
+    pub tilt: f64,
+    pub twist: f64,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct KeyframeSpec {
+    /// s from take-off.
+    pub t: f64,
+    pub root: RootAngles,
+    /// [flexion, abduction, rotation] in degrees by joint name; joints left out stay in the reference pose.
+    #[serde(default)]
+    pub joints: BTreeMap<String, [f64; 3]>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Takeoff {
+    /// Centre of mass at take-off, m (world, y up).
+    pub com_position: [f64; 3],
+    /// Centre-of-mass velocity at take-off, m/s.
+    pub com_velocity: [f64; 3],
+}
+
+/// A move as written in its data file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MoveSpec {
+    pub format: String,
+    pub id: String,
+    pub name: String,
+    #[serde(default)]
+    pub name_zh: String,
+    #[serde(default)]
+    pub description: String,
+    /// s; the first keyframe is at 0 and the last at the flight time.
+    pub flight_time: f64,
+    pub takeoff: Takeoff,
+    pub keyframes: Vec<KeyframeSpec>,
+}
+
+/// A checked move with its keyframes converted to quaternions.
+#[derive(Clone, Debug)]
+pub struct Move {
+    pub spec: MoveSpec,
+    pub times: Vec<f64>,
+    /// keys[k][i]: keyframe k's quaternion for joint i (root: world orientation).
+    pub keys: Vec<[Quat<f64>; NSEG]>,
+}
+
+impl Move {
+    pub fn id(&self) -> &str {
+        &self.spec.id
+    }
+
+    pub fn keyframe_count(&self) -> usize {
+        self.times.len()
+    }
+
+    pub fn flight_time(&self) -> f64 {
+        self.spec.flight_time
+    }
+
+    pub fn takeoff_position(&self) -> Vec3<f64> {
+        Vec3::from(self.spec.takeoff.com_position)
+    }
+
+    pub fn takeoff_velocity(&self) -> Vec3<f64> {
+        Vec3::from(self.spec.takeoff.com_velocity)
+    }
+
+    /// Parses and checks a move file.
+    pub fn from_json(text: &str) -> Result<Self, String> {
+        let spec: MoveSpec = serde_json::from_str(text).map_err(|e| format!("move file: {e}"))?;
+        Self::from_spec(spec)
+    }
+
+    /// Checks a move and converts its angles.
+    pub fn from_spec(spec: MoveSpec) -> Result<Self, String> {
+        let ctx = |m: String| format!("move '{}': {m}", spec.id);
+        if spec.format != MOVE_FORMAT {
+            return Err(ctx(format!("format must be \"{MOVE_FORMAT}\", got \"{}\"", spec.format)));
+        }
+        if !(spec.flight_time.is_finite() && spec.flight_time > 0.0) {
+            return Err(ctx(format!("flight_time must be a positive number, got {}", spec.flight_time)));
+        }
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        if !finite(&spec.takeoff.com_position) || !finite(&spec.takeoff.com_velocity) {
+            return Err(ctx("take-off position and velocity must be finite numbers".into()));
+        }
+        let times: Vec<f64> = spec.keyframes.iter().map(|k| k.t).collect();
+        check_times(&times).map_err(|e| ctx(e.to_string()))?;
+        if times[0].abs() > TIME_SLACK {
+            return Err(ctx(format!("the first keyframe must be at take-off (t = 0), got {} s", times[0])));
+        }
+        let last = times[times.len() - 1];
+        if (last - spec.flight_time).abs() > TIME_SLACK {
+            return Err(ctx(format!(
+                "the last keyframe must be at the end of the flight ({} s), got {last} s",
+                spec.flight_time
+            )));
+        }
+        let mut keys = Vec::with_capacity(times.len());
+        for (k, kf) in spec.keyframes.iter().enumerate() {
+            let r = &kf.root;
+            if !finite(&[r.somersault, r.tilt, r.twist]) {
+                return Err(ctx(format!("keyframe {}: root angles must be finite", k + 1)));
+            }
+            let mut q = [Quat::identity(); NSEG];
+            q[0] = root_quaternion(r.somersault, r.tilt, r.twist);
+            for (name, angles) in &kf.joints {
+                let i = joint_index(name).filter(|&i| i != 0).ok_or_else(|| {
+                    ctx(format!(
+                        "keyframe {}: unknown joint '{name}'; expected one of {}",
+                        k + 1,
+                        JOINT_NAMES[1..].join(", ")
+                    ))
+                })?;
+                if !finite(angles) {
+                    return Err(ctx(format!("keyframe {}: angles of '{name}' must be finite", k + 1)));
+                }
+                q[i] = joint_quaternion(i, *angles);
+            }
+            keys.push(q);
+        }
+        Ok(Self { spec, times, keys })
+    }
+}

@@ -1,0 +1,64 @@
+//! A motion: one quaternion curve per joint on shared keyframe knots, and the root translation that keeps the
+//! centre of mass on its ballistic path (paper section 5.3): B(t) = s(t) - s'(t), with s'(t) the centre of mass the
+//! rotations alone produce with the root held at the origin. Velocity and acceleration of B follow exactly from the
+//! same forward pass, so the total linear momentum changes by gravity alone.
+
+use super::ballistic::Ballistic;
+use super::move_file::Move;
+use crate::curve::{fit_curve, Knots, QuatCurve};
+use crate::dynamics::{centre_of_mass, forward_pass, Gravity, MotionSample, Workspace};
+use crate::math::{Quat, Real};
+use crate::model::{Body, JOINT_NAMES, NSEG};
+
+#[derive(Clone, Debug)]
+pub struct Motion<T: Real> {
+    pub times: Vec<T>,
+    pub knots: Knots<T>,
+    pub curves: [QuatCurve<T>; NSEG],
+    pub ballistic: Ballistic<T>,
+}
+
+impl<T: Real> Motion<T> {
+    /// A motion from keyframe times and each joint's curve (`times.len() + 2` control points each).
+    pub fn new(times: Vec<T>, curves: [QuatCurve<T>; NSEG], ballistic: Ballistic<T>) -> Self {
+        let knots = Knots::from_times(&times);
+        Self { times, knots, curves, ballistic }
+    }
+
+    pub fn flight_time(&self) -> T {
+        self.times[self.times.len() - 1]
+    }
+
+    /// The full state at time t: joint rotations from the curves, root translation from the ballistic centre of
+    /// mass. `ws` is scratch space (its kinematics are overwritten).
+    pub fn sample(&self, body: &Body<T>, t: T, ws: &mut Workspace<T>) -> MotionSample<T> {
+        let basis = self.knots.cumulative(t);
+        let mut s = MotionSample::rest();
+        for (joint, curve) in s.joints.iter_mut().zip(&self.curves) {
+            *joint = curve.eval(&basis);
+        }
+        // Root at the origin, at rest: the centre of mass then moves by the rotations alone.
+        forward_pass(body, &s, Gravity::Excluded, &mut ws.kin);
+        let [c, cv, ca] = centre_of_mass(body, &ws.kin);
+        s.root_position = self.ballistic.position(t) - c;
+        s.root_velocity = self.ballistic.velocity(t) - cv;
+        s.root_acceleration = self.ballistic.g - ca;
+        s
+    }
+}
+
+impl Motion<f64> {
+    /// The keyframe interpolation of a move: every joint's curve fitted through its keyframes.
+    pub fn interpolate(m: &Move, body: &Body<f64>) -> Result<Self, String> {
+        let mut curves = Vec::with_capacity(NSEG);
+        for i in 0..NSEG {
+            let keys: Vec<Quat<f64>> = m.keys.iter().map(|k| k[i]).collect();
+            let curve = fit_curve(&m.times, &keys)
+                .map_err(|e| format!("move '{}', joint '{}': {e}", m.id(), JOINT_NAMES[i]))?;
+            curves.push(curve);
+        }
+        let curves: [QuatCurve<f64>; NSEG] = curves.try_into().expect("one curve per joint");
+        let ballistic = Ballistic { s0: m.takeoff_position(), v0: m.takeoff_velocity(), g: body.gravity };
+        Ok(Self::new(m.times.clone(), curves, ballistic))
+    }
+}

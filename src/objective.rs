@@ -1,0 +1,83 @@
+//! The paper's objective (eq. 1): the time integral of the squared root wrench, and the mean root wrench.
+//!
+//! Quadrature: composite Gauss-Legendre. Each keyframe interval is split into `SUBINTERVALS` equal parts with a
+//! `GAUSS_POINTS`-point rule on each. The wrench is smooth inside a keyframe interval but only continuous across
+//! keyframes (the curves are C2, the wrench depends on second derivatives), so the pieces follow the keyframes;
+//! the nodes move with the keyframe times, keeping the integral a smooth function of them.
+
+use crate::dynamics::{rnea, Workspace, Wrench};
+use crate::math::{c, Real};
+use crate::model::Body;
+use crate::motion::Motion;
+
+/// Equal parts per keyframe interval.
+pub const SUBINTERVALS: usize = 6;
+/// Points of the Gauss-Legendre rule on each part.
+pub const GAUSS_POINTS: usize = 3;
+
+/// 3-point Gauss-Legendre nodes and weights on [-1, 1] (exact for polynomials of degree 5).
+const GL_NODES: [f64; GAUSS_POINTS] = [-0.774_596_669_241_483_4, 0.0, 0.774_596_669_241_483_4];
+const GL_WEIGHTS: [f64; GAUSS_POINTS] = [5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0];
+
+/// Quadrature nodes (time, weight) over the flight for keyframe times `times`, with `parts` parts per interval.
+pub fn quadrature_nodes_with<T: Real>(times: &[T], parts: usize) -> Vec<(T, T)> {
+    let mut out = Vec::with_capacity((times.len() - 1) * parts * GAUSS_POINTS);
+    for w in times.windows(2) {
+        let h = (w[1] - w[0]) / c(parts as f64);
+        for p in 0..parts {
+            let mid = w[0] + h * c(p as f64 + 0.5);
+            for (x, wt) in GL_NODES.iter().zip(GL_WEIGHTS) {
+                out.push((mid + h * c(0.5 * x), h * c(0.5 * wt)));
+            }
+        }
+    }
+    out
+}
+
+/// The nodes of the stated rule.
+pub fn quadrature_nodes<T: Real>(times: &[T]) -> Vec<(T, T)> {
+    quadrature_nodes_with(times, SUBINTERVALS)
+}
+
+/// The objective and the time averages of the root wrench's norms.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Evaluation {
+    /// integral of |F|^2 dt over the flight (6-D wrench: N^2 s + (N m)^2 s, as the paper).
+    pub objective: f64,
+    /// (1/T) integral |F| dt of the 6-D wrench.
+    pub mean_root_wrench: f64,
+    /// (1/T) integral of the force's norm (N).
+    pub mean_root_force: f64,
+    /// (1/T) integral of the moment's norm (N m).
+    pub mean_root_moment: f64,
+}
+
+/// Root wrench at time t of the motion.
+pub fn root_wrench_at<T: Real>(body: &Body<T>, motion: &Motion<T>, t: T, ws: &mut Workspace<T>) -> Wrench<T> {
+    let s = motion.sample(body, t, ws);
+    rnea(body, &s, ws)
+}
+
+/// Evaluates the objective with `parts` parts per keyframe interval.
+pub fn evaluate_with(body: &Body<f64>, motion: &Motion<f64>, parts: usize) -> Evaluation {
+    let mut ws = Workspace::default();
+    let mut e = Evaluation { objective: 0.0, mean_root_wrench: 0.0, mean_root_force: 0.0, mean_root_moment: 0.0 };
+    for (t, w) in quadrature_nodes_with(&motion.times, parts) {
+        let f = root_wrench_at(body, motion, t, &mut ws);
+        let sq = f.norm_squared();
+        e.objective += w * sq;
+        e.mean_root_wrench += w * sq.sqrt();
+        e.mean_root_force += w * f.force.norm();
+        e.mean_root_moment += w * f.moment.norm();
+    }
+    let duration = motion.flight_time() - motion.times[0];
+    e.mean_root_wrench /= duration;
+    e.mean_root_force /= duration;
+    e.mean_root_moment /= duration;
+    e
+}
+
+/// Evaluates the objective with the stated quadrature.
+pub fn evaluate(body: &Body<f64>, motion: &Motion<f64>) -> Evaluation {
+    evaluate_with(body, motion, SUBINTERVALS)
+}
