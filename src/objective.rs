@@ -39,7 +39,8 @@ pub fn quadrature_nodes<T: Real>(times: &[T]) -> Vec<(T, T)> {
     quadrature_nodes_with(times, SUBINTERVALS)
 }
 
-/// The objective and the time averages of the root wrench's norms.
+/// The objective and the time averages of the root wrench's norms. The norms have kinks where the wrench changes
+/// sign, so the same rule gives their averages to about 1e-3 relative (the objective to better than 1e-6).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Evaluation {
     /// integral of |F|^2 dt over the flight (6-D wrench: N^2 s + (N m)^2 s, as the paper).

@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 
 use super::angles::{joint_quaternion, root_quaternion};
 use crate::curve::fit::check_times;
-use crate::math::{Quat, Vec3};
+use crate::math::{exp_rv, log_rv, rotation_angle_between, Quat, Vec3};
 use crate::model::{joint_index, JOINT_NAMES, NSEG};
 
 pub const MOVE_FORMAT: &str = "salto-move/1";
@@ -56,6 +56,49 @@ pub struct MoveSpec {
     pub flight_time: f64,
     pub takeoff: Takeoff,
     pub keyframes: Vec<KeyframeSpec>,
+}
+
+/// Largest rotation between the path the angles describe and the shorter rotation the curve will take, at the
+/// middle of a keyframe step, before the step counts as ambiguous (rad).
+const MAX_PATH_DEVIATION: f64 = std::f64::consts::FRAC_PI_2;
+
+/// The angles of a joint (or the root) in a keyframe, as [a, b, c] in the order its quaternion function takes.
+fn angle_triple(kf: &KeyframeSpec, joint: usize) -> [f64; 3] {
+    if joint == 0 {
+        [kf.root.somersault, kf.root.tilt, kf.root.twist]
+    } else {
+        kf.joints.get(JOINT_NAMES[joint]).copied().unwrap_or([0.0; 3])
+    }
+}
+
+fn quaternion_of(joint: usize, a: [f64; 3]) -> Quat<f64> {
+    if joint == 0 {
+        root_quaternion(a[0], a[1], a[2])
+    } else {
+        joint_quaternion(joint, a)
+    }
+}
+
+/// Between keyframes the curve takes the shorter rotation, while the angles may say the longer way round (a
+/// somersault step of 210 degrees reads as 150 degrees backwards). Refuse steps where the two disagree.
+fn check_paths(spec: &MoveSpec, keys: &[[Quat<f64>; NSEG]]) -> Result<(), String> {
+    for k in 1..keys.len() {
+        for j in 0..NSEG {
+            let (a, b) = (angle_triple(&spec.keyframes[k - 1], j), angle_triple(&spec.keyframes[k], j));
+            let mid_angles = quaternion_of(j, std::array::from_fn(|i| 0.5 * (a[i] + b[i])));
+            let (qa, qb) = (keys[k - 1][j], keys[k][j]);
+            let mid_short = qa * exp_rv(&(log_rv(&(qa.conjugate() * qb)) * 0.5));
+            if rotation_angle_between(&mid_angles, &mid_short) > MAX_PATH_DEVIATION {
+                return Err(format!(
+                    "keyframes {k} and {}: '{}' turns too far for one step ({a:?} to {b:?} degrees); add a keyframe \
+                     between them",
+                    k + 1,
+                    JOINT_NAMES[j]
+                ));
+            }
+        }
+    }
+    Ok(())
 }
 
 /// A checked move with its keyframes converted to quaternions.
@@ -119,7 +162,7 @@ impl Move {
                 spec.flight_time
             )));
         }
-        let mut keys = Vec::with_capacity(times.len());
+        let mut keys: Vec<[Quat<f64>; NSEG]> = Vec::with_capacity(times.len());
         for (k, kf) in spec.keyframes.iter().enumerate() {
             let r = &kf.root;
             if !finite(&[r.somersault, r.tilt, r.twist]) {
@@ -142,6 +185,7 @@ impl Move {
             }
             keys.push(q);
         }
+        check_paths(&spec, &keys).map_err(ctx)?;
         Ok(Self { spec, times, keys })
     }
 }

@@ -1,0 +1,171 @@
+//! The command line's contract: JSON shapes, physics of the export, one-line errors.
+
+use serde_json::Value;
+use std::process::{Command, Output};
+
+fn salto(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_salto")).args(args).output().expect("salto runs")
+}
+
+fn json(args: &[&str]) -> Value {
+    let out = salto(args);
+    assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice(&out.stdout).expect("valid JSON")
+}
+
+fn one_line_error(args: &[&str]) -> String {
+    let out = salto(args);
+    assert!(!out.status.success(), "{args:?} should fail");
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
+    err
+}
+
+#[test]
+fn moves_lists_the_seven_moves() {
+    let v = json(&["moves", "--json"]);
+    let list = v.as_array().unwrap();
+    let ids: Vec<&str> = list.iter().map(|m| m["id"].as_str().unwrap()).collect();
+    assert_eq!(ids, ["M1", "M2", "M3", "M4", "M5", "M6", "M7"]);
+    let counts: Vec<u64> = list.iter().map(|m| m["keyframes"].as_u64().unwrap()).collect();
+    assert_eq!(counts, [5, 7, 8, 9, 11, 11, 13]);
+    assert!(list.iter().all(|m| !m["name"].as_str().unwrap().is_empty()));
+}
+
+#[test]
+fn eval_reports_the_contracted_fields() {
+    let v = json(&["eval", "M1", "--json"]);
+    for key in [
+        "move",
+        "keyframes",
+        "variables",
+        "constraints",
+        "objective",
+        "mean_root_wrench",
+        "mean_root_force",
+        "mean_root_moment",
+        "flight_time",
+        "total_mass",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    assert_eq!((v["variables"].as_u64(), v["constraints"].as_u64()), (Some(264), Some(89)));
+    let (w, f, m) = (
+        v["mean_root_wrench"].as_f64().unwrap(),
+        v["mean_root_force"].as_f64().unwrap(),
+        v["mean_root_moment"].as_f64().unwrap(),
+    );
+    assert!(f < 1e-9, "ballistic centre of mass: no net force");
+    assert!(w <= f + m + 1e-9 && w >= m - 1e-9, "|(f, m)| lies between |m| and |f| + |m|");
+    assert!(v["objective"].as_f64().unwrap() > 0.0);
+}
+
+/// Rotation matrix (row-major) of a [w, x, y, z] quaternion.
+fn rot(q: &[f64]) -> [[f64; 3]; 3] {
+    let (w, x, y, z) = (q[0], q[1], q[2], q[3]);
+    [
+        [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y)],
+        [2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x)],
+        [2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y)],
+    ]
+}
+
+fn mul(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    std::array::from_fn(|i| std::array::from_fn(|j| (0..3).map(|k| a[i][k] * b[k][j]).sum()))
+}
+
+fn apply(a: &[[f64; 3]; 3], v: &[f64; 3]) -> [f64; 3] {
+    std::array::from_fn(|i| (0..3).map(|k| a[i][k] * v[k]).sum())
+}
+
+fn vec3(v: &Value) -> [f64; 3] {
+    std::array::from_fn(|i| v[i].as_f64().unwrap())
+}
+
+#[test]
+fn export_carries_a_motion_whose_centre_of_mass_is_ballistic() {
+    // Rebuild the centre of mass from the exported body and joint rotations alone (a reader's own kinematics).
+    let v = json(&["export", "M4", "--samples", "11", "--json"]);
+    assert_eq!(v["format"], "salto-trajectory/1");
+    assert_eq!(v["move"], "M4");
+    let segs = v["segments"].as_array().unwrap();
+    let samples = v["samples"].as_array().unwrap();
+    assert_eq!((segs.len(), samples.len()), (14, 11));
+    let index = |name: &str| segs.iter().position(|s| s["name"] == name).unwrap();
+    let g = vec3(&v["gravity"]);
+    let total: f64 = segs.iter().map(|s| s["mass"].as_f64().unwrap()).sum();
+    for s in samples {
+        let t = s["t"].as_f64().unwrap();
+        let joints = s["joints"].as_array().unwrap();
+        assert_eq!(joints.len(), 14);
+        let mut rots = vec![[[0.0; 3]; 3]; 14];
+        let mut orgs = vec![[0.0; 3]; 14];
+        let mut com = [0.0; 3];
+        for (i, seg) in segs.iter().enumerate() {
+            let q: Vec<f64> = joints[i]["q"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+            match seg["parent"].as_str() {
+                None => {
+                    rots[i] = rot(&q);
+                    orgs[i] = vec3(&s["root_position"]);
+                }
+                Some(p) => {
+                    let p = index(p);
+                    let off = apply(&rots[p], &vec3(&seg["joint_offset"]));
+                    rots[i] = mul(&rots[p], &rot(&q));
+                    orgs[i] = std::array::from_fn(|k| orgs[p][k] + off[k]);
+                }
+            }
+            let c = apply(&rots[i], &vec3(&seg["com"]));
+            let m = seg["mass"].as_f64().unwrap();
+            for k in 0..3 {
+                com[k] += m * (orgs[i][k] + c[k]) / total;
+            }
+        }
+        let expected =
+            [0.15 * t + 0.5 * g[0] * t * t, 1.0 + 10.0 * t + 0.5 * g[1] * t * t, 0.15 * t + 0.5 * g[2] * t * t];
+        for k in 0..3 {
+            assert!((com[k] - expected[k]).abs() < 1e-9, "t = {t}: {com:?} vs {expected:?}");
+        }
+        let w: Vec<f64> = s["root_wrench"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+        assert!(w[..3].iter().all(|f| f.abs() < 1e-8), "no net force on a ballistic body");
+        assert_eq!(s["joint_wrenches"].as_array().unwrap().len(), 14);
+    }
+    assert!((samples[10]["t"].as_f64().unwrap() - 2.04).abs() < 1e-12);
+}
+
+#[test]
+fn bad_input_gives_one_clear_line_and_a_failure_code() {
+    assert!(one_line_error(&["eval", "M9", "--json"]).contains("unknown move 'M9'"));
+    assert!(one_line_error(&["export", "M1", "--samples", "many", "--json"]).contains("--samples"));
+    assert!(one_line_error(&["eval", "M1", "--params", "/nonexistent/p.json"]).contains("cannot read"));
+    assert!(one_line_error(&["frobnicate"]).contains("unknown command"));
+    let dir = std::env::temp_dir().join(format!("salto-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad = dir.join("negative-mass.json");
+    let params = salto::model::ParameterSet::default().to_json().replacen("\"mass\": 12.0", "\"mass\": -12.0", 1);
+    std::fs::write(&bad, params).unwrap();
+    let e = one_line_error(&["eval", "M1", "--params", bad.to_str().unwrap()]);
+    assert!(e.contains("abdomen") && e.contains("mass"), "{e}");
+    let corrupt = dir.join("corrupt.json");
+    std::fs::write(&corrupt, "{\"format\": \"salto-move/1\", \"id\": ").unwrap();
+    assert!(one_line_error(&["eval", corrupt.to_str().unwrap()]).contains("corrupt.json"));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn a_custom_parameter_set_changes_the_numbers() {
+    let dir = std::env::temp_dir().join(format!("salto-cli-params-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut p = salto::model::ParameterSet::default();
+    for s in p.segments.iter_mut().filter(|s| s.name.starts_with("thigh")) {
+        s.mass *= 1.5;
+        s.inertia = s.inertia.map(|i| i * 1.5);
+    }
+    let file = dir.join("thigh.json");
+    std::fs::write(&file, p.to_json()).unwrap();
+    let a = json(&["eval", "M7", "--json"]);
+    let b = json(&["eval", "M7", "--params", file.to_str().unwrap(), "--json"]);
+    assert!((b["total_mass"].as_f64().unwrap() - a["total_mass"].as_f64().unwrap() - 10.0).abs() < 1e-9);
+    assert_ne!(a["objective"], b["objective"]);
+    std::fs::remove_dir_all(&dir).ok();
+}

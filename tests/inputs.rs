@@ -1,0 +1,132 @@
+//! Every class of bad input gets an error that names the problem.
+
+use salto::model::{Body, ParameterSet, SEGMENT_NAMES};
+use salto::motion::{library_move, Move, MoveSpec};
+
+fn with_segment(name: &str, edit: impl FnOnce(&mut salto::model::SegmentParams)) -> ParameterSet {
+    let mut p = ParameterSet::default();
+    edit(p.segments.iter_mut().find(|s| s.name == name).unwrap());
+    p
+}
+
+fn error_of(p: &ParameterSet) -> String {
+    p.validate().unwrap_err().to_string()
+}
+
+#[test]
+fn the_default_body_is_valid_and_survives_a_json_round_trip() {
+    let p = ParameterSet::default();
+    p.validate().unwrap();
+    assert_eq!(ParameterSet::from_json(&p.to_json()).unwrap(), p);
+    // Total: the paper's Table 2 (65.5 kg) plus de Leva's head for 66 kg (6.94 %).
+    assert!((p.total_mass() - (65.5 + 0.0694 * 66.0)).abs() < 1e-9);
+    assert!((Body::new(&p).unwrap().total_mass - p.total_mass()).abs() < 1e-12);
+}
+
+#[test]
+fn masses_must_be_positive_and_finite() {
+    for bad in [-1.0, 0.0, f64::NAN, f64::INFINITY] {
+        let e = error_of(&with_segment("thigh_r", |s| s.mass = bad));
+        assert!(e.contains("thigh_r") && e.contains("mass"), "{e}");
+    }
+}
+
+#[test]
+fn inertias_must_be_physically_possible() {
+    let e = error_of(&with_segment("shank_l", |s| s.inertia = [0.05, 0.006, 0.039]));
+    assert!(e.contains("shank_l") && e.contains("triangle inequality"), "{e}");
+    let e = error_of(&with_segment("head", |s| s.inertia[1] = -0.01));
+    assert!(e.contains("head") && e.contains("inertia[y]"), "{e}");
+    // A flat lamina (Iz = Ix + Iy) is possible.
+    assert!(with_segment("foot_l", |s| s.inertia = [0.003, 0.001, 0.004]).validate().is_ok());
+}
+
+#[test]
+fn lengths_must_be_positive() {
+    for bad in [0.0, -0.3] {
+        let e = error_of(&with_segment("forearm_l", |s| s.length = bad));
+        assert!(e.contains("forearm_l") && e.contains("length"), "{e}");
+    }
+    let p = ParameterSet { hip_width: 0.0, ..Default::default() };
+    assert!(error_of(&p).contains("hip_width"));
+}
+
+#[test]
+fn parameter_files_with_wrong_segments_or_syntax_are_refused() {
+    let mut p = ParameterSet::default();
+    p.segments[3].name = "tail".into();
+    let e = ParameterSet::from_json(&p.to_json()).unwrap_err().to_string();
+    assert!(e.contains("tail") && e.contains("unknown segment"), "{e}");
+    let mut p = ParameterSet::default();
+    p.segments.pop();
+    let e = ParameterSet::from_json(&p.to_json()).unwrap_err().to_string();
+    assert!(e.contains(SEGMENT_NAMES[13]) && e.contains("missing"), "{e}");
+    let mut p = ParameterSet::default();
+    p.segments[2] = p.segments[1].clone();
+    assert!(ParameterSet::from_json(&p.to_json()).unwrap_err().to_string().contains("twice"));
+    let e = ParameterSet::from_json("{\"format\": \"salto-params/1\", \"gravity\": [0, -9.81").unwrap_err();
+    assert!(e.to_string().contains("line 1"), "{e}");
+    let e = ParameterSet::from_json(&ParameterSet::default().to_json().replace("\"mass\"", "\"weight\""));
+    assert!(e.unwrap_err().to_string().contains("weight"));
+    // Segments may come in any order.
+    let mut p = ParameterSet::default();
+    p.segments.reverse();
+    assert_eq!(ParameterSet::from_json(&p.to_json()).unwrap(), ParameterSet::default());
+}
+
+#[test]
+fn scaling_the_body_reaches_the_asked_height_and_mass() {
+    let p = ParameterSet::default();
+    let q = p.scaled(1.85, 80.0).unwrap();
+    assert!((q.total_mass() - 80.0).abs() < 1e-9);
+    assert!((q.stature() - 1.85).abs() < 1e-12);
+    assert!((p.stature() - 1.70).abs() < 1e-12);
+    // Inertia scales with mass times length squared.
+    let r = (80.0 / p.total_mass()) * (1.85f64 / 1.70).powi(2);
+    assert!((q.segments[2].inertia[0] / p.segments[2].inertia[0] - r).abs() < 1e-12);
+    assert!(p.scaled(-1.0, 70.0).unwrap_err().to_string().contains("height"));
+}
+
+fn m1_spec() -> MoveSpec {
+    library_move("M1").unwrap().spec
+}
+
+fn move_error(edit: impl FnOnce(&mut MoveSpec)) -> String {
+    let mut s = m1_spec();
+    edit(&mut s);
+    Move::from_spec(s).unwrap_err()
+}
+
+#[test]
+fn move_files_with_bad_keyframes_are_refused() {
+    let e = move_error(|s| s.keyframes.swap(1, 2));
+    assert!(e.contains("must increase"), "{e}");
+    let e = move_error(|s| s.keyframes[2].t = s.keyframes[1].t);
+    assert!(e.contains("must increase"), "{e}");
+    let e = move_error(|s| s.keyframes.truncate(1));
+    assert!(e.contains("at least 2"), "{e}");
+    let e = move_error(|s| s.keyframes[0].t = 0.1);
+    assert!(e.contains("first keyframe"), "{e}");
+    let e = move_error(|s| s.keyframes[4].t = 2.5);
+    assert!(e.contains("last keyframe"), "{e}");
+    let e = move_error(|s| {
+        s.keyframes[1].joints.insert("wrist_l".into(), [0.0; 3]);
+    });
+    assert!(e.contains("wrist_l") && e.contains("unknown joint"), "{e}");
+    let e = move_error(|s| s.flight_time = -2.0);
+    assert!(e.contains("flight_time"), "{e}");
+    let e = move_error(|s| s.takeoff.com_velocity[1] = f64::NAN);
+    assert!(e.contains("take-off"), "{e}");
+    assert!(Move::from_json("{\"format\": ").unwrap_err().contains("move file"));
+}
+
+#[test]
+fn keyframes_too_far_apart_name_the_joint() {
+    // 210 degrees of somersault in one step would be read as 150 degrees the other way.
+    let e = move_error(|s| s.keyframes[2].root.somersault = -300.0);
+    assert!(e.contains("keyframes 2 and 3") && e.contains("'root'") && e.contains("add a keyframe"), "{e}");
+    let e = move_error(|s| {
+        s.keyframes[3].joints.insert("knee_r".into(), [200.0, 0.0, 0.0]);
+    });
+    assert!(e.contains("'knee_r'"), "{e}");
+}
