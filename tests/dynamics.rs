@@ -1,4 +1,5 @@
 //! Inverse dynamics against physics computed another way.
+#![allow(clippy::needless_range_loop)] // index loops over the body tree, as in the library
 
 mod common;
 
