@@ -26,12 +26,19 @@ impl<T: Real> Wrench<T> {
 }
 
 /// Per-call buffers of inverse dynamics.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub struct Workspace<T: Real> {
     pub kin: Kinematics<T>,
     /// After `rnea`: the spatial force transmitted across each joint from parent to child, child coordinates at
     /// the joint origin. For the root: the residual wrench in root coordinates.
     pub f: [Force<T>; NSEG],
+}
+
+// Not derived: a derive would demand `T: Default`, which dual numbers do not implement.
+impl<T: Real> Default for Workspace<T> {
+    fn default() -> Self {
+        Self { kin: Kinematics::default(), f: [Force::zero(); NSEG] }
+    }
 }
 
 impl<T: Real> Workspace<T> {
