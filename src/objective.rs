@@ -19,19 +19,32 @@ pub const GAUSS_POINTS: usize = 3;
 const GL_NODES: [f64; GAUSS_POINTS] = [-0.774_596_669_241_483_4, 0.0, 0.774_596_669_241_483_4];
 const GL_WEIGHTS: [f64; GAUSS_POINTS] = [5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0];
 
+/// Where a quadrature node sits: keyframe interval, part of it, and Gauss point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct NodeIndex {
+    pub interval: usize,
+    pub part: usize,
+    pub point: usize,
+}
+
+/// Time and weight of one node: a smooth function of the two keyframe times around it.
+pub fn quadrature_node<T: Real>(times: &[T], parts: usize, n: NodeIndex) -> (T, T) {
+    let (a, b) = (times[n.interval], times[n.interval + 1]);
+    let h = (b - a) / c(parts as f64);
+    let mid = a + h * c(n.part as f64 + 0.5);
+    (mid + h * c(0.5 * GL_NODES[n.point]), h * c(0.5 * GL_WEIGHTS[n.point]))
+}
+
+/// All nodes for `keyframes` keyframes with `parts` parts per interval, in time order.
+pub fn node_indices(keyframes: usize, parts: usize) -> impl Iterator<Item = NodeIndex> {
+    (0..keyframes - 1).flat_map(move |interval| {
+        (0..parts).flat_map(move |part| (0..GAUSS_POINTS).map(move |point| NodeIndex { interval, part, point }))
+    })
+}
+
 /// Quadrature nodes (time, weight) over the flight for keyframe times `times`, with `parts` parts per interval.
 pub fn quadrature_nodes_with<T: Real>(times: &[T], parts: usize) -> Vec<(T, T)> {
-    let mut out = Vec::with_capacity((times.len() - 1) * parts * GAUSS_POINTS);
-    for w in times.windows(2) {
-        let h = (w[1] - w[0]) / c(parts as f64);
-        for p in 0..parts {
-            let mid = w[0] + h * c(p as f64 + 0.5);
-            for (x, wt) in GL_NODES.iter().zip(GL_WEIGHTS) {
-                out.push((mid + h * c(0.5 * x), h * c(0.5 * wt)));
-            }
-        }
-    }
-    out
+    node_indices(times.len(), parts).map(|n| quadrature_node(times, parts, n)).collect()
 }
 
 /// The nodes of the stated rule.

@@ -7,7 +7,7 @@ use salto::curve::QuatCurve;
 use salto::dynamics::Workspace;
 use salto::math::Vec3;
 use salto::model::{Body, ParameterSet, NSEG};
-use salto::motion::{library_move, Ballistic, Motion};
+use salto::motion::{library_move, ComPath, Motion};
 use salto::objective::root_wrench_at;
 
 /// What can be nudged: a keyframe time, or one component of one joint's increment.
@@ -35,12 +35,13 @@ fn dual_motion(m: &Motion<f64>, nudge: Nudge, h: f64) -> Motion<Dual64> {
             .collect();
         QuatCurve::from_increments(Quaternion::from(c.controls()[0].coords.map(Dual64::from)), &incs)
     });
-    let b = &m.ballistic;
-    Motion::new(
-        times,
-        curves,
-        Ballistic { s0: b.s0.map(Dual64::from), v0: b.v0.map(Dual64::from), g: b.g.map(Dual64::from) },
-    )
+    let p = &m.com_path;
+    let path = ComPath {
+        s0: p.s0.map(Dual64::from),
+        v0: p.v0.map(Dual64::from),
+        acceleration: p.acceleration.map(Dual64::from),
+    };
+    Motion::new(times, curves, path)
 }
 
 fn wrench(body: &Body<Dual64>, m: &Motion<f64>, nudge: Nudge, h: f64, t: f64) -> [Dual64; 6] {

@@ -14,6 +14,19 @@ pub struct Knots<T: Real> {
     u: Vec<T>,
 }
 
+/// Knot u_m (0-based) of the keyframe times `times`: the times themselves for DEGREE <= m < DEGREE + n, and phantom
+/// knots repeating the first and last interval outside.
+pub fn knot<T: Real>(times: &[T], m: usize) -> T {
+    let n = times.len();
+    if m < DEGREE {
+        times[0] - (times[1] - times[0]) * c((DEGREE - m) as f64)
+    } else if m < DEGREE + n {
+        times[m - DEGREE]
+    } else {
+        times[n - 1] + (times[n - 1] - times[n - 2]) * c((m + 1 - DEGREE - n) as f64)
+    }
+}
+
 /// Cumulative basis functions beta_i(t) = sum_{l >= i} B_l(t) and their first two time derivatives at one instant,
 /// for the three control increments i = span-2, span-1, span that vary there (earlier ones are 1, later ones 0).
 #[derive(Clone, Copy, Debug)]
@@ -27,19 +40,19 @@ pub struct CumulativeBasis<T: Real> {
 impl<T: Real> Knots<T> {
     /// Knots for the given keyframe times; the caller guarantees at least two, strictly increasing.
     pub fn from_times(times: &[T]) -> Self {
-        let n = times.len();
-        assert!(n >= 2, "a curve needs at least two keyframes");
-        let h0 = times[1] - times[0];
-        let h1 = times[n - 1] - times[n - 2];
-        let mut u = Vec::with_capacity(n + 2 * DEGREE);
-        for k in (1..=DEGREE).rev() {
-            u.push(times[0] - h0 * c(k as f64));
-        }
-        u.extend_from_slice(times);
-        for k in 1..=DEGREE {
-            u.push(times[n - 1] + h1 * c(k as f64));
-        }
+        assert!(times.len() >= 2, "a curve needs at least two keyframes");
+        Self { u: (0..times.len() + 2 * DEGREE).map(|m| knot(times, m)).collect() }
+    }
+
+    /// Knots given directly (e.g. the window of one span); at least 2 * DEGREE + 2, strictly increasing.
+    pub fn from_knots(u: Vec<T>) -> Self {
+        assert!(u.len() >= 2 * DEGREE + 2, "a cubic B-spline needs at least 8 knots");
         Self { u }
+    }
+
+    /// Knot m (0-based).
+    pub fn get(&self, m: usize) -> T {
+        self.u[m]
     }
 
     /// Number of control points of a curve on these knots.

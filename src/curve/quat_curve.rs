@@ -40,6 +40,16 @@ impl<T: Real> QuatCurve<T> {
         Self { controls, increments: all }
     }
 
+    /// A curve from control points and the increments r_1 .. r_{N-1} between them, both given: the caller keeps
+    /// them consistent (c_i = c_{i-1} exp(r_i)), e.g. with increments longer than half a turn.
+    pub fn from_parts(controls: Vec<Quat<T>>, increments: &[Vec3<T>]) -> Self {
+        assert_eq!(controls.len(), increments.len() + 1, "one increment between each pair of controls");
+        let mut all = Vec::with_capacity(controls.len());
+        all.push(Vec3::zeros());
+        all.extend_from_slice(increments);
+        Self { controls, increments: all }
+    }
+
     /// A curve through unit control quaternions, each increment the shorter rotation between neighbours.
     pub fn from_controls(controls: &[Quat<T>]) -> Self {
         let increments: Vec<Vec3<T>> = controls.windows(2).map(|w| log_rv(&(w[0].conjugate() * w[1]))).collect();

@@ -1,12 +1,12 @@
 //! Keyframes, moves and the assembled motion.
 
 pub mod angles;
-pub mod ballistic;
+pub mod com_path;
 pub mod library;
 pub mod move_file;
 pub mod trajectory;
 
-pub use ballistic::Ballistic;
+pub use com_path::ComPath;
 pub use library::{library_move, move_ids};
 pub use move_file::{Move, MoveSpec};
 pub use trajectory::Motion;

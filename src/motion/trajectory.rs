@@ -3,7 +3,7 @@
 //! rotations alone produce with the root held at the origin. Velocity and acceleration of B follow exactly from the
 //! same forward pass, so the total linear momentum changes by gravity alone.
 
-use super::ballistic::Ballistic;
+use super::com_path::ComPath;
 use super::move_file::Move;
 use crate::curve::{fit_curve, Knots, QuatCurve};
 use crate::dynamics::{centre_of_mass, forward_pass, Gravity, MotionSample, Workspace};
@@ -15,35 +15,48 @@ pub struct Motion<T: Real> {
     pub times: Vec<T>,
     pub knots: Knots<T>,
     pub curves: [QuatCurve<T>; NSEG],
-    pub ballistic: Ballistic<T>,
+    pub com_path: ComPath<T>,
+}
+
+/// The full state at time t of the motion given by `curves` on `knots` with its centre of mass on `path`: joint
+/// rotations from the curves, root translation from the centre of mass. `ws` is scratch space (its kinematics are
+/// overwritten).
+pub fn sample_motion<T: Real>(
+    body: &Body<T>,
+    knots: &Knots<T>,
+    curves: &[QuatCurve<T>; NSEG],
+    path: &ComPath<T>,
+    t: T,
+    ws: &mut Workspace<T>,
+) -> MotionSample<T> {
+    let basis = knots.cumulative(t);
+    let mut s = MotionSample::rest();
+    for (joint, curve) in s.joints.iter_mut().zip(curves) {
+        *joint = curve.eval(&basis);
+    }
+    // Root at the origin, at rest: the centre of mass then moves by the rotations alone.
+    forward_pass(body, &s, Gravity::Excluded, &mut ws.kin);
+    let [c, cv, ca] = centre_of_mass(body, &ws.kin);
+    s.root_position = path.position(t) - c;
+    s.root_velocity = path.velocity(t) - cv;
+    s.root_acceleration = path.acceleration - ca;
+    s
 }
 
 impl<T: Real> Motion<T> {
     /// A motion from keyframe times and each joint's curve (`times.len() + 2` control points each).
-    pub fn new(times: Vec<T>, curves: [QuatCurve<T>; NSEG], ballistic: Ballistic<T>) -> Self {
+    pub fn new(times: Vec<T>, curves: [QuatCurve<T>; NSEG], com_path: ComPath<T>) -> Self {
         let knots = Knots::from_times(&times);
-        Self { times, knots, curves, ballistic }
+        Self { times, knots, curves, com_path }
     }
 
     pub fn flight_time(&self) -> T {
         self.times[self.times.len() - 1]
     }
 
-    /// The full state at time t: joint rotations from the curves, root translation from the ballistic centre of
-    /// mass. `ws` is scratch space (its kinematics are overwritten).
+    /// The full state at time t (see [`sample_motion`]).
     pub fn sample(&self, body: &Body<T>, t: T, ws: &mut Workspace<T>) -> MotionSample<T> {
-        let basis = self.knots.cumulative(t);
-        let mut s = MotionSample::rest();
-        for (joint, curve) in s.joints.iter_mut().zip(&self.curves) {
-            *joint = curve.eval(&basis);
-        }
-        // Root at the origin, at rest: the centre of mass then moves by the rotations alone.
-        forward_pass(body, &s, Gravity::Excluded, &mut ws.kin);
-        let [c, cv, ca] = centre_of_mass(body, &ws.kin);
-        s.root_position = self.ballistic.position(t) - c;
-        s.root_velocity = self.ballistic.velocity(t) - cv;
-        s.root_acceleration = self.ballistic.g - ca;
-        s
+        sample_motion(body, &self.knots, &self.curves, &self.com_path, t, ws)
     }
 }
 
@@ -58,7 +71,7 @@ impl Motion<f64> {
             curves.push(curve);
         }
         let curves: [QuatCurve<f64>; NSEG] = curves.try_into().expect("one curve per joint");
-        let ballistic = Ballistic { s0: m.takeoff_position(), v0: m.takeoff_velocity(), g: body.gravity };
-        Ok(Self::new(m.times.clone(), curves, ballistic))
+        let path = ComPath::ballistic(m.takeoff_position(), m.takeoff_velocity(), body.gravity);
+        Ok(Self::new(m.times.clone(), curves, path))
     }
 }
