@@ -58,6 +58,24 @@ pub fn log_rv<T: Real>(q: &Quat<T>) -> Vec3<T> {
     }
 }
 
+/// The rotation vector of `q` on the branch nearest to `reference`: `log_rv` gives angles up to half a turn, but a
+/// curve's increments may be longer; the other branch of the same rotation is (|l| - 2 pi) l/|l|.
+pub fn log_rv_near<T: Real>(q: &Quat<T>, reference: &Vec3<f64>) -> Vec3<T> {
+    let l = log_rv(q);
+    let angle = l.norm_squared();
+    if reference.norm() <= std::f64::consts::FRAC_PI_2 || angle < c(1e-12) {
+        return l;
+    }
+    let angle = angle.sqrt();
+    let other = l * ((angle - c(std::f64::consts::TAU)) / angle);
+    let dist = |v: &Vec3<T>| (0..3).map(|i| (v[i] - c(reference[i])).powi(2)).fold(T::zero(), |a, b| a + b);
+    if dist(&other) < dist(&l) {
+        other
+    } else {
+        l
+    }
+}
+
 /// Rotation angle (rad, in [0, pi]) between two unit quaternions, treating q and -q as the same rotation.
 pub fn rotation_angle_between(a: &Quat<f64>, b: &Quat<f64>) -> f64 {
     let d = (a.conjugate() * b).normalize();
@@ -103,6 +121,14 @@ mod tests {
             let q = exp_rv(&r);
             assert!((q.norm() - 1.0).abs() < 1e-15);
             assert!((log_rv(&q) - r).norm() < 1e-14, "{r:?}");
+        }
+    }
+
+    #[test]
+    fn log_near_recovers_increments_longer_than_half_a_turn() {
+        for r in [Vec3::new(0.0, 0.0, 4.0), Vec3::new(2.5, -2.0, 1.0), Vec3::new(0.3, 0.1, -0.2)] {
+            let back = log_rv_near(&exp_rv(&r), &r);
+            assert!((back - r).norm() < 1e-12, "{r:?} -> {back:?}");
         }
     }
 

@@ -9,12 +9,16 @@ use salto::model::{Body, ParameterSet};
 use salto::motion::{library_move, move_ids, Motion, Move};
 use salto::objective::{evaluate, quadrature_nodes};
 use salto::optimize::paper_model_size;
+use salto::optimize::run::{optimize_paper, DEFAULT_MAX_ITERATIONS, DEFAULT_TIME_BUDGET};
+use salto::optimize::sqp::Options;
 use serde::Serialize;
+use std::rc::Rc;
 
 const USAGE: &str = "usage:
   salto moves [--json]                                   list the seven moves
   salto eval MOVE [--params FILE] [--json]               objective of the keyframe-interpolated motion
   salto export MOVE [--samples N] [--params FILE] --json the body and the sampled motion (salto-trajectory/1)
+  salto optimize MOVE [--max-iter N] [--params FILE] [--json]  optimise with the paper's model
   salto params                                           print the default parameter set (salto-params/1)
   salto bench [--repeat N]                               time inverse dynamics and the objective of M7
 MOVE is a move id (M1..M7) or the path of a move file (salto-move/1).";
@@ -45,7 +49,7 @@ struct Args {
 }
 
 /// Flags that take a value.
-const VALUE_FLAGS: [&str; 3] = ["--params", "--samples", "--repeat"];
+const VALUE_FLAGS: [&str; 4] = ["--params", "--samples", "--repeat", "--max-iter"];
 const SWITCH_FLAGS: [&str; 1] = ["--json"];
 
 impl Args {
@@ -219,6 +223,50 @@ fn cmd_export(args: &Args) -> Result<(), Failure> {
     Ok(())
 }
 
+/// Solver options with the wall clock and no cancel (the command line stops on Ctrl-C).
+fn solver_options(args: &Args) -> Result<Options, Failure> {
+    let max_iterations = match args.value("--max-iter") {
+        None => DEFAULT_MAX_ITERATIONS,
+        Some(v) => v.parse().or_else(|_| usage(format!("--max-iter must be a whole number, got '{v}'")))?,
+    };
+    let start = Instant::now();
+    Ok(Options {
+        max_iterations,
+        time_budget: DEFAULT_TIME_BUDGET,
+        clock: Rc::new(move || start.elapsed().as_secs_f64()),
+        cancel: Rc::new(|| false),
+    })
+}
+
+fn cmd_optimize(args: &Args) -> Result<(), Failure> {
+    args.allow(&["--json", "--params", "--max-iter"])?;
+    let options = solver_options(args)?;
+    let params = load_params(args)?;
+    let body = Body::new(&params).or_else(|e| fail(e.to_string()))?;
+    let m = load_move(args.one_positional("MOVE")?)?;
+    let mut progress = |p: &salto::optimize::sqp::Progress<_>| {
+        eprintln!(
+            "iter {:>3}  objective {:.6e}  max violation {:.2e}  radius {:.1e}  {:.2} s",
+            p.iteration, p.objective, p.max_violation, p.radius, p.elapsed
+        );
+    };
+    let r = optimize_paper(&m, &body, &options, &mut progress).or_else(fail)?.report;
+    if args.has("--json") {
+        print_json(&r);
+    } else {
+        println!("{} ({}), paper model: {}", m.spec.name, r.move_id, r.status);
+        println!(
+            "  iterations {}, {:.2} s, variables {}, constraints {}",
+            r.iterations, r.seconds, r.variables, r.constraints
+        );
+        println!("  objective        {:.4e} -> {:.4e}", r.objective_before, r.objective_after);
+        println!("  mean root wrench {:.3} -> {:.3}", r.mean_root_wrench_before, r.mean_root_wrench_after);
+        println!("  max violation    {:.2e}", r.max_violation);
+        println!("  keyframe times   {:?}", r.keyframe_times_after);
+    }
+    Ok(())
+}
+
 fn cmd_params(args: &Args) -> Result<(), Failure> {
     args.allow(&["--json"])?;
     println!("{}", ParameterSet::default().to_json());
@@ -279,6 +327,7 @@ fn run(raw: &[String]) -> Result<(), Failure> {
         "eval" => cmd_eval(&args),
         "export" => cmd_export(&args),
         "params" => cmd_params(&args),
+        "optimize" => cmd_optimize(&args),
         "bench" => cmd_bench(&args),
         "help" | "--help" | "-h" => {
             println!("{USAGE}");

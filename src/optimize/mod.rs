@@ -1,5 +1,12 @@
-//! The optimisation models. This part: the size of the paper's model (the solver comes next).
+//! The optimisation models and their solver.
 
+pub mod local;
+pub mod paper_model;
+pub mod run;
 pub mod size;
+pub mod sqp;
+pub mod state;
 
+pub use paper_model::PaperModel;
 pub use size::{paper_model_size, ProblemSize};
+pub use state::{Layout, MotionState};

@@ -1,0 +1,250 @@
+//! The paper's optimisation model (DESIGN.md section 1): Newton's law as the objective, keyframe times as variables.
+//!
+//!   minimise   integral |root wrench|^2 dt                       (the stated quadrature of `objective`)
+//!   subject to angle(q_j(t_k), Q_jk) <= theta_max                  every keyframe k, joint j (14 per keyframe)
+//!              |B_i(t_k) - B_ik| <= eps1                           every keyframe, root translation component i (3)
+//!              t_{k+1} - t_k >= MIN_KEYFRAME_GAP                   neighbouring keyframes
+//!
+//! The paper bounds the quaternion difference |q - Q| <= eps2 = 0.05 (taking q or -q, whichever is nearer). For unit
+//! quaternions |q - Q| = 2 sin(angle/4), so that is the same as angle(q, Q) <= theta_max = 4 asin(eps2 / 2) = 0.1 rad,
+//! which we impose as a second-order cone on the rotation vector log(Q^-1 q): smooth, sign-free and exact.
+//! B_ik is the root translation of the keyframe interpolation at keyframe k, eps1 = 0.25 m.
+
+use super::local::{chunks, local_sample, push_gradient, At, Dual, LocalSample};
+use super::sqp::{tightened, ConeRow, LinearRow, Model, Subproblem};
+use super::state::{Layout, MotionState};
+use crate::dynamics::{rnea, Workspace};
+use crate::math::{log_rv, Quat, Vec3};
+use crate::model::{Body, NSEG};
+use crate::motion::{Motion, Move};
+use crate::objective::{evaluate, node_indices, SUBINTERVALS};
+use nalgebra::{DMatrix, DVector};
+
+/// The paper's tolerances: root translation (m) and quaternion distance.
+pub const EPS1: f64 = 0.25;
+pub const EPS2: f64 = 0.05;
+/// The paper model is solved when the root wrench's RMS over the flight is this fraction of body weight or less
+/// (1e-3: a tenth of the 1 % stretch goal; the residual is then far below what mass-parameter errors cause).
+pub const TARGET_RMS_WRENCH: f64 = 1e-3;
+/// Smallest time between neighbouring keyframes (s).
+pub const MIN_KEYFRAME_GAP: f64 = 0.04;
+
+/// Largest rotation angle (rad) between a joint and its keyframe: the paper's eps2 in angle terms.
+pub fn max_keyframe_angle() -> f64 {
+    4.0 * (EPS2 / 2.0).asin()
+}
+
+/// The pose and timing constraints both models share.
+pub struct KeyframeTargets {
+    /// Keyframe quaternions of every joint.
+    pub rotations: Vec<[Quat<f64>; NSEG]>,
+    /// Root translation of the keyframe interpolation at each keyframe.
+    pub root: Vec<Vec3<f64>>,
+    pub flight_time: f64,
+}
+
+impl KeyframeTargets {
+    pub fn new(m: &Move, body: &Body<f64>, start: &Motion<f64>) -> Self {
+        let mut ws = Workspace::default();
+        let root = m.times.iter().map(|&t| start.sample(body, t, &mut ws).root_position).collect();
+        Self { rotations: m.keys.clone(), root, flight_time: m.flight_time() }
+    }
+
+    /// Largest scaled violation of the pose constraints by a motion (times as the motion has them).
+    pub fn violation(&self, body: &Body<f64>, motion: &Motion<f64>) -> f64 {
+        let mut ws = Workspace::default();
+        let theta = max_keyframe_angle();
+        let mut worst: f64 = 0.0;
+        for (k, &t) in motion.times.iter().enumerate() {
+            let s = motion.sample(body, t, &mut ws);
+            for j in 0..NSEG {
+                let angle = log_rv(&(self.rotations[k][j].conjugate() * s.joints[j].q)).norm();
+                worst = worst.max((angle - theta) / theta);
+            }
+            for i in 0..3 {
+                worst = worst.max(((s.root_position[i] - self.root[k][i]).abs() - EPS1) / EPS1);
+            }
+        }
+        for w in motion.times.windows(2) {
+            worst = worst.max((MIN_KEYFRAME_GAP - (w[1] - w[0])) / MIN_KEYFRAME_GAP);
+        }
+        if worst.is_nan() {
+            f64::NAN
+        } else {
+            worst.max(0.0)
+        }
+    }
+
+    /// Linearised pose constraints at keyframe k, from its local samples (one per chunk of variables).
+    pub fn rows(&self, k: usize, samples: &[LocalSample], cones: &mut Vec<ConeRow>, linear: &mut Vec<LinearRow>) {
+        // Values and gradients of the 14 rotation vectors and the root translation, over all chunks.
+        let mut values = [0.0; 3 * NSEG + 3];
+        let mut grads: Vec<Vec<(usize, f64)>> = vec![vec![]; 3 * NSEG + 3];
+        for (chunk, ls) in samples.iter().enumerate() {
+            for j in 0..NSEG {
+                let w = log_rv(&(self.rotations[k][j].map_dual().conjugate() * ls.sample.joints[j].q));
+                for i in 0..3 {
+                    values[3 * j + i] = w[i].re;
+                    push_gradient(&w[i], &ls.vars, chunk, &mut grads[3 * j + i]);
+                }
+            }
+            for i in 0..3 {
+                let x = &ls.sample.root_position[i];
+                values[3 * NSEG + i] = x.re - self.root[k][i];
+                push_gradient(x, &ls.vars, chunk, &mut grads[3 * NSEG + i]);
+            }
+        }
+        for j in 0..NSEG {
+            cones.push(ConeRow {
+                radius: tightened(max_keyframe_angle()),
+                value: values[3 * j..3 * j + 3].to_vec(),
+                jacobian: grads[3 * j..3 * j + 3].to_vec(),
+            });
+        }
+        for i in 0..3 {
+            let (e, grad) = (values[3 * NSEG + i], &grads[3 * NSEG + i]);
+            linear.push(LinearRow { entries: grad.clone(), bound: tightened(EPS1) - e });
+            linear
+                .push(LinearRow { entries: grad.iter().map(|&(v, a)| (v, -a)).collect(), bound: tightened(EPS1) + e });
+        }
+    }
+}
+
+/// f64 quaternion constants as dual numbers.
+trait MapDual {
+    fn map_dual(&self) -> Quat<Dual>;
+}
+
+impl MapDual for Quat<f64> {
+    fn map_dual(&self) -> Quat<Dual> {
+        Quat::from(self.coords.map(Dual::from))
+    }
+}
+
+pub struct PaperModel {
+    pub body: Body<f64>,
+    body_dual: Body<Dual>,
+    pub layout: Layout,
+    pub targets: KeyframeTargets,
+}
+
+impl PaperModel {
+    /// The model for a move, starting from its keyframe interpolation `start`.
+    pub fn new(m: &Move, body: &Body<f64>, start: &Motion<f64>) -> Self {
+        Self {
+            body: body.clone(),
+            body_dual: body.cast(),
+            layout: Layout { keyframes: m.keyframe_count(), free_times: true },
+            targets: KeyframeTargets::new(m, body, start),
+        }
+    }
+}
+
+/// Adds a residual block's Gauss-Newton terms: H += J^T J, g += J^T r, for rows given as (value, gradient).
+pub fn accumulate(h: &mut DMatrix<f64>, g: &mut DVector<f64>, rows: &[(f64, Vec<(usize, f64)>)]) {
+    for (r, grad) in rows {
+        for &(a, ja) in grad {
+            g[a] += r * ja;
+            for &(b, jb) in grad {
+                h[(a, b)] += ja * jb;
+            }
+        }
+    }
+}
+
+/// Ordering rows t_k - t_{k+1} <= -(gap) for neighbouring keyframes with at least one moving time.
+pub fn ordering_rows(layout: &Layout, times: &[f64], linear: &mut Vec<LinearRow>) {
+    for k in 0..times.len() - 1 {
+        let mut entries = vec![];
+        if let Some(v) = layout.time(k) {
+            entries.push((v, 1.0));
+        }
+        if let Some(v) = layout.time(k + 1) {
+            entries.push((v, -1.0));
+        }
+        if !entries.is_empty() {
+            let bound = times[k + 1] - times[k] - MIN_KEYFRAME_GAP / (1.0 - super::sqp::CONSTRAINT_MARGIN);
+            linear.push(LinearRow { entries, bound });
+        }
+    }
+}
+
+impl Model for PaperModel {
+    type State = MotionState;
+
+    fn dimension(&self) -> usize {
+        self.layout.len()
+    }
+
+    fn evaluate(&self, s: &MotionState) -> (f64, f64) {
+        if s.times.windows(2).any(|w| w[1] <= w[0] || w[1].is_nan()) {
+            return (f64::INFINITY, f64::INFINITY);
+        }
+        let motion = s.motion();
+        (evaluate(&self.body, &motion).objective, self.targets.violation(&self.body, &motion))
+    }
+
+    fn linearize(&self, s: &MotionState, interrupt: &mut dyn FnMut() -> bool) -> Option<Subproblem> {
+        let n = self.layout.len();
+        let mut h = DMatrix::zeros(n, n);
+        let mut g = DVector::zeros(n);
+        let mut ws = Workspace::<Dual>::default();
+        for ix in node_indices(s.times.len(), SUBINTERVALS) {
+            if interrupt() {
+                return None;
+            }
+            let mut rows: Vec<(f64, Vec<(usize, f64)>)> = vec![(0.0, vec![]); 6];
+            let mut chunk = 0;
+            loop {
+                let ls = local_sample(&self.layout, s, &self.body_dual, At::Node(ix), SUBINTERVALS, chunk, &mut ws);
+                let wrench = rnea(&self.body_dual, &ls.sample, &mut ws).to_array();
+                let sw = nalgebra::ComplexField::sqrt(ls.weight);
+                for (row, f) in rows.iter_mut().zip(wrench) {
+                    let r = f * sw;
+                    row.0 = r.re;
+                    push_gradient(&r, &ls.vars, chunk, &mut row.1);
+                }
+                chunk += 1;
+                if chunk >= chunks(ls.vars.len()) {
+                    break;
+                }
+            }
+            accumulate(&mut h, &mut g, &rows);
+        }
+        let mut cones = vec![];
+        let mut linear = vec![];
+        for k in 0..s.times.len() {
+            let first = local_sample(&self.layout, s, &self.body_dual, At::Keyframe(k), SUBINTERVALS, 0, &mut ws);
+            let mut samples = vec![first];
+            for chunk in 1..chunks(samples[0].vars.len()) {
+                samples.push(local_sample(
+                    &self.layout,
+                    s,
+                    &self.body_dual,
+                    At::Keyframe(k),
+                    SUBINTERVALS,
+                    chunk,
+                    &mut ws,
+                ));
+            }
+            self.targets.rows(k, &samples, &mut cones, &mut linear);
+        }
+        ordering_rows(&self.layout, &s.times, &mut linear);
+        Some(Subproblem { hessian: h, gradient: g, linear, cones })
+    }
+
+    fn retract(&self, s: &MotionState, d: &[f64]) -> MotionState {
+        self.layout.retract(s, d)
+    }
+
+    fn step_scale(&self) -> Vec<f64> {
+        self.layout.step_scale()
+    }
+
+    /// Solved when the root wrench's RMS over the flight is below `TARGET_RMS_WRENCH` of body weight.
+    fn objective_target(&self) -> f64 {
+        let weight = self.body.total_mass * self.body.gravity.norm();
+        let duration = self.targets.flight_time;
+        (TARGET_RMS_WRENCH * weight).powi(2) * duration
+    }
+}

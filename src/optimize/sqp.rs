@@ -1,0 +1,305 @@
+//! A Gauss-Newton sequential quadratic programming solver for problems of the form
+//!
+//!   minimise |r(x)|^2  subject to  linear inequalities and second-order-cone constraints on smooth functions of x,
+//!
+//! on a manifold: the model linearises at its current state and maps a step back with its own retraction. Each
+//! subproblem minimises the Gauss-Newton model |r + J d|^2 (plus a small Levenberg-Marquardt term `DAMPING` for
+//! directions the residuals do not see) under the linearised constraints, which models tighten by
+//! `CONSTRAINT_MARGIN`, inside a trust-region box |d_i| <= radius * scale_i; the interior-point method of `clarabel`
+//! solves it. A step is taken only if it lowers the objective by at least `ACCEPT_RATIO` of the model's prediction
+//! and keeps the constraints met (to `VIOLATION_SLACK`); the radius grows after good steps that reach it and
+//! shrinks after poor or rejected ones.
+//!
+//! Stops (stated tolerances): converged when an accepted step lowers the objective by less than `F_TOL` relative, or
+//! reaches the model's objective target, with all constraints met to `VIOLATION_TOL`, or when the trust region has shrunk below `MIN_RADIUS` (no step
+//! lowers the objective); otherwise at the iteration or time budget, or on cancel. Never returns a state with a
+//! non-finite objective: the start is checked, and a trial that is not finite is rejected.
+
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{
+    DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SecondOrderConeT, SolverStatus, SupportedConeT,
+};
+use nalgebra::{DMatrix, DVector};
+use std::rc::Rc;
+
+/// Relative objective decrease below which an accepted step means convergence.
+pub const F_TOL: f64 = 1e-7;
+/// Largest scaled constraint violation of a converged result.
+pub const VIOLATION_TOL: f64 = 1e-6;
+/// Scaled violation a trial step may reach during the iterations (the margin pulls it back to zero).
+pub const VIOLATION_SLACK: f64 = 1e-4;
+/// Fraction by which models tighten every constraint in their subproblems ([`tightened`]), so that the curvature
+/// the linearisation misses does not carry the true constraint past its bound.
+pub const CONSTRAINT_MARGIN: f64 = 1e-3;
+
+/// A tolerance as the subproblem sees it.
+pub fn tightened(tolerance: f64) -> f64 {
+    tolerance * (1.0 - CONSTRAINT_MARGIN)
+}
+/// Share of the predicted decrease a step must achieve to be taken.
+pub const ACCEPT_RATIO: f64 = 1e-4;
+/// Levenberg-Marquardt damping, relative to the Gauss-Newton diagonal.
+pub const DAMPING: f64 = 1e-6;
+const START_RADIUS: f64 = 0.1;
+const MAX_RADIUS: f64 = 10.0;
+pub const MIN_RADIUS: f64 = 1e-9;
+
+/// A linear inequality sum_k a_k d_k <= b on the step d (the model tightens b).
+#[derive(Clone, Debug)]
+pub struct LinearRow {
+    pub entries: Vec<(usize, f64)>,
+    pub bound: f64,
+}
+
+/// A cone constraint |v0 + V d| <= radius on the step d (V as rows of sparse entries; the model tightens radius).
+#[derive(Clone, Debug)]
+pub struct ConeRow {
+    pub radius: f64,
+    pub value: Vec<f64>,
+    pub jacobian: Vec<Vec<(usize, f64)>>,
+}
+
+/// The linearisation of a model at a state.
+#[derive(Clone, Debug)]
+pub struct Subproblem {
+    /// J^T J of the residuals (dense, symmetric).
+    pub hessian: DMatrix<f64>,
+    /// J^T r.
+    pub gradient: DVector<f64>,
+    pub linear: Vec<LinearRow>,
+    pub cones: Vec<ConeRow>,
+}
+
+/// What the solver needs of a problem.
+pub trait Model {
+    type State: Clone;
+    /// Number of step variables.
+    fn dimension(&self) -> usize;
+    /// |r|^2 and the largest scaled constraint violation (0 when every constraint holds).
+    fn evaluate(&self, s: &Self::State) -> (f64, f64);
+    /// The linearisation at `s`; `None` if `interrupt` said to stop while it was being computed.
+    fn linearize(&self, s: &Self::State, interrupt: &mut dyn FnMut() -> bool) -> Option<Subproblem>;
+    /// The state reached by step `d`.
+    fn retract(&self, s: &Self::State, d: &[f64]) -> Self::State;
+    /// Size of a unit trust-region step in each variable (e.g. 1 rad, 0.1 s).
+    fn step_scale(&self) -> Vec<f64>;
+    /// An objective value at or below which the problem counts as solved (0: none).
+    fn objective_target(&self) -> f64 {
+        0.0
+    }
+}
+
+/// Budgets and hooks. `clock` returns seconds from any fixed origin (the core has no clock of its own);
+/// `cancel` is polled during the work: once per residual block and between subproblems.
+#[derive(Clone)]
+pub struct Options {
+    pub max_iterations: usize,
+    pub time_budget: f64,
+    pub clock: Rc<dyn Fn() -> f64>,
+    pub cancel: Rc<dyn Fn() -> bool>,
+}
+
+impl Options {
+    /// A stop test for the budget's deadline: cancelled, or out of time.
+    fn stopper(&self, deadline: f64) -> Rc<dyn Fn() -> bool> {
+        let (clock, cancel) = (self.clock.clone(), self.cancel.clone());
+        Rc::new(move || cancel() || clock() > deadline)
+    }
+}
+
+/// Per-iteration report.
+pub struct Progress<'a, S> {
+    pub iteration: usize,
+    pub objective: f64,
+    pub max_violation: f64,
+    pub elapsed: f64,
+    /// Trust-region radius after the step.
+    pub radius: f64,
+    pub state: &'a S,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Status {
+    Converged,
+    IterationLimit,
+    TimeLimit,
+    Cancelled,
+    /// The starting point's objective or constraints are not finite numbers.
+    InvalidStart,
+}
+
+#[derive(Clone, Debug)]
+pub struct Outcome<S> {
+    pub state: S,
+    pub status: Status,
+    pub iterations: usize,
+    pub objective: f64,
+    pub max_violation: f64,
+    pub seconds: f64,
+}
+
+/// Runs the solver from `start`.
+pub fn solve<M: Model>(
+    model: &M,
+    start: M::State,
+    options: &Options,
+    progress: &mut dyn FnMut(&Progress<M::State>),
+) -> Outcome<M::State> {
+    let t0 = (options.clock)();
+    let elapsed = || (options.clock)() - t0;
+    let stopper = options.stopper(t0 + options.time_budget);
+    let (mut f, mut viol) = model.evaluate(&start);
+    let mut state = start;
+    let finish = |state, status, iterations, f, viol, secs| Outcome {
+        state,
+        status,
+        iterations,
+        objective: f,
+        max_violation: viol,
+        seconds: secs,
+    };
+    if !f.is_finite() || !viol.is_finite() {
+        return finish(state, Status::InvalidStart, 0, f, viol, elapsed());
+    }
+    let scale = model.step_scale();
+    let mut radius = START_RADIUS;
+    let mut iteration = 0;
+    let stop = || stopper();
+    let interrupted = |iteration, state, f, viol| {
+        let status = if (options.cancel)() { Status::Cancelled } else { Status::TimeLimit };
+        finish(state, status, iteration, f, viol, elapsed())
+    };
+    loop {
+        if iteration >= options.max_iterations {
+            return finish(state, Status::IterationLimit, iteration, f, viol, elapsed());
+        }
+        let Some(sub) = model.linearize(&state, &mut || stopper()) else {
+            return interrupted(iteration, state, f, viol);
+        };
+        iteration += 1;
+        // Try steps in a shrinking trust region until one is taken (or the region has vanished).
+        let accepted = loop {
+            if stop() {
+                return interrupted(iteration, state, f, viol);
+            }
+            if radius < MIN_RADIUS {
+                break None;
+            }
+            let remaining = options.time_budget - elapsed();
+            let Some(d) = solve_subproblem(&sub, &scale, radius, remaining) else {
+                radius *= 0.25;
+                continue;
+            };
+            let predicted = -(sub.gradient.dot(&d) * 2.0 + d.dot(&(&sub.hessian * &d)));
+            let trial = model.retract(&state, d.as_slice());
+            let (f_new, viol_new) = model.evaluate(&trial);
+            let actual = f - f_new;
+            let ok = f_new.is_finite()
+                && viol_new.is_finite()
+                && predicted > 0.0
+                && actual >= ACCEPT_RATIO * predicted
+                && viol_new <= viol.max(VIOLATION_SLACK);
+            if ok {
+                let ratio = actual / predicted;
+                let at_edge = d.iter().zip(&scale).any(|(x, s)| x.abs() > 0.9 * radius * s);
+                if ratio > 0.75 && at_edge {
+                    radius = (radius * 2.0).min(MAX_RADIUS);
+                } else if ratio < 0.25 {
+                    radius *= 0.5;
+                }
+                break Some((trial, f_new, viol_new));
+            }
+            radius *= 0.25;
+        };
+        let Some((trial, f_new, viol_new)) = accepted else {
+            // Stationary: no step in any trust region lowers the objective.
+            let status = if viol <= VIOLATION_TOL { Status::Converged } else { Status::IterationLimit };
+            return finish(state, status, iteration, f, viol, elapsed());
+        };
+        let decrease = (f - f_new) / f.max(f64::MIN_POSITIVE);
+        state = trial;
+        f = f_new;
+        viol = viol_new;
+        progress(&Progress { iteration, objective: f, max_violation: viol, elapsed: elapsed(), radius, state: &state });
+        if (decrease < F_TOL || f <= model.objective_target()) && viol <= VIOLATION_TOL {
+            return finish(state, Status::Converged, iteration, f, viol, elapsed());
+        }
+    }
+}
+
+/// The QP: minimise 1/2 d^T (H + DAMPING D) d + g^T d under the (tightened) linearised constraints and the trust
+/// region |d_i| <= radius scale_i.
+fn solve_subproblem(sub: &Subproblem, scale: &[f64], radius: f64, time_limit: f64) -> Option<DVector<f64>> {
+    let n = sub.gradient.len();
+    let max_diag = (0..n).map(|i| sub.hessian[(i, i)]).fold(0.0, f64::max);
+    let floor = 1e-8 * max_diag + 1e-12;
+    // Upper triangle of H + mu D, column by column (clarabel's CSC convention).
+    let (mut colptr, mut rowval, mut nzval) = (vec![0], vec![], vec![]);
+    for j in 0..n {
+        for i in 0..=j {
+            let mut v = sub.hessian[(i, j)];
+            if i == j {
+                v += DAMPING * sub.hessian[(i, i)].max(floor);
+            }
+            if v != 0.0 {
+                rowval.push(i);
+                nzval.push(v);
+            }
+        }
+        colptr.push(rowval.len());
+    }
+    let p = CscMatrix::new(n, n, colptr, rowval, nzval);
+    let q: Vec<f64> = sub.gradient.iter().copied().collect();
+    // Constraint rows: A d + s = b with s in the cones. Linear rows first (s = b - a.d >= 0), then each cone as
+    // s = (radius, v0 + V d) in the second-order cone.
+    let mut triplets: Vec<(usize, usize, f64)> = vec![];
+    let mut b = vec![];
+    let mut cones: Vec<SupportedConeT<f64>> = vec![];
+    for row in &sub.linear {
+        for &(j, a) in &row.entries {
+            triplets.push((b.len(), j, a));
+        }
+        b.push(row.bound);
+    }
+    for (j, s) in scale.iter().enumerate() {
+        for sign in [1.0, -1.0] {
+            triplets.push((b.len(), j, sign));
+            b.push(radius * s);
+        }
+    }
+    cones.push(NonnegativeConeT(sub.linear.len() + 2 * n));
+    for cone in &sub.cones {
+        b.push(cone.radius);
+        for (k, v0) in cone.value.iter().enumerate() {
+            for &(j, a) in &cone.jacobian[k] {
+                triplets.push((b.len(), j, -a));
+            }
+            b.push(*v0);
+        }
+        cones.push(SecondOrderConeT(cone.value.len() + 1));
+    }
+    let m = b.len();
+    triplets.sort_by_key(|&(i, j, _)| (j, i));
+    let mut a_colptr = vec![0; n + 1];
+    for &(_, j, _) in &triplets {
+        a_colptr[j + 1] += 1;
+    }
+    for j in 0..n {
+        a_colptr[j + 1] += a_colptr[j];
+    }
+    let a =
+        CscMatrix::new(m, n, a_colptr, triplets.iter().map(|t| t.0).collect(), triplets.iter().map(|t| t.2).collect());
+    // Clarabel's termination callback must be 'static + Send, which a browser's cancel hook is not; the QP gets the
+    // remaining time budget instead, and cancel is polled between QPs (each takes well under 100 ms here).
+    let settings =
+        DefaultSettingsBuilder::default().verbose(false).max_iter(200).time_limit(time_limit.max(0.0)).build().ok()?;
+    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).ok()?;
+    solver.solve();
+    match solver.solution.status {
+        SolverStatus::Solved | SolverStatus::AlmostSolved => {
+            let d = DVector::from_vec(solver.solution.x.clone());
+            d.iter().all(|x| x.is_finite()).then_some(d)
+        }
+        _ => None,
+    }
+}
