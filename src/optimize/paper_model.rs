@@ -50,19 +50,41 @@ impl KeyframeTargets {
         Self { rotations: m.keys.clone(), root, flight_time: m.flight_time() }
     }
 
-    /// Largest scaled violation of the pose constraints by a motion (times as the motion has them).
-    pub fn violation(&self, body: &Body<f64>, motion: &Motion<f64>) -> f64 {
+    /// The constrained quantities of a motion at its keyframe times, per keyframe: the rotation vector from each
+    /// joint's keyframe to the curve (14 x 3, rad), then the root translation's offset from its target (3, m).
+    pub fn values(&self, body: &Body<f64>, motion: &Motion<f64>) -> Vec<[f64; 3 * NSEG + 3]> {
         let mut ws = Workspace::default();
+        motion
+            .times
+            .iter()
+            .enumerate()
+            .map(|(k, &t)| {
+                let s = motion.sample(body, t, &mut ws);
+                let mut out = [0.0; 3 * NSEG + 3];
+                for j in 0..NSEG {
+                    let w = log_rv(&(self.rotations[k][j].conjugate() * s.joints[j].q));
+                    out[3 * j..3 * j + 3].copy_from_slice(w.as_slice());
+                }
+                for i in 0..3 {
+                    out[3 * NSEG + i] = s.root_position[i] - self.root[k][i];
+                }
+                out
+            })
+            .collect()
+    }
+
+    /// Largest scaled violation of the pose and timing constraints by a motion (times as the motion has them):
+    /// how far past its bound the worst constraint lies, as a fraction of the bound; 0 if all hold.
+    pub fn violation(&self, body: &Body<f64>, motion: &Motion<f64>) -> f64 {
         let theta = max_keyframe_angle();
         let mut worst: f64 = 0.0;
-        for (k, &t) in motion.times.iter().enumerate() {
-            let s = motion.sample(body, t, &mut ws);
+        for v in self.values(body, motion) {
             for j in 0..NSEG {
-                let angle = log_rv(&(self.rotations[k][j].conjugate() * s.joints[j].q)).norm();
+                let angle = Vec3::new(v[3 * j], v[3 * j + 1], v[3 * j + 2]).norm();
                 worst = worst.max((angle - theta) / theta);
             }
             for i in 0..3 {
-                worst = worst.max(((s.root_position[i] - self.root[k][i]).abs() - EPS1) / EPS1);
+                worst = worst.max((v[3 * NSEG + i].abs() - EPS1) / EPS1);
             }
         }
         for w in motion.times.windows(2) {
@@ -166,6 +188,20 @@ pub fn ordering_rows(layout: &Layout, times: &[f64], linear: &mut Vec<LinearRow>
             let bound = times[k + 1] - times[k] - MIN_KEYFRAME_GAP / (1.0 - super::sqp::CONSTRAINT_MARGIN);
             linear.push(LinearRow { entries, bound });
         }
+    }
+}
+
+impl PaperModel {
+    /// The residual vector r (sqrt(weight) times each root-wrench component at each node): |r|^2 is the objective.
+    pub fn residuals(&self, s: &MotionState) -> Vec<f64> {
+        let motion = s.motion();
+        let mut ws = Workspace::default();
+        let mut out = vec![];
+        for (t, w) in crate::objective::quadrature_nodes(&motion.times) {
+            let f = crate::objective::root_wrench_at(&self.body, &motion, t, &mut ws).to_array();
+            out.extend(f.iter().map(|x| x * w.sqrt()));
+        }
+        out
     }
 }
 

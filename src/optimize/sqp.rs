@@ -3,16 +3,15 @@
 //!   minimise |r(x)|^2  subject to  linear inequalities and second-order-cone constraints on smooth functions of x,
 //!
 //! on a manifold: the model linearises at its current state and maps a step back with its own retraction. Each
-//! subproblem minimises the Gauss-Newton model |r + J d|^2 (plus a small Levenberg-Marquardt term `DAMPING` for
-//! directions the residuals do not see) under the linearised constraints, which models tighten by
-//! `CONSTRAINT_MARGIN`, inside a trust-region box |d_i| <= radius * scale_i; the interior-point method of `clarabel`
-//! solves it. A step is taken only if it lowers the objective by at least `ACCEPT_RATIO` of the model's prediction
-//! and keeps the constraints met (to `VIOLATION_SLACK`); the radius grows after good steps that reach it and
-//! shrinks after poor or rejected ones.
+//! subproblem minimises the Gauss-Newton model |r + J d|^2 plus Levenberg-Marquardt damping mu d^T diag(J^T J) d
+//! under the linearised constraints, which models tighten by `CONSTRAINT_MARGIN`, inside a safeguard box
+//! |d_i| <= radius * scale_i; the interior-point method of `clarabel` solves it. A step is taken only if it lowers
+//! the objective by at least `ACCEPT_RATIO` of the model's prediction and keeps the constraints met (to
+//! `VIOLATION_SLACK`); mu shrinks and the box grows after good steps, the reverse after poor or rejected ones.
 //!
 //! Stops (stated tolerances): converged when an accepted step lowers the objective by less than `F_TOL` relative, or
-//! reaches the model's objective target, with all constraints met to `VIOLATION_TOL`, or when the trust region has shrunk below `MIN_RADIUS` (no step
-//! lowers the objective); otherwise at the iteration or time budget, or on cancel. Never returns a state with a
+//! reaches the model's objective target, with all constraints met to `VIOLATION_TOL`, or when no damping or box
+//! lets a step lower the objective (box below `MIN_RADIUS` or mu above `MU_MAX`); otherwise at the iteration or time budget, or on cancel. Never returns a state with a
 //! non-finite objective: the start is checked, and a trial that is not finite is rejected.
 
 use clarabel::algebra::CscMatrix;
@@ -23,14 +22,14 @@ use nalgebra::{DMatrix, DVector};
 use std::rc::Rc;
 
 /// Relative objective decrease below which an accepted step means convergence.
-pub const F_TOL: f64 = 1e-7;
+pub const F_TOL: f64 = 1e-4;
 /// Largest scaled constraint violation of a converged result.
 pub const VIOLATION_TOL: f64 = 1e-6;
 /// Scaled violation a trial step may reach during the iterations (the margin pulls it back to zero).
-pub const VIOLATION_SLACK: f64 = 1e-4;
+pub const VIOLATION_SLACK: f64 = 1e-3;
 /// Fraction by which models tighten every constraint in their subproblems ([`tightened`]), so that the curvature
 /// the linearisation misses does not carry the true constraint past its bound.
-pub const CONSTRAINT_MARGIN: f64 = 1e-3;
+pub const CONSTRAINT_MARGIN: f64 = 2e-2;
 
 /// A tolerance as the subproblem sees it.
 pub fn tightened(tolerance: f64) -> f64 {
@@ -38,8 +37,10 @@ pub fn tightened(tolerance: f64) -> f64 {
 }
 /// Share of the predicted decrease a step must achieve to be taken.
 pub const ACCEPT_RATIO: f64 = 1e-4;
-/// Levenberg-Marquardt damping, relative to the Gauss-Newton diagonal.
-pub const DAMPING: f64 = 1e-6;
+/// Levenberg-Marquardt damping, relative to the Gauss-Newton diagonal: start and floor.
+const MU_START: f64 = 1e-3;
+const MU_MIN: f64 = 1e-8;
+pub const MU_MAX: f64 = 1e12;
 const START_RADIUS: f64 = 0.1;
 const MAX_RADIUS: f64 = 10.0;
 pub const MIN_RADIUS: f64 = 1e-9;
@@ -81,7 +82,7 @@ pub trait Model {
     fn linearize(&self, s: &Self::State, interrupt: &mut dyn FnMut() -> bool) -> Option<Subproblem>;
     /// The state reached by step `d`.
     fn retract(&self, s: &Self::State, d: &[f64]) -> Self::State;
-    /// Size of a unit trust-region step in each variable (e.g. 1 rad, 0.1 s).
+    /// Size of a unit box step in each variable (e.g. 1 rad, 0.1 s).
     fn step_scale(&self) -> Vec<f64>;
     /// An objective value at or below which the problem counts as solved (0: none).
     fn objective_target(&self) -> f64 {
@@ -113,8 +114,9 @@ pub struct Progress<'a, S> {
     pub objective: f64,
     pub max_violation: f64,
     pub elapsed: f64,
-    /// Trust-region radius after the step.
+    /// Safeguard box radius and damping after the step.
     pub radius: f64,
+    pub mu: f64,
     pub state: &'a S,
 }
 
@@ -163,6 +165,7 @@ pub fn solve<M: Model>(
     }
     let scale = model.step_scale();
     let mut radius = START_RADIUS;
+    let mut mu = MU_START;
     let mut iteration = 0;
     let stop = || stopper();
     let interrupted = |iteration, state, f, viol| {
@@ -177,17 +180,18 @@ pub fn solve<M: Model>(
             return interrupted(iteration, state, f, viol);
         };
         iteration += 1;
-        // Try steps in a shrinking trust region until one is taken (or the region has vanished).
+        // Try steps with growing damping in a shrinking box until one is taken (or none can be).
         let accepted = loop {
             if stop() {
                 return interrupted(iteration, state, f, viol);
             }
-            if radius < MIN_RADIUS {
+            if radius < MIN_RADIUS || mu > MU_MAX {
                 break None;
             }
             let remaining = options.time_budget - elapsed();
-            let Some(d) = solve_subproblem(&sub, &scale, radius, remaining) else {
-                radius *= 0.25;
+            let Some(d) = solve_subproblem(&sub, &scale, radius, mu, remaining) else {
+                mu *= 4.0;
+                radius *= 0.5;
                 continue;
             };
             let predicted = -(sub.gradient.dot(&d) * 2.0 + d.dot(&(&sub.hessian * &d)));
@@ -201,18 +205,19 @@ pub fn solve<M: Model>(
                 && viol_new <= viol.max(VIOLATION_SLACK);
             if ok {
                 let ratio = actual / predicted;
-                let at_edge = d.iter().zip(&scale).any(|(x, s)| x.abs() > 0.9 * radius * s);
-                if ratio > 0.75 && at_edge {
+                if ratio > 0.75 {
+                    mu = (mu / 3.0).max(MU_MIN);
                     radius = (radius * 2.0).min(MAX_RADIUS);
                 } else if ratio < 0.25 {
-                    radius *= 0.5;
+                    mu *= 2.0;
                 }
                 break Some((trial, f_new, viol_new));
             }
-            radius *= 0.25;
+            mu *= 4.0;
+            radius *= 0.5;
         };
         let Some((trial, f_new, viol_new)) = accepted else {
-            // Stationary: no step in any trust region lowers the objective.
+            // Stationary: no step lowers the objective.
             let status = if viol <= VIOLATION_TOL { Status::Converged } else { Status::IterationLimit };
             return finish(state, status, iteration, f, viol, elapsed());
         };
@@ -220,16 +225,16 @@ pub fn solve<M: Model>(
         state = trial;
         f = f_new;
         viol = viol_new;
-        progress(&Progress { iteration, objective: f, max_violation: viol, elapsed: elapsed(), radius, state: &state });
+        progress(&Progress { iteration, objective: f, max_violation: viol, elapsed: elapsed(), radius, mu, state: &state });
         if (decrease < F_TOL || f <= model.objective_target()) && viol <= VIOLATION_TOL {
             return finish(state, Status::Converged, iteration, f, viol, elapsed());
         }
     }
 }
 
-/// The QP: minimise 1/2 d^T (H + DAMPING D) d + g^T d under the (tightened) linearised constraints and the trust
-/// region |d_i| <= radius scale_i.
-fn solve_subproblem(sub: &Subproblem, scale: &[f64], radius: f64, time_limit: f64) -> Option<DVector<f64>> {
+/// The QP: minimise 1/2 d^T (H + mu D) d + g^T d under the (tightened) linearised constraints and the box
+/// |d_i| <= radius scale_i.
+fn solve_subproblem(sub: &Subproblem, scale: &[f64], radius: f64, mu: f64, time_limit: f64) -> Option<DVector<f64>> {
     let n = sub.gradient.len();
     let max_diag = (0..n).map(|i| sub.hessian[(i, i)]).fold(0.0, f64::max);
     let floor = 1e-8 * max_diag + 1e-12;
@@ -239,7 +244,7 @@ fn solve_subproblem(sub: &Subproblem, scale: &[f64], radius: f64, time_limit: f6
         for i in 0..=j {
             let mut v = sub.hessian[(i, j)];
             if i == j {
-                v += DAMPING * sub.hessian[(i, i)].max(floor);
+                v += mu * sub.hessian[(i, i)].max(floor);
             }
             if v != 0.0 {
                 rowval.push(i);

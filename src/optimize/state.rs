@@ -74,7 +74,7 @@ impl Layout {
         self.len() == 0
     }
 
-    /// Unit trust-region step per variable: 1 rad for control points, 1 m, 1 m/s and 1 m/s^2 for the path offsets,
+    /// Unit box step per variable: 1 rad for control points, 1 m, 1 m/s and 1 m/s^2 for the path offsets,
     /// 0.1 s for keyframe times.
     pub fn step_scale(&self) -> Vec<f64> {
         let mut s = vec![1.0; self.len()];
