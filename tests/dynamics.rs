@@ -241,3 +241,23 @@ fn skew_matches_cross_product() {
     let v = Vec3::new(-0.7, 0.4, 1.1);
     assert!((skew(&a) * v - a.cross(&v)).norm() < 1e-15);
 }
+
+#[test]
+fn the_one_pass_root_wrench_equals_full_inverse_dynamics() {
+    // objective::root_wrench_at takes the root at rest and shifts accelerations (Galilean invariance); rnea on the
+    // full sample (with the real root velocity) must agree to rounding.
+    let b = body();
+    let mut ws = Workspace::default();
+    for id in ["M2", "M7"] {
+        let m = salto::motion::library_move(id).unwrap();
+        let motion = salto::motion::Motion::interpolate(&m, &b).unwrap();
+        for k in 0..=20 {
+            let t = m.flight_time() * k as f64 / 20.0;
+            let full = rnea(&b, &motion.sample(&b, t, &mut ws), &mut ws);
+            let fast = salto::objective::root_wrench_at(&b, &motion, t, &mut ws);
+            let scale = 1.0 + full.force.norm() + full.moment.norm();
+            assert!((full.force - fast.force).norm() < 1e-10 * scale * weight(&b), "{id} t {t}");
+            assert!((full.moment - fast.moment).norm() < 1e-10 * scale * weight(&b), "{id} t {t}");
+        }
+    }
+}

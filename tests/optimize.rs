@@ -60,14 +60,18 @@ fn gradients_and_jacobians_equal_central_differences_on_every_move() {
             assert!((gv - fd_gv).abs() <= 1e-5 * (1.0 + fd_gv.abs()), "{id}: g.v {gv} vs {fd_gv}");
             assert!((vhv - fd_vhv).abs() <= 1e-5 * (1.0 + fd_vhv), "{id}: vHv {vhv} vs {fd_vhv}");
             // Constraint rows: the cones carry each joint's rotation vector at its keyframe.
-            let (up, down) = (model.targets.values(&b, &step(h).motion()), model.targets.values(&b, &step(-h).motion()));
+            let (up, down) =
+                (model.targets.values(&b, &step(h).motion()), model.targets.values(&b, &step(-h).motion()));
             for (k, (u, d)) in up.iter().zip(&down).enumerate() {
                 for j in 0..NSEG {
                     for i in 0..3 {
                         let fd = (u[3 * j + i] - d[3 * j + i]) / (2.0 * h);
                         let row = &sub.cones[k * NSEG + j].jacobian[i];
                         let exact: f64 = row.iter().map(|&(var, a)| a * v[var]).sum();
-                        assert!((exact - fd).abs() <= 1e-5 * (1.0 + fd.abs()), "{id} keyframe {k} joint {j}: {exact} vs {fd}");
+                        assert!(
+                            (exact - fd).abs() <= 1e-5 * (1.0 + fd.abs()),
+                            "{id} keyframe {k} joint {j}: {exact} vs {fd}"
+                        );
                     }
                 }
             }

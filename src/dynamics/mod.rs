@@ -6,5 +6,5 @@ pub mod rnea;
 pub mod state;
 
 pub use kinematics::{centre_of_mass, forward_pass, Gravity, Kinematics};
-pub use rnea::{rnea, Workspace, Wrench};
+pub use rnea::{backward_pass, rnea, Workspace, Wrench};
 pub use state::{JointState, MotionSample};

@@ -52,6 +52,11 @@ impl<T: Real> Workspace<T> {
 /// origin in world axes. Joint wrenches are left in `ws.f`.
 pub fn rnea<T: Real>(body: &Body<T>, s: &MotionSample<T>, ws: &mut Workspace<T>) -> Wrench<T> {
     forward_pass(body, s, Gravity::AsBaseAcceleration, &mut ws.kin);
+    backward_pass(body, ws)
+}
+
+/// The backward pass of [`rnea`] over kinematics already in `ws.kin` (accelerations including -g).
+pub fn backward_pass<T: Real>(body: &Body<T>, ws: &mut Workspace<T>) -> Wrench<T> {
     let k = &ws.kin;
     for i in 0..NSEG {
         let inertia = &body.spatial_inertia[i];

@@ -6,7 +6,9 @@
 use super::com_path::ComPath;
 use super::move_file::Move;
 use crate::curve::{fit_curve, Knots, QuatCurve};
-use crate::dynamics::{centre_of_mass, forward_pass, Gravity, MotionSample, Workspace};
+use crate::dynamics::{
+    backward_pass, centre_of_mass, forward_pass, Gravity, JointState, MotionSample, Workspace, Wrench,
+};
 use crate::math::{Quat, Real};
 use crate::model::{Body, JOINT_NAMES, NSEG};
 
@@ -30,10 +32,21 @@ pub fn sample_motion<T: Real>(
     ws: &mut Workspace<T>,
 ) -> MotionSample<T> {
     let basis = knots.cumulative(t);
+    let joints = std::array::from_fn(|j| curves[j].eval(&basis));
+    complete_sample(body, joints, path, t, ws)
+}
+
+/// The full state at time t from the joints' states: adds the root translation that puts the centre of mass on
+/// `path`.
+pub fn complete_sample<T: Real>(
+    body: &Body<T>,
+    joints: [JointState<T>; NSEG],
+    path: &ComPath<T>,
+    t: T,
+    ws: &mut Workspace<T>,
+) -> MotionSample<T> {
     let mut s = MotionSample::rest();
-    for (joint, curve) in s.joints.iter_mut().zip(curves) {
-        *joint = curve.eval(&basis);
-    }
+    s.joints = joints;
     // Root at the origin, at rest: the centre of mass then moves by the rotations alone.
     forward_pass(body, &s, Gravity::Excluded, &mut ws.kin);
     let [c, cv, ca] = centre_of_mass(body, &ws.kin);
@@ -41,6 +54,30 @@ pub fn sample_motion<T: Real>(
     s.root_velocity = path.velocity(t) - cv;
     s.root_acceleration = path.acceleration - ca;
     s
+}
+
+/// The root residual wrench of the motion with these joint states and centre-of-mass path, in one forward pass.
+///
+/// Same result as `rnea` on the full sample: the wrench does not depend on the body's uniform velocity (Galilean
+/// invariance), so the root may be taken at rest; then the inverse-dynamics accelerations differ from those of the
+/// centre-of-mass pass only by the root's linear acceleration minus gravity, which reaches every segment as the
+/// same world vector (R_i^T (a_root - g)). The kinematics are computed once instead of twice.
+pub fn root_wrench<T: Real>(
+    body: &Body<T>,
+    joints: [JointState<T>; NSEG],
+    path: &ComPath<T>,
+    ws: &mut Workspace<T>,
+) -> Wrench<T> {
+    let mut s = MotionSample::rest();
+    s.joints = joints;
+    forward_pass(body, &s, Gravity::Excluded, &mut ws.kin);
+    let [_, _, ca] = centre_of_mass(body, &ws.kin);
+    let shift = path.acceleration - ca - body.gravity;
+    for i in 0..NSEG {
+        let local = ws.kin.rot_world[i].transpose() * shift;
+        ws.kin.a[i].lin += local;
+    }
+    backward_pass(body, ws)
 }
 
 impl<T: Real> Motion<T> {
@@ -52,6 +89,12 @@ impl<T: Real> Motion<T> {
 
     pub fn flight_time(&self) -> T {
         self.times[self.times.len() - 1]
+    }
+
+    /// The joints' states at time t.
+    pub fn joint_states(&self, t: T) -> [JointState<T>; NSEG] {
+        let basis = self.knots.cumulative(t);
+        std::array::from_fn(|j| self.curves[j].eval(&basis))
     }
 
     /// The full state at time t (see [`sample_motion`]).

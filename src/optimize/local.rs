@@ -1,29 +1,27 @@
-//! Exact local derivatives by forward-mode dual numbers.
+//! Exact local derivatives by forward-mode dual numbers, one direction at a time.
 //!
 //! The motion at an instant inside keyframe interval k depends only on the four control points of every curve that
 //! act on that piece, on the centre-of-mass path, and on the keyframe times within three intervals (through the knots
-//! and the instant's own place). Those at most `LOCAL` variables are seeded as dual directions; everything else
-//! enters as a constant. The B-spline window of that piece (4 control points, 8 knots) gives exactly the curve's
-//! values there, so each evaluation touches only what it depends on.
+//! and the instant's own place): at most `MAX_LOCAL` variables. Each is seeded in turn as the one direction of a
+//! scalar dual number (cheap: two f64 per value). A control point of one joint moves only that joint's curve, so the
+//! other 13 curves enter as constants evaluated once in f64; times move every curve. The B-spline window of the
+//! piece (4 control points, 8 knots) gives exactly the curve's values there.
 
-use num_dual::{Derivative, DualSVec64};
+use num_dual::Dual64;
 
 use super::state::{Layout, MotionState};
 use crate::curve::knots::{knot, Knots};
 use crate::curve::QuatCurve;
-use crate::dynamics::{MotionSample, Workspace};
-use crate::math::{exp_rv, log_rv_near, Quat, Vec3};
+use crate::dynamics::{JointState, MotionSample, Workspace};
+use crate::math::{c, exp_rv, log_rv_near, Quat, Real, Vec3};
 use crate::model::{Body, NSEG};
-use crate::motion::trajectory::sample_motion;
+use crate::motion::trajectory::complete_sample;
 use crate::motion::ComPath;
 use crate::objective::{quadrature_node, NodeIndex};
 
-/// Dual directions per pass. An instant depends on up to `MAX_LOCAL` variables (14 curves x 4 control points x 3,
-/// 9 path offsets, 6 keyframe times); they are covered in chunks of `LOCAL`, since narrow dual numbers are much
-/// faster per direction than wide ones (less data moved per operation).
-pub const LOCAL: usize = 32;
+/// Most variables one instant depends on: 14 curves x 4 control points x 3, 9 path offsets, 6 keyframe times.
 pub const MAX_LOCAL: usize = 14 * 4 * 3 + 9 + 6;
-pub type Dual = DualSVec64<LOCAL>;
+pub type Dual = Dual64;
 
 /// Where to evaluate: a quadrature node, or a keyframe (at its own, moving, time).
 #[derive(Clone, Copy, Debug)]
@@ -32,111 +30,135 @@ pub enum At {
     Keyframe(usize),
 }
 
-/// The motion at one instant with its derivatives, and which step variable each dual direction stands for.
-pub struct LocalSample {
-    pub sample: MotionSample<Dual>,
+/// A local variable: which step variable, and what it moves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Var {
+    /// Keyframe time k (moves every curve and the instant).
+    Time(usize),
+    /// Component `axis` of control point `control` of `joint`.
+    Control { joint: usize, control: usize, axis: usize },
+    /// Path offset component (0..9: position, velocity, acceleration).
+    Path(usize),
+}
+
+/// One instant: its knot span, and the local variables with their indices in the step vector.
+pub struct Point {
+    pub at: At,
+    pub span: usize,
+    pub vars: Vec<(usize, Var)>,
+    /// The joints' states at the instant in f64 (the constants of directions that do not move them).
+    base: [JointState<f64>; NSEG],
+}
+
+/// The motion at one instant as dual numbers carrying one direction, with the node's time and weight.
+pub struct DualSample {
+    pub joints: [JointState<Dual>; NSEG],
+    pub path: ComPath<Dual>,
     pub time: Dual,
     /// Quadrature weight (1 at keyframes).
     pub weight: Dual,
-    pub vars: Vec<usize>,
 }
 
-/// Appends the derivatives a dual number of chunk `chunk` carries, as (step variable, value) pairs.
-pub fn push_gradient(x: &Dual, vars: &[usize], chunk: usize, out: &mut Vec<(usize, f64)>) {
-    if let Some(e) = &x.eps.0 {
-        for (slot, &v) in vars.iter().enumerate().skip(chunk * LOCAL).take(LOCAL) {
-            let d = e[slot % LOCAL];
-            if d != 0.0 {
-                out.push((v, d));
-            }
-        }
+impl DualSample {
+    /// The full state, with the root translation (for constraints on it).
+    pub fn complete(&self, body: &Body<Dual>, ws: &mut Workspace<Dual>) -> MotionSample<Dual> {
+        complete_sample(body, self.joints, &self.path, self.time, ws)
     }
 }
 
-/// Number of chunks for `vars` local variables.
-pub fn chunks(vars: usize) -> usize {
-    vars.div_ceil(LOCAL)
-}
-
-/// Numbers the local variables in the order they are met, and seeds those of the current chunk.
-struct Seeder {
-    vars: Vec<usize>,
-    chunk: usize,
-}
-
-impl Seeder {
-    fn seed(&mut self, var: usize, value: f64) -> Dual {
-        let slot = self.vars.len();
-        assert!(slot < MAX_LOCAL, "more local variables than the model has");
-        self.vars.push(var);
-        if slot / LOCAL != self.chunk {
-            return Dual::from(value);
-        }
-        let mut e = nalgebra::SVector::<f64, LOCAL>::zeros();
-        e[slot % LOCAL] = 1.0;
-        Dual::new(value, Derivative::some(e))
-    }
-
-    fn seed3(&mut self, first: Option<usize>, value: Vec3<f64>) -> Vec3<Dual> {
-        match first {
-            Some(v) => Vec3::new(self.seed(v, value.x), self.seed(v + 1, value.y), self.seed(v + 2, value.z)),
-            None => value.map(Dual::from),
-        }
-    }
-}
-
-fn dual_quat(q: &Quat<f64>) -> Quat<Dual> {
-    Quat::from(q.coords.map(Dual::from))
-}
-
-/// Evaluates the state's motion at `at` with derivatives with respect to chunk `chunk` of the local step variables
-/// (the step is zero there: derivatives at the current state). `vars` always lists all local variables.
-pub fn local_sample(
-    layout: &Layout,
-    state: &MotionState,
-    body: &Body<Dual>,
-    at: At,
-    parts: usize,
-    chunk: usize,
-    ws: &mut Workspace<Dual>,
-) -> LocalSample {
+/// The local variables of an instant and its f64 joint states.
+pub fn point(layout: &Layout, state: &MotionState, at: At, parts: usize) -> Point {
     let n = state.times.len();
-    // Knot span of the piece (global knot index).
     let span = match at {
         At::Node(ix) => ix.interval + 3,
         At::Keyframe(k) => (k + 3).min(n + 1),
     };
-    let mut s = Seeder { vars: Vec::with_capacity(MAX_LOCAL), chunk };
+    let mut vars = vec![];
     // Keyframe times that reach this piece: through knots u_{span-2} .. u_{span+3} and the instant's interval.
-    let times: Vec<Dual> = (0..n)
-        .map(|k| match layout.time(k) {
-            Some(v) if k + 5 >= span && k <= span => s.seed(v, state.times[k]),
-            _ => Dual::from(state.times[k]),
+    for k in (span.saturating_sub(5)..=span).filter(|&k| k < n) {
+        if let Some(v) = layout.time(k) {
+            vars.push((v, Var::Time(k)));
+        }
+    }
+    for joint in 0..NSEG {
+        for control in span - 3..=span {
+            if let Some(v) = layout.control(joint, control) {
+                vars.extend((0..3).map(|axis| (v + axis, Var::Control { joint, control, axis })));
+            }
+        }
+    }
+    vars.extend((0..9).map(|k| (layout.path() + k, Var::Path(k))));
+    debug_assert!(vars.len() <= MAX_LOCAL);
+    let t = match at {
+        At::Node(ix) => quadrature_node(&state.times, parts, ix).0,
+        At::Keyframe(k) => state.times[k],
+    };
+    let knots = window_knots(&state.times, span);
+    let basis = knots.cumulative(t);
+    let base = std::array::from_fn(|j| window_curve(state, j, span, |_| Vec3::zeros()).eval(&basis));
+    Point { at, span, vars, base }
+}
+
+/// Knots u_{span-3} .. u_{span+4} of the piece.
+fn window_knots<T: Real>(times: &[T], span: usize) -> Knots<T> {
+    Knots::from_knots((span - 3..=span + 4).map(|m| knot(times, m)).collect())
+}
+
+fn to_quat<T: Real>(q: &Quat<f64>) -> Quat<T> {
+    Quat::from(q.coords.map(c))
+}
+
+/// The four control points of `joint` acting on the piece, each moved by `delta(control index)`, and the
+/// increments between them on the branch nearest their current values.
+fn window_curve<T: Real>(
+    state: &MotionState,
+    joint: usize,
+    span: usize,
+    delta: impl Fn(usize) -> Vec3<T>,
+) -> QuatCurve<T> {
+    let deltas: Vec<Vec3<T>> = (span - 3..=span).map(delta).collect();
+    let controls = (0..4).map(|w| to_quat::<T>(&state.controls[joint][span - 3 + w]) * exp_rv(&deltas[w])).collect();
+    let increments: Vec<Vec3<T>> = (1..4)
+        .map(|w| {
+            let r0 = state.increments[joint][span - 3 + w - 1];
+            let moved = exp_rv(&-deltas[w - 1]) * exp_rv(&r0.map(c)) * exp_rv(&deltas[w]);
+            log_rv_near(&moved, &r0)
         })
         .collect();
-    let knots = Knots::from_knots((span - 3..=span + 4).map(|m| knot(&times, m)).collect());
-    let curves: [QuatCurve<Dual>; NSEG] = std::array::from_fn(|j| {
-        let deltas: Vec<Vec3<Dual>> = (span - 3..=span).map(|i| s.seed3(layout.control(j, i), Vec3::zeros())).collect();
-        let controls = (0..4).map(|w| dual_quat(&state.controls[j][span - 3 + w]) * exp_rv(&deltas[w])).collect();
-        let increments: Vec<Vec3<Dual>> = (1..4)
-            .map(|w| {
-                let r0 = state.increments[j][span - 3 + w - 1];
-                let moved = exp_rv(&-deltas[w - 1]) * exp_rv(&r0.map(Dual::from)) * exp_rv(&deltas[w]);
-                log_rv_near(&moved, &r0)
-            })
-            .collect();
-        QuatCurve::from_parts(controls, &increments)
-    });
-    let p = layout.path();
-    let path = ComPath {
-        s0: s.seed3(Some(p), state.path.s0),
-        v0: s.seed3(Some(p + 3), state.path.v0),
-        acceleration: s.seed3(Some(p + 6), state.path.acceleration),
-    };
-    let (time, weight) = match at {
+    QuatCurve::from_parts(controls, &increments)
+}
+
+fn constant_state(s: &JointState<f64>) -> JointState<Dual> {
+    JointState { q: to_quat(&s.q), omega: s.omega.map(Dual::from), omega_dot: s.omega_dot.map(Dual::from) }
+}
+
+/// The motion at the point with direction `var` seeded (derivatives at the current state, where the step is 0).
+pub fn dual_sample(state: &MotionState, p: &Point, var: Var, parts: usize) -> DualSample {
+    let seeded = |x: f64, on: bool| if on { Dual::new(x, 1.0) } else { Dual::from(x) };
+    let times: Vec<Dual> = state.times.iter().enumerate().map(|(k, &t)| seeded(t, var == Var::Time(k))).collect();
+    let (time, weight) = match p.at {
         At::Node(ix) => quadrature_node(&times, parts, ix),
         At::Keyframe(k) => (times[k], Dual::from(1.0)),
     };
-    let sample = sample_motion(body, &knots, &curves, &path, time, ws);
-    LocalSample { sample, time, weight, vars: s.vars }
+    let knots = window_knots(&times, p.span);
+    let basis = knots.cumulative(time);
+    let joints = std::array::from_fn(|j| match var {
+        Var::Time(_) => window_curve(state, j, p.span, |_| Vec3::zeros()).eval(&basis),
+        Var::Control { joint, control, axis } if joint == j => window_curve(state, j, p.span, |i| {
+            let mut d = Vec3::zeros();
+            if i == control {
+                d[axis] = Dual::new(0.0, 1.0);
+            }
+            d
+        })
+        .eval(&basis),
+        _ => constant_state(&p.base[j]),
+    });
+    let path_var = |k: usize, x: f64| seeded(x, var == Var::Path(k));
+    let path = ComPath {
+        s0: Vec3::from_fn(|i, _| path_var(i, state.path.s0[i])),
+        v0: Vec3::from_fn(|i, _| path_var(3 + i, state.path.v0[i])),
+        acceleration: Vec3::from_fn(|i, _| path_var(6 + i, state.path.acceleration[i])),
+    };
+    DualSample { joints, path, time, weight }
 }

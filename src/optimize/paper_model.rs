@@ -10,12 +10,14 @@
 //! which we impose as a second-order cone on the rotation vector log(Q^-1 q): smooth, sign-free and exact.
 //! B_ik is the root translation of the keyframe interpolation at keyframe k, eps1 = 0.25 m.
 
-use super::local::{chunks, local_sample, push_gradient, At, Dual, LocalSample};
+use super::local::{dual_sample, point, At, Dual, Point};
 use super::sqp::{tightened, ConeRow, LinearRow, Model, Subproblem};
 use super::state::{Layout, MotionState};
-use crate::dynamics::{rnea, Workspace};
+use crate::dynamics::MotionSample;
+use crate::dynamics::Workspace;
 use crate::math::{log_rv, Quat, Vec3};
 use crate::model::{Body, NSEG};
+use crate::motion::trajectory::root_wrench;
 use crate::motion::{Motion, Move};
 use crate::objective::{evaluate, node_indices, SUBINTERVALS};
 use nalgebra::{DMatrix, DVector};
@@ -97,23 +99,33 @@ impl KeyframeTargets {
         }
     }
 
-    /// Linearised pose constraints at keyframe k, from its local samples (one per chunk of variables).
-    pub fn rows(&self, k: usize, samples: &[LocalSample], cones: &mut Vec<ConeRow>, linear: &mut Vec<LinearRow>) {
-        // Values and gradients of the 14 rotation vectors and the root translation, over all chunks.
+    /// Linearised pose constraints at keyframe k, from its point and one dual sample per local variable.
+    pub fn rows(
+        &self,
+        k: usize,
+        p: &Point,
+        samples: &[MotionSample<Dual>],
+        cones: &mut Vec<ConeRow>,
+        linear: &mut Vec<LinearRow>,
+    ) {
+        // Values and gradients of the 14 rotation vectors and the root translation.
         let mut values = [0.0; 3 * NSEG + 3];
         let mut grads: Vec<Vec<(usize, f64)>> = vec![vec![]; 3 * NSEG + 3];
-        for (chunk, ls) in samples.iter().enumerate() {
+        for (ds, &(var, _)) in samples.iter().zip(&p.vars) {
+            let mut put = |row: usize, x: &Dual, target: f64| {
+                values[row] = x.re - target;
+                if x.eps != 0.0 {
+                    grads[row].push((var, x.eps));
+                }
+            };
             for j in 0..NSEG {
-                let w = log_rv(&(self.rotations[k][j].map_dual().conjugate() * ls.sample.joints[j].q));
+                let w = log_rv(&(self.rotations[k][j].map_dual().conjugate() * ds.joints[j].q));
                 for i in 0..3 {
-                    values[3 * j + i] = w[i].re;
-                    push_gradient(&w[i], &ls.vars, chunk, &mut grads[3 * j + i]);
+                    put(3 * j + i, &w[i], 0.0);
                 }
             }
             for i in 0..3 {
-                let x = &ls.sample.root_position[i];
-                values[3 * NSEG + i] = x.re - self.root[k][i];
-                push_gradient(x, &ls.vars, chunk, &mut grads[3 * NSEG + i]);
+                put(3 * NSEG + i, &ds.root_position[i], self.root[k][i]);
             }
         }
         for j in 0..NSEG {
@@ -229,20 +241,18 @@ impl Model for PaperModel {
             if interrupt() {
                 return None;
             }
+            let p = point(&self.layout, s, At::Node(ix), SUBINTERVALS);
             let mut rows: Vec<(f64, Vec<(usize, f64)>)> = vec![(0.0, vec![]); 6];
-            let mut chunk = 0;
-            loop {
-                let ls = local_sample(&self.layout, s, &self.body_dual, At::Node(ix), SUBINTERVALS, chunk, &mut ws);
-                let wrench = rnea(&self.body_dual, &ls.sample, &mut ws).to_array();
-                let sw = nalgebra::ComplexField::sqrt(ls.weight);
+            for &(var, kind) in &p.vars {
+                let ds = dual_sample(s, &p, kind, SUBINTERVALS);
+                let wrench = root_wrench(&self.body_dual, ds.joints, &ds.path, &mut ws).to_array();
+                let sw = nalgebra::ComplexField::sqrt(ds.weight);
                 for (row, f) in rows.iter_mut().zip(wrench) {
                     let r = f * sw;
                     row.0 = r.re;
-                    push_gradient(&r, &ls.vars, chunk, &mut row.1);
-                }
-                chunk += 1;
-                if chunk >= chunks(ls.vars.len()) {
-                    break;
+                    if r.eps != 0.0 {
+                        row.1.push((var, r.eps));
+                    }
                 }
             }
             accumulate(&mut h, &mut g, &rows);
@@ -250,20 +260,13 @@ impl Model for PaperModel {
         let mut cones = vec![];
         let mut linear = vec![];
         for k in 0..s.times.len() {
-            let first = local_sample(&self.layout, s, &self.body_dual, At::Keyframe(k), SUBINTERVALS, 0, &mut ws);
-            let mut samples = vec![first];
-            for chunk in 1..chunks(samples[0].vars.len()) {
-                samples.push(local_sample(
-                    &self.layout,
-                    s,
-                    &self.body_dual,
-                    At::Keyframe(k),
-                    SUBINTERVALS,
-                    chunk,
-                    &mut ws,
-                ));
-            }
-            self.targets.rows(k, &samples, &mut cones, &mut linear);
+            let p = point(&self.layout, s, At::Keyframe(k), SUBINTERVALS);
+            let samples: Vec<MotionSample<Dual>> = p
+                .vars
+                .iter()
+                .map(|&(_, kind)| dual_sample(s, &p, kind, SUBINTERVALS).complete(&self.body_dual, &mut ws))
+                .collect();
+            self.targets.rows(k, &p, &samples, &mut cones, &mut linear);
         }
         ordering_rows(&self.layout, &s.times, &mut linear);
         Some(Subproblem { hessian: h, gradient: g, linear, cones })

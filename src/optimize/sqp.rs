@@ -225,7 +225,15 @@ pub fn solve<M: Model>(
         state = trial;
         f = f_new;
         viol = viol_new;
-        progress(&Progress { iteration, objective: f, max_violation: viol, elapsed: elapsed(), radius, mu, state: &state });
+        progress(&Progress {
+            iteration,
+            objective: f,
+            max_violation: viol,
+            elapsed: elapsed(),
+            radius,
+            mu,
+            state: &state,
+        });
         if (decrease < F_TOL || f <= model.objective_target()) && viol <= VIOLATION_TOL {
             return finish(state, Status::Converged, iteration, f, viol, elapsed());
         }
