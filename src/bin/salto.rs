@@ -9,16 +9,23 @@ use salto::model::{Body, ParameterSet};
 use salto::motion::{library_move, move_ids, Motion, Move};
 use salto::objective::{evaluate, quadrature_nodes};
 use salto::optimize::paper_model_size;
-use salto::optimize::run::{optimize_paper, DEFAULT_MAX_ITERATIONS, DEFAULT_TIME_BUDGET};
-use salto::optimize::sqp::Options;
+use salto::optimize::paper_table::{paper_row, PaperRow};
+use salto::optimize::run::{
+    optimize_move, optimize_paper, ModelChoice, OptimizeReport, DEFAULT_MAX_ITERATIONS, DEFAULT_TIME_BUDGET,
+};
+use salto::optimize::sqp::{Options, Progress};
+use salto::optimize::MotionState;
 use serde::Serialize;
 use std::rc::Rc;
 
 const USAGE: &str = "usage:
   salto moves [--json]                                   list the seven moves
   salto eval MOVE [--params FILE] [--json]               objective of the keyframe-interpolated motion
-  salto export MOVE [--samples N] [--params FILE] --json the body and the sampled motion (salto-trajectory/1)
-  salto optimize MOVE [--max-iter N] [--params FILE] [--json]  optimise with the paper's model
+  salto export MOVE [--optimized] [--samples N] [--params FILE] --json
+                                                         the body and the sampled motion (salto-trajectory/1)
+  salto optimize MOVE [--model paper|classic] [--epsilon E] [--max-iter N] [--params FILE] [--json]
+                                                         optimise (classic: Newton's law as |root wrench| <= E)
+  salto table1 [--max-iter N] [--json]                   all seven moves optimised, beside the paper's Table 1
   salto params                                           print the default parameter set (salto-params/1)
   salto bench [--repeat N]                               time inverse dynamics and the objective of M7
 MOVE is a move id (M1..M7) or the path of a move file (salto-move/1).";
@@ -49,8 +56,8 @@ struct Args {
 }
 
 /// Flags that take a value.
-const VALUE_FLAGS: [&str; 4] = ["--params", "--samples", "--repeat", "--max-iter"];
-const SWITCH_FLAGS: [&str; 1] = ["--json"];
+const VALUE_FLAGS: [&str; 6] = ["--params", "--samples", "--repeat", "--max-iter", "--model", "--epsilon"];
+const SWITCH_FLAGS: [&str; 2] = ["--json", "--optimized"];
 
 impl Args {
     fn parse(raw: &[String]) -> Result<Self, Failure> {
@@ -216,9 +223,12 @@ fn cmd_eval(args: &Args) -> Result<(), Failure> {
 }
 
 fn cmd_export(args: &Args) -> Result<(), Failure> {
-    args.allow(&["--json", "--params", "--samples"])?;
+    args.allow(&["--json", "--params", "--samples", "--optimized", "--max-iter"])?;
     let samples = args.count("--samples", DEFAULT_EXPORT_SAMPLES, MAX_EXPORT_SAMPLES)?;
-    let (m, body, motion) = setup(args, args.one_positional("MOVE")?)?;
+    let (m, body, mut motion) = setup(args, args.one_positional("MOVE")?)?;
+    if args.has("--optimized") {
+        motion = optimize_paper(&m, &body, &solver_options(args)?, &mut print_progress).or_else(fail)?.after;
+    }
     print_json(&export_trajectory(&m.spec.id, &body, &motion, samples));
     Ok(())
 }
@@ -238,23 +248,110 @@ fn solver_options(args: &Args) -> Result<Options, Failure> {
     })
 }
 
+/// One progress line per iteration, on stderr.
+fn print_progress(p: &Progress<MotionState>) {
+    eprintln!(
+        "iter {:>3}  objective {:.6e}  max violation {:.2e}  damping {:.1e}  {:.2} s",
+        p.iteration, p.objective, p.max_violation, p.mu, p.elapsed
+    );
+}
+
+#[derive(Serialize)]
+struct Table1Row {
+    #[serde(flatten)]
+    ours: OptimizeReport,
+    paper: Option<PaperRow>,
+}
+
+#[derive(Serialize)]
+struct Table1 {
+    moves: Vec<Table1Row>,
+}
+
+fn cmd_table1(args: &Args) -> Result<(), Failure> {
+    args.allow(&["--json", "--max-iter"])?;
+    if !args.positional.is_empty() {
+        return usage("table1 takes no arguments");
+    }
+    let body = Body::new(&ParameterSet::default()).or_else(|e| fail(e.to_string()))?;
+    let mut rows = vec![];
+    for id in move_ids() {
+        let m = library_move(id).or_else(fail)?;
+        eprintln!("{id}: {}", m.spec.name);
+        let r = optimize_paper(&m, &body, &solver_options(args)?, &mut print_progress).or_else(fail)?.report;
+        rows.push(Table1Row { paper: paper_row(id), ours: r });
+    }
+    if args.has("--json") {
+        print_json(&Table1 { moves: rows });
+        return Ok(());
+    }
+    println!(
+        "Paper model on the seven moves (ours / the paper's Table 1). Mean root wrench: ours is the 6-D wrench, the"
+    );
+    println!("paper's column is its \"average force acting on the root\".");
+    println!(
+        "| move | keyframes | variables | constraints | objective before | objective after | mean root wrench before | mean root wrench after | iterations | seconds | max violation |"
+    );
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
+    for row in &rows {
+        let (o, p) = (&row.ours, row.paper);
+        let pick = |f: fn(&PaperRow) -> f64| p.map_or("-".to_string(), |p| format!("{:.3e}", f(&p)));
+        let pick_n = |f: fn(&PaperRow) -> usize| p.map_or("-".to_string(), |p| f(&p).to_string());
+        println!(
+            "| {} | {} | {} / {} | {} / {} | {:.3e} / {} | {:.3e} / {} | {:.3} / {} | {:.3} / {} | {} | {:.1} | {:.1e} |",
+            o.move_id,
+            o.keyframe_times_before.len(),
+            o.variables,
+            pick_n(|p| p.variables),
+            o.constraints,
+            pick_n(|p| p.constraints),
+            o.objective_before,
+            pick(|p| p.objective_before),
+            o.objective_after,
+            pick(|p| p.objective_after),
+            o.mean_root_wrench_before,
+            pick(|p| p.mean_root_force_before),
+            o.mean_root_wrench_after,
+            pick(|p| p.mean_root_force_after),
+            o.iterations,
+            o.seconds,
+            o.max_violation
+        );
+    }
+    Ok(())
+}
+
+/// Default Newton bound of the classic model (N and N m together); the paper found 10 to 500 workable.
+const DEFAULT_EPSILON: f64 = 100.0;
+
+fn model_choice(args: &Args) -> Result<ModelChoice, Failure> {
+    let epsilon = match args.value("--epsilon") {
+        None => DEFAULT_EPSILON,
+        Some(v) => match v.parse::<f64>() {
+            Ok(e) if e.is_finite() && e > 0.0 => e,
+            _ => return usage(format!("--epsilon must be a positive number, got '{v}'")),
+        },
+    };
+    match args.value("--model") {
+        None | Some("paper") if args.value("--epsilon").is_none() => Ok(ModelChoice::Paper),
+        None | Some("paper") => usage("--epsilon applies to the classic model only (--model classic)"),
+        Some("classic") => Ok(ModelChoice::Classic { epsilon }),
+        Some(other) => usage(format!("--model must be paper or classic, got '{other}'")),
+    }
+}
+
 fn cmd_optimize(args: &Args) -> Result<(), Failure> {
-    args.allow(&["--json", "--params", "--max-iter"])?;
+    args.allow(&["--json", "--params", "--max-iter", "--model", "--epsilon"])?;
     let options = solver_options(args)?;
+    let choice = model_choice(args)?;
     let params = load_params(args)?;
     let body = Body::new(&params).or_else(|e| fail(e.to_string()))?;
     let m = load_move(args.one_positional("MOVE")?)?;
-    let mut progress = |p: &salto::optimize::sqp::Progress<_>| {
-        eprintln!(
-            "iter {:>3}  objective {:.6e}  max violation {:.2e}  radius {:.1e}  {:.2} s",
-            p.iteration, p.objective, p.max_violation, p.radius, p.elapsed
-        );
-    };
-    let r = optimize_paper(&m, &body, &options, &mut progress).or_else(fail)?.report;
+    let r = optimize_move(&m, &body, choice, &options, &mut print_progress).or_else(fail)?.report;
     if args.has("--json") {
         print_json(&r);
     } else {
-        println!("{} ({}), paper model: {}", m.spec.name, r.move_id, r.status);
+        println!("{} ({}), {} model: {}", m.spec.name, r.move_id, r.model, r.status);
         println!(
             "  iterations {}, {:.2} s, variables {}, constraints {}",
             r.iterations, r.seconds, r.variables, r.constraints
@@ -328,6 +425,7 @@ fn run(raw: &[String]) -> Result<(), Failure> {
         "export" => cmd_export(&args),
         "params" => cmd_params(&args),
         "optimize" => cmd_optimize(&args),
+        "table1" => cmd_table1(&args),
         "bench" => cmd_bench(&args),
         "help" | "--help" | "-h" => {
             println!("{USAGE}");

@@ -1,7 +1,9 @@
 //! The optimisation models and their solver.
 
+pub mod classic_model;
 pub mod local;
 pub mod paper_model;
+pub mod paper_table;
 pub mod run;
 pub mod size;
 pub mod sqp;

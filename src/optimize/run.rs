@@ -2,12 +2,13 @@
 
 use serde::Serialize;
 
+use super::classic_model::ClassicModel;
 use super::paper_model::PaperModel;
-use super::sqp::{solve, Options, Progress, Status};
+use super::sqp::{solve, Model, Options, Outcome, Progress, Status};
 use super::state::MotionState;
 use crate::model::Body;
 use crate::motion::{Motion, Move};
-use crate::objective::evaluate;
+use crate::objective::{evaluate, node_indices, SUBINTERVALS};
 use crate::optimize::paper_model_size;
 
 /// Default iteration budget (the paper stopped at 80 SQP iterations).
@@ -34,6 +35,23 @@ pub struct OptimizeReport {
     pub max_violation: f64,
     pub keyframe_times_before: Vec<f64>,
     pub keyframe_times_after: Vec<f64>,
+    /// Classic model only: its Newton bound and its effort objective (integral of squared joint moments).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub epsilon: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub effort_before: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub effort_after: Option<f64>,
+}
+
+/// Which model to run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ModelChoice {
+    Paper,
+    /// Newton's law as |root wrench| <= epsilon at every node.
+    Classic {
+        epsilon: f64,
+    },
 }
 
 pub struct OptimizeResult {
@@ -52,16 +70,36 @@ fn status_name(s: Status) -> &'static str {
     }
 }
 
-/// Optimises a move with the paper's model from its keyframe interpolation.
-pub fn optimize_paper(
+/// Optimises a move with the chosen model from its keyframe interpolation. `objective_*` and
+/// `mean_root_wrench_*` always measure Newton's law (the paper's eq. 1), so both models compare on one scale.
+pub fn optimize_move(
     m: &Move,
     body: &Body<f64>,
+    choice: ModelChoice,
     options: &Options,
     progress: &mut dyn FnMut(&Progress<MotionState>),
 ) -> Result<OptimizeResult, String> {
     let before = Motion::interpolate(m, body)?;
-    let model = PaperModel::new(m, body, &before);
-    let outcome = solve(&model, MotionState::from_motion(&before), options, progress);
+    let start = MotionState::from_motion(&before);
+    let (outcome, variables, constraints, name, epsilon, effort) = match choice {
+        ModelChoice::Paper => {
+            let model = PaperModel::new(m, body, &before);
+            let size = paper_model_size(m.keyframe_count());
+            (solve(&model, start, options, progress), size.variables, size.constraints, "paper", None, None)
+        }
+        ModelChoice::Classic { epsilon } => {
+            if !(epsilon.is_finite() && epsilon > 0.0) {
+                return Err(format!("epsilon must be a positive number, got {epsilon}"));
+            }
+            let model = ClassicModel::new(m, body, &before, epsilon);
+            let n = m.keyframe_count();
+            let constraints = (crate::model::NSEG + 3) * n + node_indices(n, SUBINTERVALS).count();
+            let outcome: Outcome<MotionState> = solve(&model, start, options, progress);
+            let effort = |s: &MotionState| model.effort_and_newton_violation(&s.motion()).0;
+            let efforts = (effort(&MotionState::from_motion(&before)), effort(&outcome.state));
+            (outcome, model.dimension(), constraints, "classic", Some(epsilon), Some(efforts))
+        }
+    };
     if outcome.status == Status::InvalidStart {
         return Err(format!(
             "move '{}': the starting motion's objective is not a finite number (check the parameter set)",
@@ -70,16 +108,15 @@ pub fn optimize_paper(
     }
     let after = outcome.state.motion();
     let (eb, ea) = (evaluate(body, &before), evaluate(body, &after));
-    let size = paper_model_size(m.keyframe_count());
     let report = OptimizeReport {
         move_id: m.id().to_owned(),
-        model: "paper".into(),
+        model: name.into(),
         converged: outcome.status == Status::Converged,
         status: status_name(outcome.status).into(),
         iterations: outcome.iterations,
         seconds: outcome.seconds,
-        variables: size.variables,
-        constraints: size.constraints,
+        variables,
+        constraints,
         objective_before: eb.objective,
         objective_after: ea.objective,
         mean_root_wrench_before: eb.mean_root_wrench,
@@ -87,6 +124,19 @@ pub fn optimize_paper(
         max_violation: outcome.max_violation,
         keyframe_times_before: before.times.clone(),
         keyframe_times_after: after.times.clone(),
+        epsilon,
+        effort_before: effort.map(|e| e.0),
+        effort_after: effort.map(|e| e.1),
     };
     Ok(OptimizeResult { report, before, after })
+}
+
+/// Optimises a move with the paper's model.
+pub fn optimize_paper(
+    m: &Move,
+    body: &Body<f64>,
+    options: &Options,
+    progress: &mut dyn FnMut(&Progress<MotionState>),
+) -> Result<OptimizeResult, String> {
+    optimize_move(m, body, ModelChoice::Paper, options, progress)
 }

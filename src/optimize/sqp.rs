@@ -7,7 +7,9 @@
 //! under the linearised constraints, which models tighten by `CONSTRAINT_MARGIN`, inside a safeguard box
 //! |d_i| <= radius * scale_i; the interior-point method of `clarabel` solves it. A step is taken only if it lowers
 //! the objective by at least `ACCEPT_RATIO` of the model's prediction and keeps the constraints met (to
-//! `VIOLATION_SLACK`); mu shrinks and the box grows after good steps, the reverse after poor or rejected ones.
+//! `VIOLATION_SLACK`); from an infeasible point, only if it lowers the violation by that share of what the
+//! linearised constraints promise (feasibility first). mu shrinks and the box grows after good steps, the reverse
+//! after poor or rejected ones.
 //!
 //! Stops (stated tolerances): converged when an accepted step lowers the objective by less than `F_TOL` relative, or
 //! reaches the model's objective target, with all constraints met to `VIOLATION_TOL`, or when no damping or box
@@ -194,15 +196,19 @@ pub fn solve<M: Model>(
                 radius *= 0.5;
                 continue;
             };
-            let predicted = -(sub.gradient.dot(&d) * 2.0 + d.dot(&(&sub.hessian * &d)));
             let trial = model.retract(&state, d.as_slice());
             let (f_new, viol_new) = model.evaluate(&trial);
-            let actual = f - f_new;
-            let ok = f_new.is_finite()
-                && viol_new.is_finite()
-                && predicted > 0.0
-                && actual >= ACCEPT_RATIO * predicted
-                && viol_new <= viol.max(VIOLATION_SLACK);
+            let finite = f_new.is_finite() && viol_new.is_finite();
+            // Feasible iterate: the objective must fall as the model predicts, the constraints stay met.
+            // Infeasible iterate (the classic model's start): feasibility first, the violation must fall as the
+            // linearised constraints (met by the step) predict, whatever the objective does.
+            let (predicted, actual, kept) = if viol <= VIOLATION_SLACK {
+                let predicted = -(sub.gradient.dot(&d) * 2.0 + d.dot(&(&sub.hessian * &d)));
+                (predicted, f - f_new, viol_new <= VIOLATION_SLACK)
+            } else {
+                (viol, viol - viol_new, true)
+            };
+            let ok = finite && kept && predicted > 0.0 && actual >= ACCEPT_RATIO * predicted;
             if ok {
                 let ratio = actual / predicted;
                 if ratio > 0.75 {
@@ -221,7 +227,7 @@ pub fn solve<M: Model>(
             let status = if viol <= VIOLATION_TOL { Status::Converged } else { Status::IterationLimit };
             return finish(state, status, iteration, f, viol, elapsed());
         };
-        let decrease = (f - f_new) / f.max(f64::MIN_POSITIVE);
+        let decrease = if viol <= VIOLATION_SLACK { (f - f_new) / f.max(f64::MIN_POSITIVE) } else { f64::INFINITY };
         state = trial;
         f = f_new;
         viol = viol_new;
