@@ -169,3 +169,54 @@ fn a_custom_parameter_set_changes_the_numbers() {
     assert_ne!(a["objective"], b["objective"]);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn optimize_reports_the_contracted_fields_and_improves_m1() {
+    let v = json(&["optimize", "M1", "--json"]);
+    for key in [
+        "move",
+        "model",
+        "converged",
+        "iterations",
+        "seconds",
+        "variables",
+        "constraints",
+        "objective_before",
+        "objective_after",
+        "mean_root_wrench_before",
+        "mean_root_wrench_after",
+        "max_violation",
+        "keyframe_times_before",
+        "keyframe_times_after",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(v["model"], "paper");
+    assert_eq!(v["converged"], true);
+    assert!(v["objective_after"].as_f64().unwrap() * 10.0 < v["objective_before"].as_f64().unwrap());
+    let times: Vec<f64> = v["keyframe_times_after"].as_array().unwrap().iter().map(|t| t.as_f64().unwrap()).collect();
+    assert_eq!(times.len(), 5);
+    assert!(times.windows(2).all(|w| w[1] > w[0]));
+}
+
+#[test]
+fn the_classic_model_and_the_optimised_export_run() {
+    let v = json(&["optimize", "M1", "--model", "classic", "--epsilon", "500", "--max-iter", "5", "--json"]);
+    assert_eq!((v["model"].as_str(), v["epsilon"].as_f64()), (Some("classic"), Some(500.0)));
+    assert_eq!(v["keyframe_times_after"], v["keyframe_times_before"], "the classic model keeps the times");
+    let e = json(&["export", "M1", "--optimized", "--samples", "5", "--json"]);
+    let plain = json(&["export", "M1", "--samples", "5", "--json"]);
+    let moment = |v: &Value| -> f64 {
+        v["samples"].as_array().unwrap().iter().map(|s| s["root_wrench"][3].as_f64().unwrap().abs()).sum()
+    };
+    assert!(moment(&e) < moment(&plain), "the optimised motion needs less root moment");
+}
+
+#[test]
+fn bad_optimiser_options_are_refused() {
+    assert!(one_line_error(&["optimize", "M1", "--model", "magic"]).contains("--model"));
+    assert!(one_line_error(&["optimize", "M1", "--model", "classic", "--epsilon", "-3"]).contains("--epsilon"));
+    assert!(one_line_error(&["optimize", "M1", "--epsilon", "10"]).contains("classic"));
+    assert!(one_line_error(&["optimize", "M1", "--max-iter", "lots"]).contains("--max-iter"));
+    assert!(one_line_error(&["robustness", "--trials", "0"]).contains("--trials"));
+}

@@ -26,6 +26,8 @@ const USAGE: &str = "usage:
   salto optimize MOVE [--model paper|classic] [--epsilon E] [--max-iter N] [--params FILE] [--json]
                                                          optimise (classic: Newton's law as |root wrench| <= E)
   salto table1 [--max-iter N] [--json]                   all seven moves optimised, beside the paper's Table 1
+  salto robustness [--trials N] [--seed S] [--max-iter N] [--json]
+                                                         both models under random mass and timing errors
   salto params                                           print the default parameter set (salto-params/1)
   salto bench [--repeat N]                               time inverse dynamics and the objective of M7
 MOVE is a move id (M1..M7) or the path of a move file (salto-move/1).";
@@ -56,7 +58,8 @@ struct Args {
 }
 
 /// Flags that take a value.
-const VALUE_FLAGS: [&str; 6] = ["--params", "--samples", "--repeat", "--max-iter", "--model", "--epsilon"];
+const VALUE_FLAGS: [&str; 8] =
+    ["--params", "--samples", "--repeat", "--max-iter", "--model", "--epsilon", "--trials", "--seed"];
 const SWITCH_FLAGS: [&str; 2] = ["--json", "--optimized"];
 
 impl Args {
@@ -233,19 +236,26 @@ fn cmd_export(args: &Args) -> Result<(), Failure> {
     Ok(())
 }
 
+fn max_iterations(args: &Args) -> Result<usize, Failure> {
+    match args.value("--max-iter") {
+        None => Ok(DEFAULT_MAX_ITERATIONS),
+        Some(v) => v.parse().or_else(|_| usage(format!("--max-iter must be a whole number, got '{v}'"))),
+    }
+}
+
 /// Solver options with the wall clock and no cancel (the command line stops on Ctrl-C).
-fn solver_options(args: &Args) -> Result<Options, Failure> {
-    let max_iterations = match args.value("--max-iter") {
-        None => DEFAULT_MAX_ITERATIONS,
-        Some(v) => v.parse().or_else(|_| usage(format!("--max-iter must be a whole number, got '{v}'")))?,
-    };
+fn options_with(max_iterations: usize) -> Options {
     let start = Instant::now();
-    Ok(Options {
+    Options {
         max_iterations,
         time_budget: DEFAULT_TIME_BUDGET,
         clock: Rc::new(move || start.elapsed().as_secs_f64()),
         cancel: Rc::new(|| false),
-    })
+    }
+}
+
+fn solver_options(args: &Args) -> Result<Options, Failure> {
+    Ok(options_with(max_iterations(args)?))
 }
 
 /// One progress line per iteration, on stderr.
@@ -340,6 +350,59 @@ fn model_choice(args: &Args) -> Result<ModelChoice, Failure> {
     }
 }
 
+/// Default trials per move and model of `robustness` (7 moves x 3 models: a few minutes).
+const DEFAULT_TRIALS: usize = 2;
+const DEFAULT_SEED: u64 = 2008;
+
+#[derive(Serialize)]
+struct RobustnessReport {
+    trials: usize,
+    seed: u64,
+    rows: Vec<salto::optimize::robustness::RobustnessRow>,
+}
+
+fn cmd_robustness(args: &Args) -> Result<(), Failure> {
+    args.allow(&["--json", "--trials", "--seed", "--max-iter"])?;
+    let trials = match args.value("--trials") {
+        None => DEFAULT_TRIALS,
+        Some(v) => match v.parse::<usize>() {
+            Ok(n) if (1..=1000).contains(&n) => n,
+            _ => return usage(format!("--trials must be a whole number from 1 to 1000, got '{v}'")),
+        },
+    };
+    let seed = match args.value("--seed") {
+        None => DEFAULT_SEED,
+        Some(v) => v.parse().or_else(|_| usage(format!("--seed must be a whole number, got '{v}'")))?,
+    };
+    let iterations = max_iterations(args)?;
+    let options = || options_with(iterations);
+    let mut report = |id: &str, model: &str, k: usize, ok: bool| {
+        eprintln!("{id} {model:<7} trial {k}: {}", if ok { "converged" } else { "failed" });
+    };
+    let rows = salto::optimize::robustness::robustness(trials, seed, &options, &mut report).or_else(fail)?;
+    if args.has("--json") {
+        print_json(&RobustnessReport { trials, seed, rows });
+        return Ok(());
+    }
+    println!("Robustness: {trials} trials per move and model, seed {seed} (masses x U[0.7, 1.3] per segment, interior");
+    println!("keyframe times +-20% of the smaller gap). Success: converged with every constraint met.");
+    println!("| move | model | epsilon | success | median objective after | median seconds |");
+    println!("|---|---|---|---|---|---|");
+    for r in &rows {
+        let eps = r.epsilon.map_or("-".to_string(), |e| format!("{e}"));
+        println!(
+            "| {} | {} | {} | {:.0}% | {:.3e} | {:.1} |",
+            r.move_id,
+            r.model,
+            eps,
+            100.0 * r.success_rate,
+            r.median_objective,
+            r.median_seconds
+        );
+    }
+    Ok(())
+}
+
 fn cmd_optimize(args: &Args) -> Result<(), Failure> {
     args.allow(&["--json", "--params", "--max-iter", "--model", "--epsilon"])?;
     let options = solver_options(args)?;
@@ -426,6 +489,7 @@ fn run(raw: &[String]) -> Result<(), Failure> {
         "params" => cmd_params(&args),
         "optimize" => cmd_optimize(&args),
         "table1" => cmd_table1(&args),
+        "robustness" => cmd_robustness(&args),
         "bench" => cmd_bench(&args),
         "help" | "--help" | "-h" => {
             println!("{USAGE}");

@@ -4,6 +4,7 @@ pub mod classic_model;
 pub mod local;
 pub mod paper_model;
 pub mod paper_table;
+pub mod robustness;
 pub mod run;
 pub mod size;
 pub mod sqp;
