@@ -469,11 +469,17 @@ fn cmd_bench(args: &Args) -> Result<(), Failure> {
     let fit = time_per_call(repeat.min(5), 3, || {
         std::hint::black_box(Motion::interpolate(&m, &body).ok());
     });
+    let model = salto::optimize::PaperModel::new(&m, &body, &motion);
+    let state = MotionState::from_motion(&motion);
+    let linearize = time_per_call(repeat.min(5), 1, || {
+        std::hint::black_box(salto::optimize::sqp::Model::linearize(&model, &state, &mut || false));
+    });
     println!("salto bench (median of {repeat} runs, one thread, f64)");
     println!("  inverse dynamics (RNEA, 14 segments), one call     {:>10.3} us", id * 1e6);
     println!("  motion sample (14 curves + centre-of-mass pass)    {:>10.3} us", sample_time * 1e6);
     println!("  objective of M7 ({nodes} quadrature nodes)          {:>10.3} us", objective * 1e6);
     println!("  keyframe fit of M7 (14 curves, 13 keyframes)       {:>10.3} ms", fit * 1e3);
+    println!("  paper model of M7: exact Jacobian and Gauss-Newton  {:>10.3} ms", linearize * 1e3);
     Ok(())
 }
 
