@@ -11,15 +11,15 @@ use salto::optimize::paper_model::{max_keyframe_angle, EPS1, MIN_KEYFRAME_GAP};
 use salto::optimize::run::optimize_paper;
 use salto::optimize::sqp::{self, ConeRow, LinearRow, Model, Options, Status, Subproblem};
 use salto::optimize::{MotionState, PaperModel};
-use std::cell::Cell;
-use std::rc::Rc;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Arc;
 
 fn body() -> Body {
     Body::new(&ParameterSet::default()).unwrap()
 }
 
 fn options(max_iterations: usize) -> Options {
-    Options { max_iterations, time_budget: 600.0, clock: Rc::new(|| 0.0), cancel: Rc::new(|| false) }
+    Options { max_iterations, time_budget: 600.0, clock: Arc::new(|| 0.0), cancel: Arc::new(|| false) }
 }
 
 /// A random point near the start of a move's optimisation (a small random step from the keyframe interpolation).
@@ -171,27 +171,34 @@ fn a_budget_of_zero_iterations_returns_the_start() {
     assert_eq!((out.status, out.iterations), (Status::IterationLimit, 0));
 }
 
-#[test]
-fn cancel_stops_the_solver_at_its_next_poll() {
+/// Runs M1 with a cancel hook that says stop from its `after`-th poll on; returns the report and the polls made.
+fn cancelled_run(after: usize) -> (salto::optimize::run::OptimizeReport, usize) {
     let b = body();
-    let m = library_move("M3").unwrap();
-    let polls = Rc::new(Cell::new(0usize));
+    let m = library_move("M1").unwrap();
+    let polls = Arc::new(AtomicUsize::new(0));
     let p = polls.clone();
-    // Cancel after 20 polls: part-way through the first linearisation.
     let opts = Options {
         max_iterations: 80,
         time_budget: 600.0,
-        clock: Rc::new(|| 0.0),
-        cancel: Rc::new(move || {
-            p.set(p.get() + 1);
-            p.get() > 20
-        }),
+        clock: Arc::new(|| 0.0),
+        cancel: Arc::new(move || p.fetch_add(1, Ordering::SeqCst) >= after),
     };
     let out = optimize_paper(&m, &b, &opts, &mut |_| {}).unwrap();
-    assert_eq!(out.report.status, "cancelled");
-    assert_eq!(out.report.iterations, 0);
-    assert!(polls.get() <= 22, "kept working after cancel: {} polls", polls.get());
-    assert!(out.report.objective_after.is_finite());
+    (out.report, polls.load(Ordering::SeqCst))
+}
+
+#[test]
+fn cancel_stops_the_solver_at_its_next_poll() {
+    // During the first linearisation (polled once per quadrature node: M1 has 72).
+    let (r, polls) = cancelled_run(20);
+    assert_eq!((r.status.as_str(), r.iterations), ("cancelled", 0));
+    assert!(polls <= 22, "kept working after cancel: {polls} polls");
+    assert!(r.objective_after.is_finite());
+    // During the first subproblem (polled once per interior-point iteration).
+    let nodes = salto::objective::quadrature_nodes(&library_move("M1").unwrap().times).len();
+    let (r, polls) = cancelled_run(nodes + 3);
+    assert_eq!((r.status.as_str(), r.iterations), ("cancelled", 1));
+    assert!(polls <= nodes + 6, "kept working after cancel: {polls} polls");
 }
 
 #[test]

@@ -16,7 +16,7 @@ use salto::optimize::run::{
 use salto::optimize::sqp::{Options, Progress};
 use salto::optimize::MotionState;
 use serde::Serialize;
-use std::rc::Rc;
+use std::sync::Arc;
 
 const USAGE: &str = "usage:
   salto moves [--json]                                   list the seven moves
@@ -249,8 +249,8 @@ fn options_with(max_iterations: usize) -> Options {
     Options {
         max_iterations,
         time_budget: DEFAULT_TIME_BUDGET,
-        clock: Rc::new(move || start.elapsed().as_secs_f64()),
-        cancel: Rc::new(|| false),
+        clock: Arc::new(move || start.elapsed().as_secs_f64()),
+        cancel: Arc::new(|| false),
     }
 }
 

@@ -8,8 +8,8 @@
 //! |d_i| <= radius * scale_i; the interior-point method of `clarabel` solves it. A step is taken only if it lowers
 //! the objective by at least `ACCEPT_RATIO` of the model's prediction and keeps the constraints met (to
 //! `VIOLATION_SLACK`); from an infeasible point, only if it lowers the violation by that share of what the
-//! linearised constraints promise (feasibility first). mu shrinks and the box grows after good steps, the reverse
-//! after poor or rejected ones.
+//! linearised constraints promise (feasibility first). A rejected step is tried at half and a quarter length before
+//! a new subproblem; mu shrinks and the box grows after good full steps, the reverse after poor or shortened ones.
 //!
 //! Stops (stated tolerances): converged when an accepted step lowers the objective by less than `F_TOL` relative, or
 //! reaches the model's objective target, with all constraints met to `VIOLATION_TOL`, or when no damping or box
@@ -21,7 +21,7 @@ use clarabel::solver::{
     DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SecondOrderConeT, SolverStatus, SupportedConeT,
 };
 use nalgebra::{DMatrix, DVector};
-use std::rc::Rc;
+use std::sync::Arc;
 
 /// Relative objective decrease below which an accepted step means convergence.
 pub const F_TOL: f64 = 1e-4;
@@ -44,6 +44,10 @@ const MU_START: f64 = 1e-3;
 const MU_MIN: f64 = 1e-8;
 pub const MU_MAX: f64 = 1e12;
 const START_RADIUS: f64 = 0.1;
+/// Accuracy of the subproblem solutions.
+const QP_TOL: f64 = 1e-7;
+/// Fractions of a rejected step tried before a new subproblem.
+const LINE_SEARCH: [f64; 3] = [1.0, 0.5, 0.25];
 const MAX_RADIUS: f64 = 10.0;
 pub const MIN_RADIUS: f64 = 1e-9;
 
@@ -92,21 +96,25 @@ pub trait Model {
     }
 }
 
+/// A hook the solver calls; `Send + Sync` because the QP solver keeps its callback ('static, shareable).
+pub type Hook<T> = Arc<dyn Fn() -> T + Send + Sync>;
+
 /// Budgets and hooks. `clock` returns seconds from any fixed origin (the core has no clock of its own);
-/// `cancel` is polled during the work: once per residual block and between subproblems.
+/// `cancel` is polled during the work: once per quadrature node of a linearisation (well under a millisecond apart)
+/// and once per interior-point iteration of each subproblem.
 #[derive(Clone)]
 pub struct Options {
     pub max_iterations: usize,
     pub time_budget: f64,
-    pub clock: Rc<dyn Fn() -> f64>,
-    pub cancel: Rc<dyn Fn() -> bool>,
+    pub clock: Hook<f64>,
+    pub cancel: Hook<bool>,
 }
 
 impl Options {
     /// A stop test for the budget's deadline: cancelled, or out of time.
-    fn stopper(&self, deadline: f64) -> Rc<dyn Fn() -> bool> {
+    fn stopper(&self, deadline: f64) -> Hook<bool> {
         let (clock, cancel) = (self.clock.clone(), self.cancel.clone());
-        Rc::new(move || cancel() || clock() > deadline)
+        Arc::new(move || cancel() || clock() > deadline)
     }
 }
 
@@ -190,32 +198,39 @@ pub fn solve<M: Model>(
             if radius < MIN_RADIUS || mu > MU_MAX {
                 break None;
             }
-            let remaining = options.time_budget - elapsed();
-            let Some(d) = solve_subproblem(&sub, &scale, radius, mu, remaining) else {
+            let Some(d) = solve_subproblem(&sub, &scale, radius, mu, stopper.clone()) else {
                 mu *= 4.0;
                 radius *= 0.5;
                 continue;
             };
-            let trial = model.retract(&state, d.as_slice());
-            let (f_new, viol_new) = model.evaluate(&trial);
-            let finite = f_new.is_finite() && viol_new.is_finite();
-            // Feasible iterate: the objective must fall as the model predicts, the constraints stay met.
-            // Infeasible iterate (the classic model's start): feasibility first, the violation must fall as the
-            // linearised constraints (met by the step) predict, whatever the objective does.
-            let (predicted, actual, kept) = if viol <= VIOLATION_SLACK {
-                let predicted = -(sub.gradient.dot(&d) * 2.0 + d.dot(&(&sub.hessian * &d)));
-                (predicted, f - f_new, viol_new <= VIOLATION_SLACK)
-            } else {
-                (viol, viol - viol_new, true)
-            };
-            let ok = finite && kept && predicted > 0.0 && actual >= ACCEPT_RATIO * predicted;
-            if ok {
-                let ratio = actual / predicted;
-                if ratio > 0.75 {
+            // The full step, then shorter ones along it (cheap: evaluations only), before a new subproblem.
+            let mut taken = None;
+            for alpha in LINE_SEARCH {
+                let step = &d * alpha;
+                let trial = model.retract(&state, step.as_slice());
+                let (f_new, viol_new) = model.evaluate(&trial);
+                let finite = f_new.is_finite() && viol_new.is_finite();
+                // Feasible iterate: the objective must fall as the model predicts, the constraints stay met.
+                // Infeasible iterate (the classic model's start): feasibility first, the violation must fall as the
+                // linearised constraints (met by the full step) promise, whatever the objective does.
+                let (predicted, actual, kept) = if viol <= VIOLATION_SLACK {
+                    let predicted = -(sub.gradient.dot(&step) * 2.0 + step.dot(&(&sub.hessian * &step)));
+                    (predicted, f - f_new, viol_new <= VIOLATION_SLACK)
+                } else {
+                    (alpha * viol, viol - viol_new, true)
+                };
+                if finite && kept && predicted > 0.0 && actual >= ACCEPT_RATIO * predicted {
+                    taken = Some((trial, f_new, viol_new, actual / predicted, alpha));
+                    break;
+                }
+            }
+            if let Some((trial, f_new, viol_new, ratio, alpha)) = taken {
+                if alpha < 1.0 || ratio < 0.25 {
+                    mu *= 2.0;
+                    radius = (radius * alpha).max(MIN_RADIUS);
+                } else if ratio > 0.75 {
                     mu = (mu / 3.0).max(MU_MIN);
                     radius = (radius * 2.0).min(MAX_RADIUS);
-                } else if ratio < 0.25 {
-                    mu *= 2.0;
                 }
                 break Some((trial, f_new, viol_new));
             }
@@ -248,7 +263,7 @@ pub fn solve<M: Model>(
 
 /// The QP: minimise 1/2 d^T (H + mu D) d + g^T d under the (tightened) linearised constraints and the box
 /// |d_i| <= radius scale_i.
-fn solve_subproblem(sub: &Subproblem, scale: &[f64], radius: f64, mu: f64, time_limit: f64) -> Option<DVector<f64>> {
+fn solve_subproblem(sub: &Subproblem, scale: &[f64], radius: f64, mu: f64, stop: Hook<bool>) -> Option<DVector<f64>> {
     let n = sub.gradient.len();
     let max_diag = (0..n).map(|i| sub.hessian[(i, i)]).fold(0.0, f64::max);
     let floor = 1e-8 * max_diag + 1e-12;
@@ -308,11 +323,18 @@ fn solve_subproblem(sub: &Subproblem, scale: &[f64], radius: f64, mu: f64, time_
     }
     let a =
         CscMatrix::new(m, n, a_colptr, triplets.iter().map(|t| t.0).collect(), triplets.iter().map(|t| t.2).collect());
-    // Clarabel's termination callback must be 'static + Send, which a browser's cancel hook is not; the QP gets the
-    // remaining time budget instead, and cancel is polled between QPs (each takes well under 100 ms here).
-    let settings =
-        DefaultSettingsBuilder::default().verbose(false).max_iter(200).time_limit(time_limit.max(0.0)).build().ok()?;
+    // The step need not be exact (the outer iteration corrects it): 1e-7 gap and feasibility, not clarabel's 1e-8.
+    let settings = DefaultSettingsBuilder::default()
+        .verbose(false)
+        .max_iter(200)
+        .tol_gap_abs(QP_TOL)
+        .tol_gap_rel(QP_TOL)
+        .tol_feas(QP_TOL)
+        .build()
+        .ok()?;
     let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).ok()?;
+    // Once per interior-point iteration: how cancel and the time budget reach a long subproblem.
+    solver.set_termination_callback(move |_| stop());
     solver.solve();
     match solver.solution.status {
         SolverStatus::Solved | SolverStatus::AlmostSolved => {
