@@ -236,3 +236,22 @@ fn optimising_m1_lowers_its_objective_tenfold_and_meets_every_constraint() {
         assert!(offset.amax() <= EPS1 * (1.0 + 1e-6), "keyframe {k}: root moved {offset:?}");
     }
 }
+
+#[test]
+fn the_classic_model_keeps_times_and_either_meets_its_bound_or_says_it_did_not() {
+    use salto::optimize::run::{optimize_move, ModelChoice};
+    let b = body();
+    let m = library_move("M1").unwrap();
+    // A generous bound is met; an impossible one is reported as not converged, with finite numbers.
+    for (epsilon, must_converge) in [(2000.0, true), (1e-3, false)] {
+        let r = optimize_move(&m, &b, ModelChoice::Classic { epsilon }, &options(40), &mut |_| {}).unwrap().report;
+        assert_eq!(r.keyframe_times_after, r.keyframe_times_before);
+        assert!(r.objective_after.is_finite() && r.max_violation.is_finite());
+        if must_converge {
+            assert!(r.converged && r.max_violation <= sqp::VIOLATION_TOL, "epsilon {epsilon}: {}", r.status);
+            assert!(r.effort_after.unwrap() < r.effort_before.unwrap());
+        } else {
+            assert!(!r.converged, "epsilon {epsilon} cannot be met");
+        }
+    }
+}
