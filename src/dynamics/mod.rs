@@ -1,6 +1,7 @@
 //! Rigid-body dynamics of the 14-segment body: one algorithm a file, plain functions over an immutable
 //! [`crate::model::Body`] and a reusable workspace.
 
+pub mod adjoint;
 pub mod kinematics;
 pub mod rnea;
 pub mod state;

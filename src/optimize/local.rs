@@ -47,7 +47,7 @@ pub struct Point {
     pub span: usize,
     pub vars: Vec<(usize, Var)>,
     /// The joints' states at the instant in f64 (the constants of directions that do not move them).
-    base: [JointState<f64>; NSEG],
+    pub base: [JointState<f64>; NSEG],
 }
 
 /// The motion at one instant as dual numbers carrying one direction, with the node's time and weight.
@@ -126,6 +126,34 @@ fn window_curve<T: Real>(
         })
         .collect();
     QuatCurve::from_parts(controls, &increments)
+}
+
+/// How one direction moves the inputs of the root wrench: each joint's state (rotation as a body-frame
+/// perturbation, rate, acceleration) for the joints it moves, the path's acceleration, and the node's weight.
+pub struct Tangent {
+    pub joints: Vec<(usize, [Vec3<f64>; 3])>,
+    pub path_acceleration: Vec3<f64>,
+    pub weight: f64,
+}
+
+/// The tangent of direction `var` at the point, from one dual evaluation of only the curves it moves.
+pub fn tangent(state: &MotionState, p: &Point, var: Var, parts: usize) -> Tangent {
+    let ds = dual_sample(state, p, var, parts);
+    let moved: Vec<usize> = match var {
+        Var::Time(_) => (0..NSEG).collect(),
+        Var::Control { joint, .. } => vec![joint],
+        Var::Path(_) => vec![],
+    };
+    let joints = moved
+        .into_iter()
+        .map(|j| {
+            let q = &ds.joints[j].q;
+            let (re, eps) = (Quat::from(q.coords.map(|x| x.re)), Quat::from(q.coords.map(|x| x.eps)));
+            let rotation = (re.conjugate() * eps).imag() * 2.0;
+            (j, [rotation, ds.joints[j].omega.map(|x| x.eps), ds.joints[j].omega_dot.map(|x| x.eps)])
+        })
+        .collect();
+    Tangent { joints, path_acceleration: ds.path.acceleration.map(|x| x.eps), weight: ds.weight.eps }
 }
 
 fn constant_state(s: &JointState<f64>) -> JointState<Dual> {

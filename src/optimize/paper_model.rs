@@ -10,15 +10,16 @@
 //! which we impose as a second-order cone on the rotation vector log(Q^-1 q): smooth, sign-free and exact.
 //! B_ik is the root translation of the keyframe interpolation at keyframe k, eps1 = 0.25 m.
 
-use super::local::{dual_sample, point, At, Dual, Point};
+use super::local::{dual_sample, point, tangent, At, Dual, Point};
 use super::sqp::{tightened, ConeRow, LinearRow, Model, Subproblem};
 use super::state::{Layout, MotionState};
+use crate::dynamics::adjoint::root_wrench_gradients;
 use crate::dynamics::MotionSample;
 use crate::dynamics::Workspace;
 use crate::math::{log_rv, Quat, Vec3};
 use crate::model::{Body, NSEG};
-use crate::motion::trajectory::root_wrench;
 use crate::motion::{Motion, Move};
+use crate::objective::quadrature_node;
 use crate::objective::{evaluate, node_indices, SUBINTERVALS};
 use nalgebra::{DMatrix, DVector};
 
@@ -175,13 +176,26 @@ impl PaperModel {
 }
 
 /// Adds a residual block's Gauss-Newton terms: H += J^T J, g += J^T r, for rows given as (value, gradient).
+/// The block is gathered into a dense matrix over the variables it touches, multiplied there, and scattered back.
 pub fn accumulate(h: &mut DMatrix<f64>, g: &mut DVector<f64>, rows: &[(f64, Vec<(usize, f64)>)]) {
-    for (r, grad) in rows {
-        for &(a, ja) in grad {
-            g[a] += r * ja;
-            for &(b, jb) in grad {
-                h[(a, b)] += ja * jb;
-            }
+    let mut vars: Vec<usize> = rows.iter().flat_map(|(_, grad)| grad.iter().map(|&(v, _)| v)).collect();
+    vars.sort_unstable();
+    vars.dedup();
+    let mut block = DMatrix::<f64>::zeros(rows.len(), vars.len());
+    let mut r = DVector::<f64>::zeros(rows.len());
+    for (i, (value, grad)) in rows.iter().enumerate() {
+        r[i] = *value;
+        for &(v, d) in grad {
+            let col = vars.binary_search(&v).expect("gathered above");
+            block[(i, col)] += d;
+        }
+    }
+    let jtj = block.tr_mul(&block);
+    let jtr = block.tr_mul(&r);
+    for (a, &va) in vars.iter().enumerate() {
+        g[va] += jtr[a];
+        for (b, &vb) in vars.iter().enumerate() {
+            h[(va, vb)] += jtj[(a, b)];
         }
     }
 }
@@ -241,17 +255,25 @@ impl Model for PaperModel {
             if interrupt() {
                 return None;
             }
+            // Reverse mode for the wrench's dependence on the joints' states, forward mode (one curve at a time)
+            // for the states' dependence on the variables, chained here: r_k = sqrt(w) F_k.
             let p = point(&self.layout, s, At::Node(ix), SUBINTERVALS);
-            let mut rows: Vec<(f64, Vec<(usize, f64)>)> = vec![(0.0, vec![]); 6];
+            let (wrench, grads) = root_wrench_gradients(&self.body, &p.base, &s.path.acceleration);
+            let weight = quadrature_node(&s.times, SUBINTERVALS, ix).1;
+            let sw = weight.sqrt();
+            let mut rows: Vec<(f64, Vec<(usize, f64)>)> = wrench.iter().map(|f| (f * sw, vec![])).collect();
             for &(var, kind) in &p.vars {
-                let ds = dual_sample(s, &p, kind, SUBINTERVALS);
-                let wrench = root_wrench(&self.body_dual, ds.joints, &ds.path, &mut ws).to_array();
-                let sw = nalgebra::ComplexField::sqrt(ds.weight);
-                for (row, f) in rows.iter_mut().zip(wrench) {
-                    let r = f * sw;
-                    row.0 = r.re;
-                    if r.eps != 0.0 {
-                        row.1.push((var, r.eps));
+                let tan = tangent(s, &p, kind, SUBINTERVALS);
+                for (k, row) in rows.iter_mut().enumerate() {
+                    let gk = &grads[k];
+                    let mut d = gk.path_acceleration.dot(&tan.path_acceleration);
+                    for (j, [rot, om, omd]) in &tan.joints {
+                        d += gk.rotation[*j].dot(rot) + gk.omega[*j].dot(om) + gk.omega_dot[*j].dot(omd);
+                    }
+                    // d sqrt(w) = dw / (2 sqrt(w)).
+                    let dr = sw * d + wrench[k] * tan.weight / (2.0 * sw);
+                    if dr != 0.0 {
+                        row.1.push((var, dr));
                     }
                 }
             }
