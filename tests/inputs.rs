@@ -130,3 +130,29 @@ fn keyframes_too_far_apart_name_the_joint() {
     });
     assert!(e.contains("'knee_r'"), "{e}");
 }
+
+#[test]
+fn worker_requests_give_the_numbers_of_the_core_or_a_named_error() {
+    use salto::api::evaluate_request;
+    let b = Body::new(&ParameterSet::default()).unwrap();
+    let m = library_move("M2").unwrap();
+    let direct = salto::objective::evaluate(&b, &salto::motion::Motion::interpolate(&m, &b).unwrap());
+    let r = evaluate_request(r#"{"move": "M2", "samples": 5}"#).unwrap();
+    assert_eq!(r.report.objective, direct.objective);
+    assert_eq!(r.trajectory.samples.len(), 5);
+    // A move written out in full, and a body sent along, give the same as the library's.
+    let spec = serde_json::to_value(&m.spec).unwrap();
+    let params = serde_json::from_str::<serde_json::Value>(&ParameterSet::default().to_json()).unwrap();
+    let req = serde_json::json!({"move": spec, "params": params}).to_string();
+    assert_eq!(evaluate_request(&req).unwrap().report.objective, direct.objective);
+    for (bad, says) in [
+        ("{\"move\": ", "request"),
+        (r#"{"move": "M9"}"#, "unknown move"),
+        (r#"{"move": "M1", "samples": 1}"#, "samples"),
+        (r#"{"move": "M1", "colour": "red"}"#, "colour"),
+        (r#"{"move": "M1", "params": {"format": "salto-params/1"}}"#, "parameter file"),
+    ] {
+        let e = evaluate_request(bad).unwrap_err();
+        assert!(e.contains(says), "{bad}: {e}");
+    }
+}

@@ -3,12 +3,12 @@
 use std::process::ExitCode;
 use std::time::Instant;
 
+use salto::api::{eval_report, list_moves};
 use salto::dynamics::{rnea, Workspace};
 use salto::io::export_trajectory;
 use salto::model::{Body, ParameterSet};
 use salto::motion::{library_move, move_ids, Motion, Move};
 use salto::objective::{evaluate, quadrature_nodes};
-use salto::optimize::paper_model_size;
 use salto::optimize::paper_table::{paper_row, PaperRow};
 use salto::optimize::run::{
     optimize_move, optimize_paper, ModelChoice, OptimizeReport, DEFAULT_MAX_ITERATIONS, DEFAULT_TIME_BUDGET,
@@ -151,23 +151,12 @@ fn print_json<T: Serialize>(value: &T) {
     println!("{}", serde_json::to_string_pretty(value).expect("outputs always serialise"));
 }
 
-#[derive(Serialize)]
-struct MoveEntry {
-    id: String,
-    name: String,
-    keyframes: usize,
-}
-
 fn cmd_moves(args: &Args) -> Result<(), Failure> {
     args.allow(&["--json"])?;
     if !args.positional.is_empty() {
         return usage("moves takes no arguments");
     }
-    let mut list = Vec::new();
-    for id in move_ids() {
-        let m = library_move(id).or_else(fail)?;
-        list.push(MoveEntry { id: m.spec.id.clone(), name: m.spec.name.clone(), keyframes: m.keyframe_count() });
-    }
+    let list = list_moves().or_else(fail)?;
     if args.has("--json") {
         print_json(&list);
     } else {
@@ -178,38 +167,10 @@ fn cmd_moves(args: &Args) -> Result<(), Failure> {
     Ok(())
 }
 
-#[derive(Serialize)]
-struct EvalReport {
-    #[serde(rename = "move")]
-    move_id: String,
-    keyframes: usize,
-    variables: usize,
-    constraints: usize,
-    objective: f64,
-    mean_root_wrench: f64,
-    mean_root_force: f64,
-    mean_root_moment: f64,
-    flight_time: f64,
-    total_mass: f64,
-}
-
 fn cmd_eval(args: &Args) -> Result<(), Failure> {
     args.allow(&["--json", "--params"])?;
     let (m, body, motion) = setup(args, args.one_positional("MOVE")?)?;
-    let e = evaluate(&body, &motion);
-    let size = paper_model_size(m.keyframe_count());
-    let r = EvalReport {
-        move_id: m.spec.id.clone(),
-        keyframes: m.keyframe_count(),
-        variables: size.variables,
-        constraints: size.constraints,
-        objective: e.objective,
-        mean_root_wrench: e.mean_root_wrench,
-        mean_root_force: e.mean_root_force,
-        mean_root_moment: e.mean_root_moment,
-        flight_time: m.flight_time(),
-        total_mass: body.total_mass,
-    };
+    let r = eval_report(&m, &body, &motion);
     if args.has("--json") {
         print_json(&r);
     } else {
@@ -331,23 +292,14 @@ fn cmd_table1(args: &Args) -> Result<(), Failure> {
     Ok(())
 }
 
-/// Default Newton bound of the classic model (N and N m together); the paper found 10 to 500 workable.
-const DEFAULT_EPSILON: f64 = 100.0;
-
 fn model_choice(args: &Args) -> Result<ModelChoice, Failure> {
     let epsilon = match args.value("--epsilon") {
-        None => DEFAULT_EPSILON,
-        Some(v) => match v.parse::<f64>() {
-            Ok(e) if e.is_finite() && e > 0.0 => e,
-            _ => return usage(format!("--epsilon must be a positive number, got '{v}'")),
-        },
+        None => None,
+        Some(v) => {
+            Some(v.parse::<f64>().or_else(|_| usage(format!("--epsilon must be a positive number, got '{v}'")))?)
+        }
     };
-    match args.value("--model") {
-        None | Some("paper") if args.value("--epsilon").is_none() => Ok(ModelChoice::Paper),
-        None | Some("paper") => usage("--epsilon applies to the classic model only (--model classic)"),
-        Some("classic") => Ok(ModelChoice::Classic { epsilon }),
-        Some(other) => usage(format!("--model must be paper or classic, got '{other}'")),
-    }
+    salto::api::model_choice(args.value("--model"), epsilon).or_else(|e| usage(format!("--model/--epsilon: {e}")))
 }
 
 /// Default trials per move and model of `robustness` (7 moves x 3 models: a few minutes).
