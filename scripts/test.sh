@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Runs every check: formatting, lints, the test suite, and the wasm32 build of the core.
-# Installs what the checks need (rustfmt, clippy, the wasm32 target) when it is missing.
+# Runs every check: formatting, lints, the test suite, the wasm32 build of the core, and the wasm core's tests in
+# headless Chromium. Installs what the checks need (rustfmt, clippy, the wasm32 target; for the browser tests
+# Debian's chromium and chromium-driver and wasm-bindgen-cli, see scripts/test-wasm.sh) when it is missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -18,4 +19,6 @@ echo "== cargo test"
 cargo test
 echo "== the core builds for wasm32"
 cargo build --lib --release --target wasm32-unknown-unknown
+echo "== the wasm core in headless Chromium"
+bash scripts/test-wasm.sh
 echo "== all checks passed"

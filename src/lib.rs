@@ -16,3 +16,5 @@ pub mod motion;
 pub mod objective;
 pub mod optimize;
 pub mod spatial;
+#[cfg(target_arch = "wasm32")]
+pub mod web;
