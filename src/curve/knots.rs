@@ -50,11 +50,6 @@ impl<T: Real> Knots<T> {
         Self { u }
     }
 
-    /// Knot m (0-based).
-    pub fn get(&self, m: usize) -> T {
-        self.u[m]
-    }
-
     /// Number of control points of a curve on these knots.
     pub fn control_count(&self) -> usize {
         self.u.len() - DEGREE - 1

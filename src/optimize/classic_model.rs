@@ -11,7 +11,7 @@ use super::local::{dual_sample, point, At, Dual};
 use super::paper_model::{accumulate, KeyframeTargets};
 use super::sqp::{tightened, ConeRow, Model, Subproblem};
 use super::state::{Layout, MotionState};
-use crate::dynamics::{MotionSample, Workspace};
+use crate::dynamics::Workspace;
 use crate::model::{Body, NSEG};
 use crate::motion::trajectory::root_wrench;
 use crate::motion::{Motion, Move};
@@ -103,15 +103,7 @@ impl Model for ClassicModel {
             cones.push(ConeRow { radius: tightened(self.epsilon), value, jacobian });
         }
         let mut linear = vec![];
-        for k in 0..s.times.len() {
-            let p = point(&self.layout, s, At::Keyframe(k), SUBINTERVALS);
-            let samples: Vec<MotionSample<Dual>> = p
-                .vars
-                .iter()
-                .map(|&(_, kind)| dual_sample(s, &p, kind, SUBINTERVALS).complete(&self.body_dual, &mut ws))
-                .collect();
-            self.targets.rows(k, &p, &samples, &mut cones, &mut linear);
-        }
+        self.targets.linearize(&self.layout, s, &self.body_dual, &mut ws, &mut cones, &mut linear);
         Some(Subproblem { hessian: h, gradient: g, linear, cones })
     }
 

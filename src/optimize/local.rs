@@ -6,6 +6,10 @@
 //! scalar dual number (cheap: two f64 per value). A control point of one joint moves only that joint's curve, so the
 //! other 13 curves enter as constants evaluated once in f64; times move every curve. The B-spline window of the
 //! piece (4 control points, 8 knots) gives exactly the curve's values there.
+//!
+//! Two uses: [`tangent`] gives how one variable moves the joints' states (the paper model chains it with the
+//! reverse-mode gradient of the root wrench, `dynamics::adjoint`); [`dual_sample`] gives the whole motion sample
+//! carrying the direction (keyframe constraints, and the classic model's joint moments).
 
 use num_dual::Dual64;
 

@@ -100,8 +100,26 @@ impl KeyframeTargets {
         }
     }
 
+    /// Linearised pose constraints at every keyframe of state `s` (cones for the joints, rows for the root).
+    pub fn linearize(
+        &self,
+        layout: &Layout,
+        s: &MotionState,
+        body: &Body<Dual>,
+        ws: &mut Workspace<Dual>,
+        cones: &mut Vec<ConeRow>,
+        linear: &mut Vec<LinearRow>,
+    ) {
+        for k in 0..s.times.len() {
+            let p = point(layout, s, At::Keyframe(k), SUBINTERVALS);
+            let samples: Vec<MotionSample<Dual>> =
+                p.vars.iter().map(|&(_, kind)| dual_sample(s, &p, kind, SUBINTERVALS).complete(body, ws)).collect();
+            self.rows(k, &p, &samples, cones, linear);
+        }
+    }
+
     /// Linearised pose constraints at keyframe k, from its point and one dual sample per local variable.
-    pub fn rows(
+    fn rows(
         &self,
         k: usize,
         p: &Point,
@@ -281,15 +299,7 @@ impl Model for PaperModel {
         }
         let mut cones = vec![];
         let mut linear = vec![];
-        for k in 0..s.times.len() {
-            let p = point(&self.layout, s, At::Keyframe(k), SUBINTERVALS);
-            let samples: Vec<MotionSample<Dual>> = p
-                .vars
-                .iter()
-                .map(|&(_, kind)| dual_sample(s, &p, kind, SUBINTERVALS).complete(&self.body_dual, &mut ws))
-                .collect();
-            self.targets.rows(k, &p, &samples, &mut cones, &mut linear);
-        }
+        self.targets.linearize(&self.layout, s, &self.body_dual, &mut ws, &mut cones, &mut linear);
         ordering_rows(&self.layout, &s.times, &mut linear);
         Some(Subproblem { hessian: h, gradient: g, linear, cones })
     }
