@@ -237,6 +237,12 @@ pub fn solve<M: Model>(
             mu *= 4.0;
             radius *= 0.5;
         };
+        let accepted = match accepted {
+            // Stationary but slightly infeasible (within the slack the iterations allow): restore feasibility with
+            // the smallest step that meets the linearised constraints, whatever it does to the objective.
+            None if viol > VIOLATION_TOL => restore(model, &state, &sub, &scale, viol, stopper.clone()),
+            other => other,
+        };
         let Some((trial, f_new, viol_new)) = accepted else {
             // Stationary: no step lowers the objective.
             let status = if viol <= VIOLATION_TOL { Status::Converged } else { Status::IterationLimit };
@@ -259,6 +265,29 @@ pub fn solve<M: Model>(
             return finish(state, Status::Converged, iteration, f, viol, elapsed());
         }
     }
+}
+
+/// The feasibility-restoration step: minimise |d|^2 (scaled) under the linearised constraints; taken if it lowers
+/// the violation.
+fn restore<M: Model>(
+    model: &M,
+    state: &M::State,
+    sub: &Subproblem,
+    scale: &[f64],
+    viol: f64,
+    stop: Hook<bool>,
+) -> Option<(M::State, f64, f64)> {
+    let n = sub.gradient.len();
+    let projection = Subproblem {
+        hessian: DMatrix::from_diagonal(&DVector::from_iterator(n, scale.iter().map(|s| 1.0 / (s * s)))),
+        gradient: DVector::zeros(n),
+        linear: sub.linear.clone(),
+        cones: sub.cones.clone(),
+    };
+    let d = solve_subproblem(&projection, scale, MAX_RADIUS, MU_MIN, stop)?;
+    let trial = model.retract(state, d.as_slice());
+    let (f_new, viol_new) = model.evaluate(&trial);
+    (f_new.is_finite() && viol_new < viol).then_some((trial, f_new, viol_new))
 }
 
 /// The QP: minimise 1/2 d^T (H + mu D) d + g^T d under the (tightened) linearised constraints and the box
