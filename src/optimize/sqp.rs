@@ -13,8 +13,10 @@
 //!
 //! Stops (stated tolerances): converged when an accepted step lowers the objective by less than `F_TOL` relative, or
 //! reaches the model's objective target, with all constraints met to `VIOLATION_TOL`, or when no damping or box
-//! lets a step lower the objective (box below `MIN_RADIUS` or mu above `MU_MAX`); otherwise at the iteration or time budget, or on cancel. Never returns a state with a
-//! non-finite objective: the start is checked, and a trial that is not finite is rejected.
+//! lets a step lower the objective (box below `MIN_RADIUS` or mu above `MU_MAX`) and the constraints hold (a point
+//! left within the slack first gets a feasibility-restoration step); otherwise at the iteration or time budget, or
+//! on cancel. Never returns a state with a non-finite objective: the start is checked, and a trial that is not
+//! finite is rejected.
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
@@ -37,19 +39,21 @@ pub const CONSTRAINT_MARGIN: f64 = 2e-2;
 pub fn tightened(tolerance: f64) -> f64 {
     tolerance * (1.0 - CONSTRAINT_MARGIN)
 }
+
 /// Share of the predicted decrease a step must achieve to be taken.
 pub const ACCEPT_RATIO: f64 = 1e-4;
 /// Levenberg-Marquardt damping, relative to the Gauss-Newton diagonal: start and floor.
 const MU_START: f64 = 1e-3;
 const MU_MIN: f64 = 1e-8;
 pub const MU_MAX: f64 = 1e12;
+/// Safeguard box radius (in units of each variable's step scale): start, largest, smallest.
 const START_RADIUS: f64 = 0.1;
+const MAX_RADIUS: f64 = 10.0;
+pub const MIN_RADIUS: f64 = 1e-9;
 /// Accuracy of the subproblem solutions.
 const QP_TOL: f64 = 1e-7;
 /// Fractions of a rejected step tried before a new subproblem.
 const LINE_SEARCH: [f64; 3] = [1.0, 0.5, 0.25];
-const MAX_RADIUS: f64 = 10.0;
-pub const MIN_RADIUS: f64 = 1e-9;
 
 /// A linear inequality sum_k a_k d_k <= b on the step d (the model tightens b).
 #[derive(Clone, Debug)]
