@@ -164,6 +164,16 @@ fn the_solver_finds_known_optima_of_small_constrained_problems() {
 }
 
 #[test]
+fn a_point_stuck_just_outside_its_constraints_is_restored() {
+    // The optimum of |x - a|^2 on the unit ball is a/|a|; start just outside it (violation 5e-4, within the slack a
+    // step may leave): every step inwards raises the objective, so only feasibility restoration can finish.
+    let toy = Toy { a: vec![3.0, 4.0], linear: vec![], ball: Some((vec![0.0, 0.0], 1.0)) };
+    let out = sqp::solve(&toy, vec![0.6 * 1.0005, 0.8 * 1.0005], &options(20), &mut |_| {});
+    assert_eq!(out.status, Status::Converged);
+    assert_eq!(out.max_violation, 0.0);
+}
+
+#[test]
 fn a_budget_of_zero_iterations_returns_the_start() {
     let toy = Toy { a: vec![1.0, 2.0], linear: vec![], ball: None };
     let out = sqp::solve(&toy, vec![0.5, 0.5], &options(0), &mut |_| {});
