@@ -244,7 +244,9 @@ pub fn solve<M: Model>(
         let accepted = match accepted {
             // Stationary but slightly infeasible (within the slack the iterations allow): restore feasibility with
             // the smallest step that meets the linearised constraints, whatever it does to the objective.
-            None if viol > VIOLATION_TOL => restore(model, &state, &sub, &scale, viol, stopper.clone()),
+            None if viol > VIOLATION_TOL && viol <= VIOLATION_SLACK => {
+                restore(model, &state, &sub, &scale, viol, stopper.clone())
+            }
             other => other,
         };
         let Some((trial, f_new, viol_new)) = accepted else {
