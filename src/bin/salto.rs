@@ -374,7 +374,9 @@ fn cmd_optimize(args: &Args) -> Result<(), Failure> {
         println!("  objective        {:.4e} -> {:.4e}", r.objective_before, r.objective_after);
         println!("  mean root wrench {:.3} -> {:.3}", r.mean_root_wrench_before, r.mean_root_wrench_after);
         println!("  max violation    {:.2e}", r.max_violation);
-        println!("  keyframe times   {:?}", r.keyframe_times_after);
+        let times = |t: &[f64]| t.iter().map(|x| format!("{x:.3}")).collect::<Vec<_>>().join(" ");
+        println!("  keyframe times   {} s", times(&r.keyframe_times_before));
+        println!("              ->   {} s", times(&r.keyframe_times_after));
     }
     Ok(())
 }
