@@ -6,6 +6,7 @@
 // The algorithms walk the body tree by segment index across several parallel arrays; index loops say that best.
 #![allow(clippy::needless_range_loop)]
 
+pub mod analysis;
 pub mod api;
 pub mod curve;
 pub mod dynamics;

@@ -220,3 +220,25 @@ fn bad_optimiser_options_are_refused() {
     assert!(one_line_error(&["optimize", "M1", "--max-iter", "lots"]).contains("--max-iter"));
     assert!(one_line_error(&["robustness", "--trials", "0"]).contains("--trials"));
 }
+
+#[test]
+fn compare_of_a_body_with_itself_changes_nothing() {
+    let dir = std::env::temp_dir().join(format!("salto-cli-compare-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let same = dir.join("same.json");
+    std::fs::write(&same, salto::model::ParameterSet::default().to_json()).unwrap();
+    let v =
+        json(&["compare", "M1", "--params-b", same.to_str().unwrap(), "--joint", "hip_r", "--samples", "5", "--json"]);
+    assert_eq!(v["joint"], "thigh_r");
+    assert_eq!(v["samples"].as_array().unwrap().len(), 5);
+    assert_eq!(v["summary"]["ratio_mean_force"].as_f64(), Some(1.0));
+    assert!(one_line_error(&["compare", "M1", "--params-b", same.to_str().unwrap(), "--joint", "tail"])
+        .contains("unknown joint"));
+    assert!(one_line_error(&["compare", "M1", "--joint", "hip_r"]).contains("--params-b"));
+    let thigh = json(&["params", "--preset", "thigh+50"]);
+    let m = |v: &Value, name: &str| {
+        v["segments"].as_array().unwrap().iter().find(|s| s["name"] == name).unwrap()["mass"].as_f64().unwrap()
+    };
+    assert_eq!((m(&thigh, "thigh_l"), m(&thigh, "shank_l")), (15.0, 3.2));
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -261,3 +261,29 @@ fn the_one_pass_root_wrench_equals_full_inverse_dynamics() {
         }
     }
 }
+
+#[test]
+fn joint_loads_scale_with_mass_when_the_proportions_stay() {
+    // Doubling every mass and inertia leaves the motion (centre of mass, root translation) unchanged and doubles
+    // every force and moment; thighs +50% change the thigh's load more than the upper arm's.
+    use salto::analysis::{compare_loads, joint_by_name, joint_load};
+    let p = ParameterSet::default();
+    let mut doubled = p.clone();
+    for s in &mut doubled.segments {
+        s.mass *= 2.0;
+        s.inertia = s.inertia.map(|i| i * 2.0);
+    }
+    let m = salto::motion::library_move("M7").unwrap();
+    let load = |p: &ParameterSet, joint: &str| {
+        let b = Body::new(p).unwrap();
+        let motion = salto::motion::Motion::interpolate(&m, &b).unwrap();
+        joint_load(&b, &motion, joint_by_name(joint).unwrap(), 21)
+    };
+    let (_, s) = compare_loads(&load(&p, "hip_r"), &load(&doubled, "thigh_r"));
+    assert!((s.ratio_mean_force - 2.0).abs() < 1e-9 && (s.ratio_mean_moment - 2.0).abs() < 1e-9, "{s:?}");
+    let thigh = p.with_thighs_scaled(1.5).unwrap();
+    let (_, hip) = compare_loads(&load(&p, "thigh_r"), &load(&thigh, "thigh_r"));
+    let (_, arm) = compare_loads(&load(&p, "upper_arm_r"), &load(&thigh, "upper_arm_r"));
+    assert!(hip.ratio_mean_force - 1.0 > 2.0 * (arm.ratio_mean_force - 1.0).abs(), "{hip:?} {arm:?}");
+    assert!(joint_by_name("tail").is_err() && joint_by_name("abdomen").is_err());
+}

@@ -28,7 +28,9 @@ const USAGE: &str = "usage:
   salto table1 [--max-iter N] [--json]                   all seven moves optimised, beside the paper's Table 1
   salto robustness [--trials N] [--seed S] [--max-iter N] [--json]
                                                          both models under random mass and timing errors
-  salto params                                           print the default parameter set (salto-params/1)
+  salto compare MOVE [--params A] --params-b B --joint NAME [--optimized] [--samples N] [--json]
+                                                         one joint's force and moment for two bodies
+  salto params [--preset paper|thigh+50]                 print a parameter set (salto-params/1)
   salto bench [--repeat N]                               time inverse dynamics and the objective of M7
 MOVE is a move id (M1..M7) or the path of a move file (salto-move/1).";
 
@@ -58,8 +60,19 @@ struct Args {
 }
 
 /// Flags that take a value.
-const VALUE_FLAGS: [&str; 8] =
-    ["--params", "--samples", "--repeat", "--max-iter", "--model", "--epsilon", "--trials", "--seed"];
+const VALUE_FLAGS: [&str; 11] = [
+    "--params",
+    "--samples",
+    "--repeat",
+    "--max-iter",
+    "--model",
+    "--epsilon",
+    "--trials",
+    "--seed",
+    "--params-b",
+    "--joint",
+    "--preset",
+];
 const SWITCH_FLAGS: [&str; 2] = ["--json", "--optimized"];
 
 impl Args {
@@ -382,8 +395,77 @@ fn cmd_optimize(args: &Args) -> Result<(), Failure> {
 }
 
 fn cmd_params(args: &Args) -> Result<(), Failure> {
-    args.allow(&["--json"])?;
-    println!("{}", ParameterSet::default().to_json());
+    args.allow(&["--json", "--preset"])?;
+    let p = match args.value("--preset") {
+        None | Some("paper") => ParameterSet::default(),
+        Some("thigh+50") => ParameterSet::default().with_thighs_scaled(1.5).or_else(|e| fail(e.to_string()))?,
+        Some(other) => return usage(format!("--preset must be paper or thigh+50, got '{other}'")),
+    };
+    println!("{}", p.to_json());
+    Ok(())
+}
+
+fn read_params(path: &str) -> Result<ParameterSet, Failure> {
+    let text = std::fs::read_to_string(path).or_else(|e| fail(format!("cannot read '{path}': {e}")))?;
+    ParameterSet::from_json(&text).or_else(|e| fail(format!("parameter file '{path}': {e}")))
+}
+
+#[derive(Serialize)]
+struct CompareReport {
+    #[serde(rename = "move")]
+    move_id: String,
+    joint: String,
+    optimized: bool,
+    samples: Vec<salto::analysis::LoadSample>,
+    summary: salto::analysis::LoadSummary,
+}
+
+fn cmd_compare(args: &Args) -> Result<(), Failure> {
+    args.allow(&["--json", "--params", "--params-b", "--joint", "--optimized", "--samples", "--max-iter"])?;
+    let m = load_move(args.one_positional("MOVE")?)?;
+    let samples = args.count("--samples", DEFAULT_EXPORT_SAMPLES, MAX_EXPORT_SAMPLES)?;
+    let joint_name = args.value("--joint").map_or_else(|| usage("missing --joint NAME"), Ok)?;
+    let joint = salto::analysis::joint_by_name(joint_name).or_else(usage)?;
+    let params_a = load_params(args)?;
+    let params_b = read_params(args.value("--params-b").map_or_else(|| usage("missing --params-b FILE"), Ok)?)?;
+    let mut loads = vec![];
+    for p in [&params_a, &params_b] {
+        let body = Body::new(p).or_else(|e| fail(e.to_string()))?;
+        let motion = if args.has("--optimized") {
+            optimize_paper(&m, &body, &solver_options(args)?, &mut print_progress).or_else(fail)?.after
+        } else {
+            Motion::interpolate(&m, &body).or_else(fail)?
+        };
+        loads.push(salto::analysis::joint_load(&body, &motion, joint, samples));
+    }
+    let (samples, summary) = salto::analysis::compare_loads(&loads[0], &loads[1]);
+    let r = CompareReport {
+        move_id: m.spec.id.clone(),
+        joint: salto::model::SEGMENT_NAMES[joint].to_owned(),
+        optimized: args.has("--optimized"),
+        samples,
+        summary,
+    };
+    if args.has("--json") {
+        print_json(&r);
+    } else {
+        let s = &r.summary;
+        println!(
+            "{} ({}), joint {} ({} motion)",
+            m.spec.name,
+            r.move_id,
+            r.joint,
+            if r.optimized { "optimised" } else { "interpolated" }
+        );
+        println!(
+            "  force  mean {:.1} -> {:.1} N (x{:.3}), peak {:.1} -> {:.1} N",
+            s.mean_force_a, s.mean_force_b, s.ratio_mean_force, s.peak_force_a, s.peak_force_b
+        );
+        println!(
+            "  moment mean {:.2} -> {:.2} N m (x{:.3}), peak {:.2} -> {:.2} N m",
+            s.mean_moment_a, s.mean_moment_b, s.ratio_mean_moment, s.peak_moment_a, s.peak_moment_b
+        );
+    }
     Ok(())
 }
 
@@ -450,6 +532,7 @@ fn run(raw: &[String]) -> Result<(), Failure> {
         "optimize" => cmd_optimize(&args),
         "table1" => cmd_table1(&args),
         "robustness" => cmd_robustness(&args),
+        "compare" => cmd_compare(&args),
         "bench" => cmd_bench(&args),
         "help" | "--help" | "-h" => {
             println!("{USAGE}");

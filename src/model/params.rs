@@ -165,6 +165,18 @@ impl ParameterSet {
             + [seg::SHANK_L, seg::THIGH_L, seg::PELVIS, seg::ABDOMEN, seg::THORAX, seg::HEAD].map(l).iter().sum::<f64>()
     }
 
+    /// The paper's second body (section 6.1): both thighs' mass and inertia times `factor` (1.5: "thigh +50%").
+    pub fn with_thighs_scaled(&self, factor: f64) -> Result<Self, ParamError> {
+        positive(None, "factor", factor)?;
+        let mut out = self.clone();
+        for s in out.segments.iter_mut().filter(|s| s.name.starts_with("thigh")) {
+            s.mass *= factor;
+            s.inertia = s.inertia.map(|i| i * factor);
+        }
+        out.validate()?;
+        Ok(out)
+    }
+
     /// Nominal stature (m): the standing height scaled so that the default body measures `anthropometry::STATURE`
     /// (the model has no neck between C7 and the suprasternale, so its vertex sits a little low).
     pub fn stature(&self) -> f64 {
