@@ -22,13 +22,13 @@ fn one_line_error(args: &[&str]) -> String {
 }
 
 #[test]
-fn moves_lists_the_seven_moves() {
+fn moves_lists_the_seven_moves_and_the_dive() {
     let v = json(&["moves", "--json"]);
     let list = v.as_array().unwrap();
     let ids: Vec<&str> = list.iter().map(|m| m["id"].as_str().unwrap()).collect();
-    assert_eq!(ids, ["M1", "M2", "M3", "M4", "M5", "M6", "M7"]);
+    assert_eq!(ids, ["M1", "M2", "M3", "M4", "M5", "M6", "M7", "dive5m"]);
     let counts: Vec<u64> = list.iter().map(|m| m["keyframes"].as_u64().unwrap()).collect();
-    assert_eq!(counts, [5, 7, 8, 9, 11, 11, 13]);
+    assert_eq!(counts, [5, 7, 8, 9, 11, 11, 13, 10]);
     assert!(list.iter().all(|m| !m["name"].as_str().unwrap().is_empty()));
 }
 

@@ -6,7 +6,7 @@ use common::*;
 use salto::dynamics::{MotionSample, Workspace};
 use salto::math::{rotation_matrix, Mat3, Vec3};
 use salto::model::{joint_index, Body, ParameterSet};
-use salto::motion::{library_move, move_ids, Motion, Move};
+use salto::motion::{library_move, Motion, Move, PAPER_MOVES};
 use salto::objective::{evaluate, evaluate_with, SUBINTERVALS};
 use std::f64::consts::PI;
 
@@ -60,6 +60,8 @@ fn rotation_totals_match_the_move_names() {
         ("M5", 1.0, 1.5),
         ("M6", -1.75, 0.5),
         ("M7", 2.0, 1.5),
+        // The dive faces -z (its take-off velocity), so its forward somersault turns negatively about x.
+        ("dive5m", -1.5, 1.5),
     ];
     for (id, somersaults, twists) in expected {
         let (_, samples) = sampled(id, 2000);
@@ -108,7 +110,7 @@ fn twists_happen_with_a_straight_body_and_arms_in() {
 
 #[test]
 fn take_off_and_landing_are_upright_except_m6_on_the_back() {
-    for id in move_ids() {
+    for id in PAPER_MOVES {
         let (_, s) = sampled(id, 10);
         let tilt_from_vertical = |s: &MotionSample<f64>| {
             (rotation_matrix(&s.joints[0].q) * Vec3::y()).dot(&Vec3::y()).clamp(-1.0, 1.0).acos().to_degrees()
@@ -151,9 +153,9 @@ fn the_centre_of_mass_follows_the_ballistic_path() {
 
 #[test]
 fn the_moves_have_the_papers_keyframe_counts_and_take_off() {
-    let counts: Vec<usize> = move_ids().map(|id| library_move(id).unwrap().keyframe_count()).collect();
+    let counts: Vec<usize> = PAPER_MOVES.iter().map(|id| library_move(id).unwrap().keyframe_count()).collect();
     assert_eq!(counts, [5, 7, 8, 9, 11, 11, 13]);
-    for id in move_ids() {
+    for id in PAPER_MOVES {
         let m = library_move(id).unwrap();
         assert_eq!(m.spec.takeoff.com_position, [0.0, 1.0, 0.0]);
         assert_eq!(m.spec.takeoff.com_velocity, [0.15, 10.0, 0.15]);
@@ -200,4 +202,23 @@ fn objective_and_mean_wrench_agree_with_a_direct_sum() {
     // ~1e-3 only; the smooth |F|^2 of the objective converges much faster.
     assert!(((e.mean_root_wrench - mean) / mean).abs() < 2e-3, "{} vs {mean}", e.mean_root_wrench);
     assert!(e.mean_root_force < 1e-9, "the ballistic root translation leaves no net force");
+}
+
+#[test]
+fn the_dive_takes_off_from_the_platform_and_enters_the_water_head_first() {
+    // DESIGN.md section 6: M5 with its last two keyframes edited into an entry, 10 keyframes, take-off (0, 6, 0) m
+    // at (0, 4, -0.5) m/s.
+    let (m, s) = sampled("dive5m", 60);
+    assert_eq!(m.keyframe_count(), 10);
+    assert_eq!((m.spec.takeoff.com_position, m.spec.takeoff.com_velocity), ([0.0, 6.0, 0.0], [0.0, 4.0, -0.5]));
+    let long_axis = |s: &MotionSample<f64>| rotation_matrix(&s.joints[0].q) * Vec3::y();
+    assert!(long_axis(&s[0]).y > 0.99, "upright on the platform");
+    assert!(long_axis(s.last().unwrap()).y < -0.99, "vertical, head down at the entry");
+    let before_entry = rotation_matrix(&library_move("dive5m").unwrap().keys[8][0]) * Vec3::y();
+    assert!(before_entry.y.abs() < 0.2, "second-to-last keyframe nearly horizontal");
+    // The centre of mass ends about a metre above the water, moving away from the platform (-z).
+    let b = body();
+    let motion = Motion::interpolate(&m, &b).unwrap();
+    let end = body_com(&b, &motion.sample(&b, m.flight_time(), &mut Workspace::default()));
+    assert!((end.y - 1.0).abs() < 0.1 && end.z < -0.5, "{end:?}");
 }

@@ -265,3 +265,15 @@ fn the_classic_model_keeps_times_and_either_meets_its_bound_or_says_it_did_not()
         }
     }
 }
+
+#[test]
+fn the_dive_optimises_its_keyframe_times_within_its_constraints() {
+    let b = body();
+    let m = library_move("dive5m").unwrap();
+    let r = optimize_paper(&m, &b, &options(8), &mut |_| {}).unwrap().report;
+    assert!(r.objective_after < 0.5 * r.objective_before, "{} -> {}", r.objective_before, r.objective_after);
+    assert!(r.max_violation <= sqp::VIOLATION_SLACK);
+    let moved = r.keyframe_times_after.iter().zip(&r.keyframe_times_before).any(|(a, b)| (a - b).abs() > 1e-3);
+    assert!(moved, "keyframe times change: {:?}", r.keyframe_times_after);
+    assert_eq!((r.keyframe_times_after[0], r.keyframe_times_after[9]), (0.0, 1.5));
+}

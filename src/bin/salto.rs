@@ -7,7 +7,7 @@ use salto::api::{eval_report, list_moves};
 use salto::dynamics::{rnea, Workspace};
 use salto::io::export_trajectory;
 use salto::model::{Body, ParameterSet};
-use salto::motion::{library_move, move_ids, Motion, Move};
+use salto::motion::{library_move, Motion, Move, PAPER_MOVES};
 use salto::objective::{evaluate, quadrature_nodes};
 use salto::optimize::paper_table::{paper_row, PaperRow};
 use salto::optimize::run::{
@@ -19,7 +19,7 @@ use serde::Serialize;
 use std::sync::Arc;
 
 const USAGE: &str = "usage:
-  salto moves [--json]                                   list the seven moves
+  salto moves [--json]                                   list the moves (the seven of the paper, the dive)
   salto eval MOVE [--params FILE] [--json]               objective of the keyframe-interpolated motion
   salto export MOVE [--optimized] [--samples N] [--params FILE] --json
                                                          the body and the sampled motion (salto-trajectory/1)
@@ -32,7 +32,7 @@ const USAGE: &str = "usage:
                                                          one joint's force and moment for two bodies
   salto params [--preset paper|thigh+50]                 print a parameter set (salto-params/1)
   salto bench [--repeat N]                               time inverse dynamics and the objective of M7
-MOVE is a move id (M1..M7) or the path of a move file (salto-move/1).";
+MOVE is a move id (M1..M7, dive5m) or the path of a move file (salto-move/1).";
 
 /// Default number of samples of `export`.
 const DEFAULT_EXPORT_SAMPLES: usize = 101;
@@ -259,7 +259,7 @@ fn cmd_table1(args: &Args) -> Result<(), Failure> {
     }
     let body = Body::new(&ParameterSet::default()).or_else(|e| fail(e.to_string()))?;
     let mut rows = vec![];
-    for id in move_ids() {
+    for id in PAPER_MOVES {
         let m = library_move(id).or_else(fail)?;
         eprintln!("{id}: {}", m.spec.name);
         let r = optimize_paper(&m, &body, &solver_options(args)?, &mut print_progress).or_else(fail)?.report;

@@ -7,6 +7,6 @@ pub mod move_file;
 pub mod trajectory;
 
 pub use com_path::ComPath;
-pub use library::{library_move, move_ids};
+pub use library::{library_move, move_ids, PAPER_MOVES};
 pub use move_file::{Move, MoveSpec};
 pub use trajectory::Motion;

@@ -8,7 +8,7 @@ use serde::Serialize;
 use super::run::{optimize_move, ModelChoice};
 use super::sqp::{Options, VIOLATION_TOL};
 use crate::model::{Body, ParameterSet};
-use crate::motion::{library_move, move_ids, Move};
+use crate::motion::{library_move, Move, PAPER_MOVES};
 
 pub const MASS_SPREAD: f64 = 0.3;
 pub const TIME_SPREAD: f64 = 0.2;
@@ -96,7 +96,7 @@ pub fn robustness(
     let mut choices = vec![ModelChoice::Paper];
     choices.extend(CLASSIC_EPSILONS.iter().map(|&epsilon| ModelChoice::Classic { epsilon }));
     let mut rows = vec![];
-    for (mi, id) in move_ids().enumerate() {
+    for (mi, &id) in PAPER_MOVES.iter().enumerate() {
         let m = library_move(id)?;
         // The same perturbed trials for every model.
         let perturbed: Vec<(Body, Move)> = (0..trials)
