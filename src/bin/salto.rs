@@ -3,7 +3,7 @@
 use std::process::ExitCode;
 use std::time::Instant;
 
-use salto::api::{eval_report, list_moves};
+use salto::api::{eval_report, list_moves, DEFAULT_SAMPLES, MAX_SAMPLES};
 use salto::dynamics::{rnea, Workspace};
 use salto::io::export_trajectory;
 use salto::model::{Body, ParameterSet};
@@ -31,13 +31,8 @@ const USAGE: &str = "usage:
   salto compare MOVE [--params A] --params-b B --joint NAME [--optimized] [--samples N] [--json]
                                                          one joint's force and moment for two bodies
   salto params [--preset paper|thigh+50]                 print a parameter set (salto-params/1)
-  salto bench [--repeat N]                               time inverse dynamics and the objective of M7
+  salto bench [--repeat N]                               time inverse dynamics, the objective, a Jacobian
 MOVE is a move id (M1..M7, dive5m) or the path of a move file (salto-move/1).";
-
-/// Default number of samples of `export`.
-const DEFAULT_EXPORT_SAMPLES: usize = 101;
-/// Largest sample count `export` accepts (keeps the output within a few hundred megabytes).
-const MAX_EXPORT_SAMPLES: usize = 100_000;
 
 /// A command-line failure: the message and whether it was a usage mistake.
 struct Failure {
@@ -132,13 +127,7 @@ impl Args {
 }
 
 fn load_params(args: &Args) -> Result<ParameterSet, Failure> {
-    match args.value("--params") {
-        None => Ok(ParameterSet::default()),
-        Some(path) => {
-            let text = std::fs::read_to_string(path).or_else(|e| fail(format!("cannot read '{path}': {e}")))?;
-            ParameterSet::from_json(&text).or_else(|e| fail(format!("parameter file '{path}': {e}")))
-        }
-    }
+    args.value("--params").map_or_else(|| Ok(ParameterSet::default()), read_params)
 }
 
 /// A library move by id, or a move file by path.
@@ -201,7 +190,7 @@ fn cmd_eval(args: &Args) -> Result<(), Failure> {
 
 fn cmd_export(args: &Args) -> Result<(), Failure> {
     args.allow(&["--json", "--params", "--samples", "--optimized", "--max-iter"])?;
-    let samples = args.count("--samples", DEFAULT_EXPORT_SAMPLES, MAX_EXPORT_SAMPLES)?;
+    let samples = args.count("--samples", DEFAULT_SAMPLES, MAX_SAMPLES)?;
     let (m, body, mut motion) = setup(args, args.one_positional("MOVE")?)?;
     if args.has("--optimized") {
         motion = optimize_paper(&m, &body, &solver_options(args)?, &mut print_progress).or_else(fail)?.after;
@@ -423,7 +412,7 @@ struct CompareReport {
 fn cmd_compare(args: &Args) -> Result<(), Failure> {
     args.allow(&["--json", "--params", "--params-b", "--joint", "--optimized", "--samples", "--max-iter"])?;
     let m = load_move(args.one_positional("MOVE")?)?;
-    let samples = args.count("--samples", DEFAULT_EXPORT_SAMPLES, MAX_EXPORT_SAMPLES)?;
+    let samples = args.count("--samples", DEFAULT_SAMPLES, MAX_SAMPLES)?;
     let joint_name = args.value("--joint").map_or_else(|| usage("missing --joint NAME"), Ok)?;
     let joint = salto::analysis::joint_by_name(joint_name).or_else(usage)?;
     let params_a = load_params(args)?;
