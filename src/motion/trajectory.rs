@@ -31,9 +31,27 @@ pub fn sample_motion<T: Real>(
     t: T,
     ws: &mut Workspace<T>,
 ) -> MotionSample<T> {
+    complete_sample(body, curve_states(knots, curves, t), path, t, ws)
+}
+
+/// Every joint's state at time t from its curve.
+pub fn curve_states<T: Real>(knots: &Knots<T>, curves: &[QuatCurve<T>; NSEG], t: T) -> [JointState<T>; NSEG] {
     let basis = knots.cumulative(t);
-    let joints = std::array::from_fn(|j| curves[j].eval(&basis));
-    complete_sample(body, joints, path, t, ws)
+    std::array::from_fn(|j| curves[j].eval(&basis))
+}
+
+/// The joints' states with the root held at the origin, at rest, and the centre of mass's position, velocity and
+/// acceleration that the rotations alone produce; `ws.kin` holds that forward pass afterwards.
+fn rest_pass<T: Real>(
+    body: &Body<T>,
+    joints: [JointState<T>; NSEG],
+    ws: &mut Workspace<T>,
+) -> (MotionSample<T>, [crate::math::Vec3<T>; 3]) {
+    let mut s = MotionSample::rest();
+    s.joints = joints;
+    forward_pass(body, &s, Gravity::Excluded, &mut ws.kin);
+    let com = centre_of_mass(body, &ws.kin);
+    (s, com)
 }
 
 /// The full state at time t from the joints' states: adds the root translation that puts the centre of mass on
@@ -45,11 +63,7 @@ pub fn complete_sample<T: Real>(
     t: T,
     ws: &mut Workspace<T>,
 ) -> MotionSample<T> {
-    let mut s = MotionSample::rest();
-    s.joints = joints;
-    // Root at the origin, at rest: the centre of mass then moves by the rotations alone.
-    forward_pass(body, &s, Gravity::Excluded, &mut ws.kin);
-    let [c, cv, ca] = centre_of_mass(body, &ws.kin);
+    let (mut s, [c, cv, ca]) = rest_pass(body, joints, ws);
     s.root_position = path.position(t) - c;
     s.root_velocity = path.velocity(t) - cv;
     s.root_acceleration = path.acceleration - ca;
@@ -68,10 +82,7 @@ pub fn root_wrench<T: Real>(
     path: &ComPath<T>,
     ws: &mut Workspace<T>,
 ) -> Wrench<T> {
-    let mut s = MotionSample::rest();
-    s.joints = joints;
-    forward_pass(body, &s, Gravity::Excluded, &mut ws.kin);
-    let [_, _, ca] = centre_of_mass(body, &ws.kin);
+    let (_, [_, _, ca]) = rest_pass(body, joints, ws);
     let shift = path.acceleration - ca - body.gravity;
     for i in 0..NSEG {
         let local = ws.kin.rot_world[i].transpose() * shift;
@@ -93,8 +104,7 @@ impl<T: Real> Motion<T> {
 
     /// The joints' states at time t.
     pub fn joint_states(&self, t: T) -> [JointState<T>; NSEG] {
-        let basis = self.knots.cumulative(t);
-        std::array::from_fn(|j| self.curves[j].eval(&basis))
+        curve_states(&self.knots, &self.curves, t)
     }
 
     /// The full state at time t (see [`sample_motion`]).
