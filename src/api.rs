@@ -11,6 +11,7 @@ use crate::optimize::paper_model_size;
 use crate::optimize::run::{optimize_move, ModelChoice, OptimizeReport};
 use crate::optimize::sqp::{Options, Progress};
 use crate::optimize::MotionState;
+use crate::view::{view_data, ViewData};
 
 /// Default number of trajectory samples in a response.
 pub const DEFAULT_SAMPLES: usize = 101;
@@ -97,17 +98,20 @@ pub struct Request {
 pub struct EvalResponse {
     pub report: EvalReport,
     pub trajectory: TrajectoryExport,
+    pub view: ViewData,
 }
 
 #[derive(Clone, Debug, Serialize)]
 pub struct OptimizeResponse {
     pub report: OptimizeReport,
     pub trajectory: TrajectoryExport,
+    pub view: ViewData,
 }
 
 /// A parsed and checked request: the move, the body and the sample count.
 pub struct Prepared {
     pub m: Move,
+    pub params: ParameterSet,
     pub body: Body,
     pub samples: usize,
     pub request: Request,
@@ -129,7 +133,7 @@ pub fn prepare(request_json: &str) -> Result<Prepared, String> {
     if !(2..=MAX_SAMPLES).contains(&samples) {
         return Err(format!("samples must be from 2 to {MAX_SAMPLES}, got {samples}"));
     }
-    Ok(Prepared { m, body, samples, request })
+    Ok(Prepared { m, params, body, samples, request })
 }
 
 /// The keyframe interpolation of the requested move: its numbers and its sampled trajectory.
@@ -139,6 +143,7 @@ pub fn evaluate_request(request_json: &str) -> Result<EvalResponse, String> {
     Ok(EvalResponse {
         report: eval_report(&p.m, &p.body, &motion),
         trajectory: export_trajectory(&p.m.spec.id, &p.body, &motion, p.samples),
+        view: view_data(&p.body, &p.params, &motion, p.samples),
     })
 }
 
@@ -166,10 +171,107 @@ pub const DEFAULT_EPSILON: f64 = 100.0;
 pub fn optimize_request(
     request_json: &str,
     options: &Options,
-    progress: &mut dyn FnMut(&Progress<MotionState>),
+    progress: &mut dyn FnMut(&Progress<MotionState>, &Prepared),
 ) -> Result<OptimizeResponse, String> {
     let p = prepare(request_json)?;
     let choice = model_choice(p.request.model.as_deref(), p.request.epsilon)?;
-    let r = optimize_move(&p.m, &p.body, choice, options, progress)?;
-    Ok(OptimizeResponse { trajectory: export_trajectory(&p.m.spec.id, &p.body, &r.after, p.samples), report: r.report })
+    let mut report_progress = |s: &Progress<MotionState>| progress(s, &p);
+    let r = optimize_move(&p.m, &p.body, choice, options, &mut report_progress)?;
+    Ok(OptimizeResponse {
+        trajectory: export_trajectory(&p.m.spec.id, &p.body, &r.after, p.samples),
+        view: view_data(&p.body, &p.params, &r.after, p.samples),
+        report: r.report,
+    })
+}
+
+/// Samples in the motion snapshots that progress reports carry.
+pub const PROGRESS_VIEW_SAMPLES: usize = 61;
+
+/// One progress report: `{"iteration", "objective", "max_violation", "elapsed"}`, plus `"view"` (the current
+/// motion, [`PROGRESS_VIEW_SAMPLES`] samples) when `with_view`.
+pub fn progress_json(s: &Progress<MotionState>, p: &Prepared, with_view: bool) -> String {
+    let mut v = serde_json::json!({
+        "iteration": s.iteration,
+        "objective": s.objective,
+        "max_violation": s.max_violation,
+        "elapsed": s.elapsed,
+    });
+    if with_view {
+        let view = view_data(&p.body, &p.params, &s.state.motion(), PROGRESS_VIEW_SAMPLES);
+        v["view"] = serde_json::to_value(view).unwrap_or(serde_json::Value::Null);
+    }
+    v.to_string()
+}
+
+/// A library move written out in full (`salto-move/1`), for the page's editors.
+pub fn move_spec(id: &str) -> Result<MoveSpec, String> {
+    Ok(library_move(id)?.spec)
+}
+
+/// What the page asks of a parameter set: a preset (`"paper"`, `"thigh+50"`), or a set to check (`params`),
+/// optionally scaled to a stature and mass.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParamsRequest {
+    #[serde(default)]
+    pub preset: Option<String>,
+    #[serde(default)]
+    pub params: Option<serde_json::Value>,
+    #[serde(default)]
+    pub height: Option<f64>,
+    #[serde(default)]
+    pub mass: Option<f64>,
+}
+
+/// A parameter problem as data, so the page can show it next to the field it names.
+#[derive(Clone, Debug, Serialize)]
+pub struct ParamsProblem {
+    pub segment: Option<String>,
+    pub field: String,
+    pub message: String,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct ParamsResponse {
+    /// The valid set, or `None` with `problem` set.
+    pub params: Option<ParameterSet>,
+    pub total_mass: Option<f64>,
+    pub stature: Option<f64>,
+    pub problem: Option<ParamsProblem>,
+}
+
+fn params_outcome(p: Result<ParameterSet, crate::model::ParamError>) -> ParamsResponse {
+    match p {
+        Ok(p) => ParamsResponse {
+            total_mass: Some(p.total_mass()),
+            stature: Some(p.stature()),
+            params: Some(p),
+            problem: None,
+        },
+        Err(e) => ParamsResponse {
+            params: None,
+            total_mass: None,
+            stature: None,
+            problem: Some(ParamsProblem { message: e.to_string(), segment: e.segment, field: e.field }),
+        },
+    }
+}
+
+/// Presets, checks and scaling of parameter sets. A malformed request is an `Err`; an impossible body is an
+/// `Ok` response carrying the problem.
+pub fn params_request(request_json: &str) -> Result<ParamsResponse, String> {
+    let r: ParamsRequest = serde_json::from_str(request_json).map_err(|e| format!("request: {e}"))?;
+    let base = match (r.preset.as_deref(), &r.params) {
+        (Some(_), Some(_)) => return Err("give a preset or params, not both".into()),
+        (Some("paper"), None) | (None, None) => Ok(ParameterSet::default()),
+        (Some("thigh+50"), None) => ParameterSet::default().with_thighs_scaled(1.5),
+        (Some(other), None) => return Err(format!("preset must be paper or thigh+50, got '{other}'")),
+        (None, Some(v)) => ParameterSet::from_json(&v.to_string()),
+    };
+    let scaled = match (r.height, r.mass) {
+        (None, None) => base,
+        (Some(h), Some(m)) => base.and_then(|p| p.scaled(h, m)),
+        _ => return Err("scaling needs both height and mass".into()),
+    };
+    Ok(params_outcome(scaled))
 }

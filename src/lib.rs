@@ -17,5 +17,6 @@ pub mod motion;
 pub mod objective;
 pub mod optimize;
 pub mod spatial;
+pub mod view;
 #[cfg(target_arch = "wasm32")]
 pub mod web;

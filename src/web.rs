@@ -10,7 +10,11 @@ use wasm_bindgen::prelude::*;
 
 use crate::api;
 use crate::optimize::run::DEFAULT_MAX_ITERATIONS;
-use crate::optimize::sqp::Options;
+use crate::optimize::sqp::{Options, Progress};
+use crate::optimize::MotionState;
+
+/// Seconds between motion snapshots in the progress reports.
+const VIEW_INTERVAL: f64 = 0.4;
 
 fn to_js<T: serde::Serialize>(value: Result<T, String>) -> Result<String, JsError> {
     let v = value.map_err(|e| JsError::new(&e))?;
@@ -23,15 +27,15 @@ pub fn moves() -> Result<String, JsError> {
     to_js(api::list_moves())
 }
 
-/// `{"report", "trajectory"}` of the keyframe interpolation for a request `{"move", "params"?, "samples"?}`.
+/// `{"report", "trajectory", "view"}` of the keyframe interpolation for a request `{"move", "params"?, "samples"?}`.
 #[wasm_bindgen]
 pub fn evaluate(request: &str) -> Result<String, JsError> {
     to_js(api::evaluate_request(request))
 }
 
 /// Optimises a request `{"move", "params"?, "samples"?, "model"?, "epsilon"?}`; calls `on_progress` with a JSON
-/// string `{"iteration", "objective", "max_violation", "elapsed"}` after every iteration and returns
-/// `{"report", "trajectory"}`.
+/// string `{"iteration", "objective", "max_violation", "elapsed", "view"?}` after every iteration and returns
+/// `{"report", "trajectory", "view"}`.
 #[wasm_bindgen]
 pub fn optimize(request: &str, on_progress: &js_sys::Function) -> Result<String, JsError> {
     let options = Options {
@@ -40,13 +44,29 @@ pub fn optimize(request: &str, on_progress: &js_sys::Function) -> Result<String,
         clock: Arc::new(|| js_sys::Date::now() / 1000.0),
         cancel: Arc::new(|| false),
     };
-    let mut progress = |p: &crate::optimize::sqp::Progress<crate::optimize::MotionState>| {
-        let line = format!(
-            "{{\"iteration\":{},\"objective\":{},\"max_violation\":{},\"elapsed\":{}}}",
-            p.iteration, p.objective, p.max_violation, p.elapsed
-        );
+    // The current motion rides along at most every VIEW_INTERVAL seconds so the page can show it improving.
+    let mut last_view = f64::NEG_INFINITY;
+    let mut progress = |s: &Progress<MotionState>, p: &api::Prepared| {
+        let with_view = s.elapsed - last_view >= VIEW_INTERVAL;
+        if with_view {
+            last_view = s.elapsed;
+        }
+        let line = api::progress_json(s, p, with_view);
         // A throwing callback must not stop the optimisation.
         let _ = on_progress.call1(&JsValue::NULL, &JsValue::from_str(&line));
     };
     to_js(api::optimize_request(request, &options, &mut progress))
+}
+
+/// A library move written out in full (`salto-move/1` JSON).
+#[wasm_bindgen]
+pub fn move_spec(id: &str) -> Result<String, JsError> {
+    to_js(api::move_spec(id))
+}
+
+/// Parameter presets, checks and scaling: a request `{"preset"?, "params"?, "height"?, "mass"?}` gives
+/// `{"params", "total_mass", "stature", "problem"}` (`problem`: `{"segment", "field", "message"}` or null).
+#[wasm_bindgen]
+pub fn params(request: &str) -> Result<String, JsError> {
+    to_js(api::params_request(request))
 }

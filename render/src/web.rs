@@ -1,0 +1,86 @@
+//! The page's handle on the renderer (wasm-bindgen). Every setter checks its input and throws an Error naming
+//! the problem; nothing panics on bad data.
+
+use glam::Vec3;
+use wasm_bindgen::prelude::*;
+
+use crate::camera::Orbit;
+use crate::gpu::Gpu;
+use crate::scene::{Athlete, Environment, Scene};
+
+#[wasm_bindgen]
+pub struct Renderer {
+    gpu: Gpu,
+    scene: Scene,
+    orbit: Orbit,
+}
+
+fn slot_index(slot: usize) -> Result<usize, JsError> {
+    if slot < 2 {
+        Ok(slot)
+    } else {
+        Err(JsError::new(&format!("athlete slot must be 0 or 1, got {slot}")))
+    }
+}
+
+#[wasm_bindgen]
+impl Renderer {
+    /// Opens the canvas: WebGPU when the browser gives an adapter, else WebGL2.
+    pub async fn create(canvas: web_sys::HtmlCanvasElement) -> Result<Renderer, JsError> {
+        let gpu = Gpu::new(canvas).await.map_err(|e| JsError::new(&e))?;
+        Ok(Renderer { gpu, scene: Scene::default(), orbit: Orbit::default() })
+    }
+
+    /// "WebGPU" or "WebGL2".
+    pub fn backend(&self) -> String {
+        self.gpu.backend.to_owned()
+    }
+
+    pub fn adapter(&self) -> String {
+        self.gpu.adapter.clone()
+    }
+
+    /// One body in a slot (0: the athlete, 1: a second one to compare): its solids and its current poses.
+    pub fn set_athlete(&mut self, slot: usize, shapes: &[f32], poses: &[f32]) -> Result<(), JsError> {
+        let slot = slot_index(slot)?;
+        self.scene.athletes[slot] = Some(Athlete::new(shapes, poses).map_err(|e| JsError::new(&e))?);
+        Ok(())
+    }
+
+    pub fn clear_athlete(&mut self, slot: usize) -> Result<(), JsError> {
+        self.scene.athletes[slot_index(slot)?] = None;
+        Ok(())
+    }
+
+    /// Keyframe poses drawn faintly with the first athlete's solids.
+    pub fn set_ghosts(&mut self, poses: &[f32]) {
+        self.scene.ghosts = poses.to_vec();
+    }
+
+    /// Centre-of-mass path, points x 3.
+    pub fn set_path(&mut self, points: &[f32]) {
+        self.scene.path = points.to_vec();
+    }
+
+    /// "trampoline" or "dive".
+    pub fn set_scene(&mut self, name: &str) -> Result<(), JsError> {
+        self.scene.environment = Environment::parse(name).map_err(|e| JsError::new(&e))?;
+        Ok(())
+    }
+
+    pub fn set_camera(&mut self, yaw: f32, pitch: f32, distance: f32, tx: f32, ty: f32, tz: f32) {
+        let target = Vec3::new(tx, ty, tz);
+        if [yaw, pitch, distance].iter().all(|v| v.is_finite()) && target.is_finite() {
+            self.orbit = Orbit::new(yaw, pitch, distance, target);
+        }
+    }
+
+    /// Drawing-buffer size in pixels (CSS size times device pixel ratio).
+    pub fn resize(&mut self, width: u32, height: u32) {
+        self.gpu.resize(width, height);
+    }
+
+    pub fn render(&mut self) -> Result<(), JsError> {
+        self.gpu.render(&self.scene, &self.orbit).map_err(|e| JsError::new(&e))
+    }
+}

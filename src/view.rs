@@ -1,0 +1,90 @@
+//! What the page's renderer draws, computed here so the browser repeats none of the kinematics: every segment's
+//! world pose per sample, the centre-of-mass path, the keyframe poses (ghosts), and a solid per segment sized from
+//! the body model. Single precision: it is for drawing only.
+
+use serde::Serialize;
+
+use crate::dynamics::kinematics::centre_of_mass;
+use crate::dynamics::{forward_pass, Gravity, Kinematics, MotionSample, Workspace};
+use crate::model::{Body, ParameterSet, NSEG, PARENT};
+use crate::motion::Motion;
+
+/// Floats per segment pose: world position of the segment frame's origin, world orientation `[w, x, y, z]`.
+pub const POSE_FLOATS: usize = 7;
+/// Floats per segment solid: ellipsoid centre in the segment frame, then its three semi-axes (x, y, z).
+pub const SHAPE_FLOATS: usize = 6;
+/// A solid's semi-axis is never longer than this share of its segment's length (the inertia-equivalent
+/// ellipsoid of a long segment would poke through the neighbouring joints).
+const MAX_AXIS_OVER_LENGTH: f64 = 0.55;
+
+#[derive(Clone, Debug, Serialize)]
+pub struct ViewData {
+    /// Sample times (s), evenly spaced from take-off to landing.
+    pub times: Vec<f64>,
+    /// samples x segments x [`POSE_FLOATS`].
+    pub poses: Vec<f32>,
+    /// samples x 3: the body's centre of mass (world).
+    pub com: Vec<f32>,
+    /// segments x [`SHAPE_FLOATS`].
+    pub shapes: Vec<f32>,
+    pub keyframe_times: Vec<f64>,
+    /// keyframes x segments x [`POSE_FLOATS`].
+    pub keyframe_poses: Vec<f32>,
+}
+
+/// Semi-axes of the solid ellipsoid of the segment's mass and principal moments (I_x = m (b^2 + c^2) / 5 ...),
+/// each capped at [`MAX_AXIS_OVER_LENGTH`] of the length. The parameter set's triangle inequality keeps the
+/// radicands non-negative; `max(0)` only guards rounding.
+pub fn ellipsoid_semi_axes(mass: f64, inertia: [f64; 3], length: f64) -> [f64; 3] {
+    let [ix, iy, iz] = inertia;
+    let k = 2.5 / mass;
+    let cap = MAX_AXIS_OVER_LENGTH * length;
+    [iy + iz - ix, ix + iz - iy, ix + iy - iz].map(|r| (k * r).max(0.0).sqrt().min(cap))
+}
+
+fn shapes(body: &Body, params: &ParameterSet) -> Vec<f32> {
+    let mut out = Vec::with_capacity(NSEG * SHAPE_FLOATS);
+    for i in 0..NSEG {
+        let s = &params.segments[i];
+        let axes = ellipsoid_semi_axes(s.mass, s.inertia, s.length);
+        out.extend(body.com[i].iter().chain(axes.iter()).map(|&v| v as f32));
+    }
+    out
+}
+
+/// Appends the segment poses of one sample.
+fn push_poses(body: &Body, s: &MotionSample<f64>, k: &mut Kinematics<f64>, out: &mut Vec<f32>) {
+    forward_pass(body, s, Gravity::Excluded, k);
+    let mut q_world = [s.joints[0].q; NSEG];
+    for i in 1..NSEG {
+        q_world[i] = q_world[PARENT[i].expect("non-root segments have parents")] * s.joints[i].q;
+    }
+    for i in 0..NSEG {
+        let q = q_world[i].normalize();
+        let p = &k.pos_world[i];
+        out.extend([p.x, p.y, p.z, q.w, q.i, q.j, q.k].map(|v| v as f32));
+    }
+}
+
+/// The view of a motion sampled at `samples` (>= 2) evenly spaced times.
+pub fn view_data(body: &Body, params: &ParameterSet, motion: &Motion<f64>, samples: usize) -> ViewData {
+    let samples = samples.max(2);
+    let (t0, t1) = (motion.times[0], motion.flight_time());
+    let times: Vec<f64> = (0..samples).map(|k| t0 + (t1 - t0) * k as f64 / (samples - 1) as f64).collect();
+    let mut ws = Workspace::default();
+    let mut k = Kinematics::default();
+    let mut poses = Vec::with_capacity(samples * NSEG * POSE_FLOATS);
+    let mut com = Vec::with_capacity(samples * 3);
+    for &t in &times {
+        let s = motion.sample(body, t, &mut ws);
+        push_poses(body, &s, &mut k, &mut poses);
+        let c = centre_of_mass(body, &k)[0];
+        com.extend([c.x, c.y, c.z].map(|v| v as f32));
+    }
+    let mut keyframe_poses = Vec::with_capacity(motion.times.len() * NSEG * POSE_FLOATS);
+    for &t in &motion.times {
+        let s = motion.sample(body, t, &mut ws);
+        push_poses(body, &s, &mut k, &mut keyframe_poses);
+    }
+    ViewData { times, poses, com, shapes: shapes(body, params), keyframe_times: motion.times.clone(), keyframe_poses }
+}

@@ -1,0 +1,41 @@
+//! The request layer the page uses for parameter sets and move specs.
+
+use salto::api::{move_spec, params_request};
+use salto::model::ParameterSet;
+
+#[test]
+fn presets_and_scaling_give_valid_bodies_with_their_totals() {
+    let paper = params_request(r#"{"preset": "paper"}"#).unwrap();
+    let p = paper.params.unwrap();
+    assert!((paper.total_mass.unwrap() - p.segments.iter().map(|s| s.mass).sum::<f64>()).abs() < 1e-12);
+    let thigh = params_request(r#"{"preset": "thigh+50"}"#).unwrap().params.unwrap();
+    let thigh_l = |q: &ParameterSet| q.segments.iter().find(|s| s.name == "thigh_l").unwrap().mass;
+    assert!((thigh_l(&thigh) / thigh_l(&p) - 1.5).abs() < 1e-12);
+    let scaled = params_request(r#"{"preset": "paper", "height": 1.55, "mass": 50}"#).unwrap();
+    assert!((scaled.total_mass.unwrap() - 50.0).abs() < 1e-9);
+    assert!((scaled.stature.unwrap() - 1.55).abs() < 1e-9);
+}
+
+#[test]
+fn an_impossible_body_comes_back_as_a_problem_naming_segment_and_field() {
+    let mut p: serde_json::Value = serde_json::from_str(&ParameterSet::default().to_json()).unwrap();
+    p["segments"][3]["mass"] = serde_json::json!(-2.0);
+    let name = p["segments"][3]["name"].as_str().unwrap().to_owned();
+    let r = params_request(&serde_json::json!({ "params": p }).to_string()).unwrap();
+    assert!(r.params.is_none());
+    let problem = r.problem.unwrap();
+    assert_eq!(problem.segment.as_deref(), Some(name.as_str()));
+    assert_eq!(problem.field, "mass");
+    assert!(problem.message.contains("positive"));
+}
+
+#[test]
+fn malformed_requests_are_errors() {
+    for bad in
+        [r#"{"preset": "giant"}"#, r#"{"height": 1.8}"#, r#"{"preset": "paper", "params": {}}"#, "[", r#"{"x": 1}"#]
+    {
+        assert!(params_request(bad).is_err(), "{bad}");
+    }
+    assert!(move_spec("M9").is_err());
+    assert_eq!(move_spec("M3").unwrap().id, "M3");
+}

@@ -1,0 +1,69 @@
+//! The renderer's view data: poses and centre of mass agree with the test's own kinematics, and the solids carry
+//! the segments' inertia.
+
+#![allow(clippy::needless_range_loop)]
+
+mod common;
+
+use salto::api::evaluate_request;
+use salto::math::{rotation_matrix, Quat, Vec3};
+use salto::model::{Body, ParameterSet, NSEG};
+use salto::motion::{library_move, Motion};
+use salto::view::{ellipsoid_semi_axes, POSE_FLOATS, SHAPE_FLOATS};
+
+#[test]
+fn segment_poses_match_independent_kinematics_and_rebuild_the_centre_of_mass() {
+    let body = Body::new(&ParameterSet::default()).unwrap();
+    let m = library_move("M7").unwrap();
+    let motion = Motion::interpolate(&m, &body).unwrap();
+    let r = evaluate_request(r#"{"move": "M7", "samples": 9}"#).unwrap();
+    let v = &r.view;
+    assert_eq!(v.times.len(), 9);
+    assert_eq!(v.poses.len(), 9 * NSEG * POSE_FLOATS);
+    assert_eq!(v.keyframe_poses.len(), m.keyframe_count() * NSEG * POSE_FLOATS);
+    let mut ws = salto::dynamics::Workspace::default();
+    for (k, &t) in v.times.iter().enumerate() {
+        let s = motion.sample(&body, t, &mut ws);
+        let expected = common::world_poses(&body, &s);
+        let mut com = Vec3::zeros();
+        for i in 0..NSEG {
+            let p = &v.poses[(k * NSEG + i) * POSE_FLOATS..][..POSE_FLOATS];
+            let origin = Vec3::new(p[0], p[1], p[2]).cast::<f64>();
+            let rot = rotation_matrix(&Quat::new(p[3], p[4], p[5], p[6]).cast::<f64>());
+            assert!((origin - expected[i].1).norm() < 1e-5, "sample {k} segment {i} origin");
+            assert!((rot - expected[i].0).norm() < 1e-5, "sample {k} segment {i} rotation");
+            com += (origin + rot * body.com[i]) * body.mass[i];
+        }
+        let c = &v.com[3 * k..3 * k + 3];
+        let reported = Vec3::new(c[0], c[1], c[2]).cast::<f64>();
+        assert!((com / body.total_mass - reported).norm() < 1e-5, "sample {k} centre of mass");
+    }
+}
+
+#[test]
+fn uncapped_solids_have_the_segment_inertia() {
+    // A solid ellipsoid: I_x = m (b^2 + c^2) / 5 and cyclic.
+    let (m, inertia) = (4.58, [0.0256, 0.0176, 0.0237]);
+    let [a, b, c] = ellipsoid_semi_axes(m, inertia, 1.0);
+    for (got, want) in
+        [m * (b * b + c * c) / 5.0, m * (a * a + c * c) / 5.0, m * (a * a + b * b) / 5.0].iter().zip(inertia)
+    {
+        assert!((got - want).abs() < 1e-12, "{got} vs {want}");
+    }
+    // A long thin segment is capped by its length.
+    let capped = ellipsoid_semi_axes(10.0, [0.2, 0.041, 0.19], 0.4);
+    assert!(capped[1] <= 0.55 * 0.4 + 1e-12 && capped[1] > 0.2);
+}
+
+#[test]
+fn every_segment_gets_a_solid_centred_on_its_centre_of_mass() {
+    let body = Body::new(&ParameterSet::default()).unwrap();
+    let r = evaluate_request(r#"{"move": "M1", "samples": 2}"#).unwrap();
+    assert_eq!(r.view.shapes.len(), NSEG * SHAPE_FLOATS);
+    for i in 0..NSEG {
+        let s = &r.view.shapes[i * SHAPE_FLOATS..][..SHAPE_FLOATS];
+        let centre = Vec3::new(s[0], s[1], s[2]).cast::<f64>();
+        assert!((centre - body.com[i]).norm() < 1e-6);
+        assert!(s[3..].iter().all(|&a| a > 0.01 && a < 0.3), "segment {i} semi-axes {:?}", &s[3..]);
+    }
+}
