@@ -22,6 +22,7 @@ pub const MAX_SAMPLES: usize = 100_000;
 pub struct MoveEntry {
     pub id: String,
     pub name: String,
+    pub name_zh: String,
     pub keyframes: usize,
 }
 
@@ -30,7 +31,12 @@ pub fn list_moves() -> Result<Vec<MoveEntry>, String> {
     move_ids()
         .map(|id| {
             let m = library_move(id)?;
-            Ok(MoveEntry { id: m.spec.id.clone(), name: m.spec.name.clone(), keyframes: m.keyframe_count() })
+            Ok(MoveEntry {
+                id: m.spec.id.clone(),
+                name: m.spec.name.clone(),
+                name_zh: m.spec.name_zh.clone(),
+                keyframes: m.keyframe_count(),
+            })
         })
         .collect()
 }

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Builds the page into dist/: the core's wasm for the web worker and the renderer's wasm for the page (two separate
+# modules, so the worker carries no renderer), wasm-bindgen glue, wasm-opt -Os, the HTML/JS/CSS and uPlot.
+# Installs the wasm32 target, wasm-bindgen-cli and the npm packages when missing. Prints both modules' sizes.
+# SALTO_WASM_OPT=0 skips wasm-opt (faster, larger).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source scripts/lib/tools.sh
+
+ensure_wasm_target
+ensure_wasm_bindgen
+ensure_npm_packages
+
+cargo build --release --target wasm32-unknown-unknown -p salto --lib -p salto-render
+rm -rf dist.tmp && mkdir -p dist.tmp/pkg dist.tmp/vendor dist.tmp/www
+for module in salto salto_render; do
+  wasm-bindgen --target web --no-typescript --out-dir dist.tmp/pkg "target/wasm32-unknown-unknown/release/$module.wasm"
+  if [ "${SALTO_WASM_OPT:-1}" != 0 ]; then
+    node_modules/.bin/wasm-opt -Os "dist.tmp/pkg/${module}_bg.wasm" -o "dist.tmp/pkg/${module}_bg.wasm"
+  fi
+done
+cp index.html dist.tmp/
+cp www/*.js www/*.css dist.tmp/www/
+cp node_modules/uplot/dist/uPlot.esm.js node_modules/uplot/dist/uPlot.min.css node_modules/uplot/LICENSE dist.tmp/vendor/
+rm -rf dist && mv dist.tmp dist
+
+for module in salto salto_render; do
+  f="dist/pkg/${module}_bg.wasm"
+  printf '%-24s %8d bytes, %8d gzipped\n' "$module.wasm" "$(stat -c %s "$f")" "$(gzip -9 -c "$f" | wc -c)"
+done
+echo "built dist/"

@@ -1,0 +1,47 @@
+// The share-link codec: round trips, and random or damaged input gives an error message, never a throw.
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import { decodeState, encodeState, defaultState, LINK_VERSION } from "../../www/share.js";
+
+test("a state survives the round trip", async () => {
+  const s = { ...defaultState(), move: "M7", optimized: true, options: { model: "classic", epsilon: 250 }, params: { a: [1.5, 2] } };
+  const hash = await encodeState(s);
+  assert.match(hash, /^#s1\.[A-Za-z0-9_-]+$/);
+  assert.deepEqual((await decodeState(hash)).state, s);
+});
+
+test("truncated, foreign and future links give messages", async () => {
+  const hash = await encodeState(defaultState());
+  for (const bad of [hash.slice(0, hash.length - 6), "#hello", "#s1.!!!", "#s1.", `#s${LINK_VERSION + 1}.abc`]) {
+    const r = await decodeState(bad);
+    assert.ok(typeof r.error === "string" && r.error.length > 10, `${bad}: ${JSON.stringify(r)}`);
+  }
+  assert.match((await decodeState(`#s${LINK_VERSION + 1}.abc`)).error, /newer version/);
+  assert.equal((await decodeState("")).state, null);
+});
+
+test("a well-formed link with a wrong state is refused by field", async () => {
+  const wrong = await encodeState({ ...defaultState(), options: { model: "magic", epsilon: 1 } });
+  assert.match((await decodeState(wrong)).error, /model/);
+});
+
+test("random input never throws", async () => {
+  let seed = 2008;
+  const rand = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+  const alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_.#s1=%";
+  const good = await encodeState(defaultState());
+  for (let i = 0; i < 400; i++) {
+    let text;
+    if (i % 2 === 0) {
+      const n = Math.floor(rand() * 120);
+      text = "#s1." + Array.from({ length: n }, () => alphabet[Math.floor(rand() * alphabet.length)]).join("");
+    } else {
+      const chars = good.split("");
+      const k = 4 + Math.floor(rand() * (chars.length - 4));
+      chars[k] = alphabet[Math.floor(rand() * 64)];
+      text = chars.join("");
+    }
+    const r = await decodeState(text);
+    assert.ok(r.state !== undefined || typeof r.error === "string");
+  }
+});

@@ -1,0 +1,619 @@
+// Salto's page: wires the core worker, the 3-D view, the plots, the editors and the share link together.
+// All physics runs in the worker (www/worker.js); this thread only draws and edits.
+import { Core } from "./core.js";
+import { View3D } from "./view3d.js";
+import { Plot, download } from "./plots.js";
+import { t, setLanguage, language } from "./i18n.js";
+import { checkState, decodeState, defaultState, encodeState } from "./share.js";
+
+const $ = (id) => document.getElementById(id);
+const STORAGE_KEY = "salto.state.v1";
+const LANGUAGE_KEY = "salto.language";
+const SAMPLES = 121; // samples of a motion sent to the page (plots and playback)
+
+const app = {
+  state: defaultState(),
+  moves: [],
+  spec: null, // the move being shown, in full (salto-move/1)
+  params: null, // the valid parameter set in use
+  before: null, // {report, trajectory, view} of the keyframe interpolation
+  after: null, // {report, trajectory, view} of the optimisation
+  live: null, // the motion of the optimisation's latest progress report
+  history: [], // progress reports of the running or last optimisation
+  running: false,
+  playing: true,
+  time: 0,
+  show: "before",
+  view3d: null,
+  firstFrameMs: null,
+  status: "starting",
+};
+window.salto = app; // for the end-to-end tests and the curious
+
+const core = new Core((reason) => message(`${t("worker_restarted")} (${reason})`));
+
+// ---------- messages ----------
+function message(text, kind = "error") {
+  const el = $("message");
+  el.hidden = !text;
+  el.textContent = text || "";
+  el.className = kind;
+}
+
+// ---------- state ----------
+function save() {
+  try {
+    localStorage.setItem(STORAGE_KEY, JSON.stringify(app.state));
+  } catch {
+    // Private windows may refuse storage; the share link still works.
+  }
+}
+
+function request(extra = {}) {
+  const r = { move: app.state.custom ?? app.state.move, samples: SAMPLES, ...extra };
+  if (app.state.params) r.params = app.state.params;
+  return r;
+}
+
+async function initialState() {
+  const decoded = await decodeState(location.hash);
+  if (decoded.error) {
+    message(`${t("link_error")}: ${decoded.error}; ${t("default_state")}`);
+    return defaultState();
+  }
+  if (decoded.state) return decoded.state;
+  try {
+    const stored = JSON.parse(localStorage.getItem(STORAGE_KEY));
+    if (stored && !checkState(stored)) return stored;
+  } catch {
+    // A corrupt stored state is ignored.
+  }
+  return defaultState();
+}
+
+// Loads the state's move, body and motion; `optimise` follows the state's flag.
+async function load(state) {
+  app.state = state;
+  app.after = null;
+  app.live = null;
+  app.history = [];
+  app.spec = state.custom ?? (await core.call("move_spec", state.move));
+  const checked = await core.call("params", state.params ? { params: state.params } : { preset: "paper" });
+  if (checked.problem) throw new Error(`parameter set: ${checked.problem.message}`);
+  app.params = checked.params;
+  showParams(checked);
+  showTakeoff();
+  $("move").value = state.custom ? "" : state.move;
+  $("model").value = state.options.model;
+  $("epsilon").value = state.options.epsilon;
+  $("epsilon-box").hidden = state.options.model !== "classic";
+  await evaluate();
+  save();
+  if (state.optimized) await optimise();
+}
+
+async function loadOrDefault(state) {
+  try {
+    await load(state);
+  } catch (e) {
+    if (e.cancelled) return;
+    message(`${t("link_error")}: ${e.message}; ${t("default_state")}`);
+    await load(defaultState());
+  }
+}
+
+async function evaluate() {
+  app.before = await core.call("evaluate", request());
+  app.after = null;
+  app.live = null;
+  app.time = 0;
+  app.view3d?.frame(app.before.view);
+  app.view3d?.setScene(sceneOf(app.spec));
+  setShow("before");
+  showReport();
+  showMarks();
+  plotAll();
+}
+
+function sceneOf(spec) {
+  // A take-off far above the bed is a platform dive.
+  return spec.takeoff.com_position[1] >= 3 ? "dive" : "trampoline";
+}
+
+// ---------- optimisation ----------
+async function optimise() {
+  if (app.running) return;
+  const o = app.state.options;
+  const extra = { model: o.model };
+  if (o.model === "classic") extra.epsilon = o.epsilon;
+  app.running = true;
+  app.history = [];
+  app.status = "optimising";
+  setButtons();
+  const started = performance.now();
+  try {
+    const r = await core.call("optimize", request(extra), (p) => {
+      app.history.push(p);
+      if (p.view) app.live = p.view;
+      if (app.show === "before" && app.live) setShow("after");
+      $("progress-line").textContent =
+        `${t("optimising")}: ${t("iteration")} ${p.iteration} · ${t("objective")} ${p.objective.toExponential(3)} · ` +
+        `${t("max_violation")} ${p.max_violation.toExponential(2)} · ${p.elapsed.toFixed(1)} s`;
+      plotObjective();
+    });
+    app.after = r;
+    app.live = null;
+    app.state.optimized = true;
+    app.status = r.report.converged ? "converged" : r.report.status;
+    $("progress-line").textContent =
+      `${r.report.status} · ${r.report.iterations} ${t("iterations").toLowerCase()} · ${((performance.now() - started) / 1000).toFixed(1)} s`;
+    setShow("after");
+    save();
+  } catch (e) {
+    app.live = null;
+    if (e.cancelled) {
+      app.status = "cancelled";
+      message(t("cancelled"), "info");
+      $("progress-line").textContent = t("cancelled");
+    } else {
+      app.status = "failed";
+      message(e.message);
+    }
+    app.state.optimized = false;
+    setShow("before");
+  } finally {
+    app.running = false;
+    setButtons();
+    showReport();
+    showMarks();
+    plotAll();
+  }
+}
+
+function setButtons() {
+  $("optimize").disabled = app.running;
+  $("cancel").disabled = !app.running;
+  for (const id of ["move", "model", "epsilon", "preset-paper", "preset-thigh", "scale", "takeoff-apply"]) $(id).disabled = app.running;
+}
+
+function setShow(which) {
+  const haveAfter = !!(app.after || app.live);
+  for (const r of document.querySelectorAll("input[name=show]")) {
+    r.disabled = r.value !== "before" && !haveAfter;
+    r.checked = r.value === which;
+  }
+  app.show = haveAfter ? which : "before";
+}
+
+// ---------- numbers and plots ----------
+const fmt = (x, d = 3) => (x === undefined || x === null ? "–" : Math.abs(x) >= 1e4 || (Math.abs(x) < 1e-2 && x !== 0) ? x.toExponential(d) : x.toFixed(d));
+
+function showReport() {
+  const b = app.before?.report;
+  const a = app.after?.report;
+  const rows = [
+    [t("keyframes"), b?.keyframes, null],
+    [t("variables"), b?.variables, null],
+    [t("constraints"), b?.constraints, null],
+    [t("flight"), b ? `${b.flight_time.toFixed(2)} s` : "–", null],
+    [t("objective"), fmt(b?.objective), a ? fmt(a.objective_after) : "–", "objective"],
+    [t("mean_wrench"), fmt(b?.mean_root_wrench), a ? fmt(a.mean_root_wrench_after) : "–", "wrench"],
+  ];
+  if (a) {
+    rows.push([t("iterations"), "", a.iterations], [t("seconds"), "", a.seconds.toFixed(2)]);
+    rows.push([t("max_violation"), "", fmt(a.max_violation)], [t("status"), "", a.status]);
+  }
+  const body = $("report").tBodies[0];
+  body.innerHTML = `<tr><th></th><th>${t("before")}</th><th>${t("after")}</th></tr>`;
+  for (const [name, before, after, key] of rows) {
+    const tr = body.insertRow();
+    if (key) tr.dataset.key = key;
+    tr.insertCell().textContent = name;
+    tr.insertCell().textContent = before ?? "–";
+    tr.insertCell().textContent = after ?? "";
+  }
+}
+
+function showMarks() {
+  const marks = $("marks");
+  marks.innerHTML = "";
+  const v = currentView();
+  if (!v) return;
+  const T = v.times[v.times.length - 1];
+  for (const tk of v.keyframe_times) {
+    const s = document.createElement("span");
+    s.style.left = `${(100 * tk) / T}%`;
+    marks.appendChild(s);
+  }
+}
+
+const plots = {};
+function makePlots() {
+  plots.objective = new Plot($("plot-objective"), { xLabel: t("iteration"), yLabel: t("objective"), log: true, points: true });
+  plots.times = new Plot($("plot-times"), { xLabel: t("keyframe"), yLabel: t("time_s"), points: true });
+  plots.rootForce = new Plot($("plot-root-force"), { xLabel: t("time_s"), yLabel: t("force_n") });
+  plots.rootMoment = new Plot($("plot-root-moment"), { xLabel: t("time_s"), yLabel: t("moment_nm") });
+  plots.jointForce = new Plot($("plot-joint-force"), { xLabel: t("time_s"), yLabel: t("force_n") });
+  plots.jointMoment = new Plot($("plot-joint-moment"), { xLabel: t("time_s"), yLabel: t("moment_nm") });
+}
+
+const norm3 = (w, k) => Math.hypot(w[k], w[k + 1], w[k + 2]);
+
+function series(result, pick, label) {
+  return { name: label, values: result.trajectory.samples.map(pick) };
+}
+
+function plotObjective() {
+  if (!app.history.length) return;
+  plots.objective.set(
+    app.history.map((p) => p.iteration),
+    [{ name: t("objective"), values: app.history.map((p) => Math.max(p.objective, 1e-12)) }],
+  );
+}
+
+function plotAll() {
+  if (!app.before) return;
+  const x = app.before.trajectory.samples.map((s) => s.t);
+  const runs = [[app.before, t("before")]];
+  if (app.after) runs.push([app.after, t("after")]);
+  plots.rootForce.set(x, runs.map(([r, n]) => series(r, (s) => norm3(s.root_wrench, 0), n)));
+  plots.rootMoment.set(x, runs.map(([r, n]) => series(r, (s) => norm3(s.root_wrench, 3), n)));
+  const j = Number($("joint").value || 1);
+  plots.jointForce.set(x, runs.map(([r, n]) => series(r, (s) => norm3(s.joint_wrenches[j], 0), n)));
+  plots.jointMoment.set(x, runs.map(([r, n]) => series(r, (s) => norm3(s.joint_wrenches[j], 3), n)));
+  const kb = app.before.view.keyframe_times;
+  const times = [{ name: t("before"), values: kb }];
+  if (app.after) times.push({ name: t("after"), values: app.after.view.keyframe_times });
+  plots.times.set(kb.map((_, i) => i + 1), times);
+  plotObjective();
+  const joint = $("joint");
+  if (!joint.options.length) {
+    app.before.trajectory.segments.forEach((s, i) => {
+      if (i > 0) joint.add(new Option(`${s.name} (${s.parent} → ${s.name})`, String(i)));
+    });
+  }
+}
+
+function exportCsv() {
+  const parts = [
+    plots.rootForce.csv("root force norm (N)"),
+    plots.rootMoment.csv("root moment norm (N m)"),
+    plots.jointForce.csv(`joint force norm (N), ${$("joint").selectedOptions[0]?.textContent ?? ""}`),
+    plots.jointMoment.csv(`joint moment norm (N m), ${$("joint").selectedOptions[0]?.textContent ?? ""}`),
+    plots.times.csv("keyframe times (s)"),
+    plots.objective.csv("objective per iteration"),
+  ];
+  download(`salto-${app.spec?.id ?? "motion"}.csv`, parts.filter(Boolean).join("\n\n") + "\n");
+}
+
+// ---------- body parameters ----------
+const FIELDS = ["mass", "inertia0", "inertia1", "inertia2", "length"];
+
+function showParams(checked) {
+  $("total-mass").textContent = checked.total_mass.toFixed(2);
+  $("stature").textContent = checked.stature.toFixed(3);
+  $("params-problem").hidden = true;
+  const body = $("params").tBodies[0];
+  body.innerHTML = "";
+  for (const s of checked.params.segments) {
+    const tr = body.insertRow();
+    tr.dataset.segment = s.name;
+    tr.insertCell().textContent = s.name;
+    const values = [s.mass, ...s.inertia, s.length];
+    FIELDS.forEach((f, k) => {
+      const input = document.createElement("input");
+      input.type = "number";
+      input.step = "any";
+      input.value = values[k];
+      input.dataset.field = f;
+      input.addEventListener("change", editParams);
+      tr.insertCell().appendChild(input);
+    });
+  }
+}
+
+function paramsFromTable() {
+  const p = structuredClone(app.params);
+  for (const tr of $("params").tBodies[0].rows) {
+    const s = p.segments.find((x) => x.name === tr.dataset.segment);
+    const v = [...tr.querySelectorAll("input")].map((i) => (i.value.trim() === "" ? NaN : Number(i.value)));
+    [s.mass, s.inertia[0], s.inertia[1], s.inertia[2], s.length] = v;
+  }
+  return p;
+}
+
+async function setParams(checked) {
+  if (checked.problem) {
+    const pr = checked.problem;
+    const el = $("params-problem");
+    el.hidden = false;
+    el.textContent = pr.message;
+    for (const i of $("params").querySelectorAll("input")) i.classList.remove("invalid");
+    const row = [...$("params").tBodies[0].rows].find((r) => r.dataset.segment === pr.segment);
+    const field = pr.field === "inertia" ? "inertia0" : pr.field;
+    const input = row?.querySelector(`input[data-field="${field}"]`);
+    if (input) {
+      input.classList.add("invalid");
+      input.title = pr.message;
+    } else if (row) row.querySelectorAll("input").forEach((i) => i.classList.add("invalid"));
+    return; // the last valid body stays in use
+  }
+  app.params = checked.params;
+  app.state.params = checked.params;
+  app.state.optimized = false;
+  showParams(checked);
+  await evaluate();
+  save();
+}
+
+async function editParams() {
+  // NaN is not JSON: an empty or non-numeric field is sent as a string so the check names it.
+  const p = paramsFromTable();
+  const text = JSON.stringify(p, (k, v) => (typeof v === "number" && !Number.isFinite(v) ? "not a number" : v));
+  try {
+    await setParams(await core.call("params", { params: JSON.parse(text) }));
+  } catch (e) {
+    const el = $("params-problem");
+    el.hidden = false;
+    el.textContent = e.message;
+  }
+}
+
+// ---------- take-off ----------
+function gravity() {
+  return Math.abs(app.params?.gravity?.[1] ?? -9.81);
+}
+
+function showTakeoff() {
+  const s = app.spec;
+  for (let k = 0; k < 3; k++) {
+    $(`p${k}`).value = s.takeoff.com_position[k];
+    $(`v${k}`).value = s.takeoff.com_velocity[k];
+  }
+  $("flight").value = s.flight_time;
+  $("takeoff-problem").hidden = true;
+  updateFlight();
+}
+
+function updateFlight() {
+  const y0 = Number($("p1").value);
+  const vy = Number($("v1").value);
+  const T = Number($("flight").value);
+  const g = gravity();
+  const peak = vy > 0 ? y0 + (vy * vy) / (2 * g) : y0;
+  $("peak").textContent = Number.isFinite(peak) ? peak.toFixed(2) : "–";
+  const landing = y0 + vy * T - 0.5 * g * T * T;
+  $("landing").textContent = Number.isFinite(landing) ? landing.toFixed(2) : "–";
+}
+
+async function applyTakeoff() {
+  const p = [0, 1, 2].map((k) => Number($(`p${k}`).value));
+  const v = [0, 1, 2].map((k) => Number($(`v${k}`).value));
+  const T = Number($("flight").value);
+  const problem = $("takeoff-problem");
+  if (![...p, ...v].every(Number.isFinite)) {
+    problem.hidden = false;
+    problem.textContent = "every take-off component must be a number";
+    return;
+  }
+  if (!(T > 0.1 && T < 10)) {
+    problem.hidden = false;
+    problem.textContent = "the flight time must be between 0.1 and 10 s";
+    return;
+  }
+  const spec = structuredClone(app.spec);
+  const scale = T / spec.flight_time;
+  spec.keyframes.forEach((k, i) => (k.t = i === spec.keyframes.length - 1 ? T : k.t * scale));
+  spec.flight_time = T;
+  spec.takeoff = { com_position: p, com_velocity: v };
+  const previous = { custom: app.state.custom, spec: app.spec };
+  app.state.custom = spec;
+  app.spec = spec;
+  app.state.optimized = false;
+  try {
+    await evaluate();
+    problem.hidden = true;
+    save();
+  } catch (e) {
+    app.state.custom = previous.custom;
+    app.spec = previous.spec;
+    problem.hidden = false;
+    problem.textContent = e.message;
+  }
+}
+
+// ---------- playback ----------
+function currentView() {
+  if (app.show === "before" || !(app.after || app.live)) return app.before?.view;
+  return app.live ?? app.after.view;
+}
+
+function duration() {
+  const v = currentView();
+  return v ? v.times[v.times.length - 1] : 1;
+}
+
+function stepFrame(dir) {
+  const v = currentView();
+  if (!v) return;
+  app.playing = false;
+  const n = v.times.length - 1;
+  const f = Math.round((app.time / duration()) * n) + dir;
+  app.time = (Math.max(0, Math.min(n, f)) / n) * duration();
+}
+
+let last = performance.now();
+function tick(now) {
+  const dt = (now - last) / 1000;
+  last = now;
+  const T = duration();
+  if (app.playing && !$("timeline").matches(":active")) {
+    app.time += dt * Number($("speed").value);
+    if (app.time > T) {
+      if ($("loop").checked) app.time %= T;
+      else {
+        app.time = T;
+        app.playing = false;
+      }
+    }
+    $("timeline").value = String(Math.round((1000 * app.time) / T));
+  }
+  $("play").textContent = app.playing ? "❚❚" : "▶";
+  $("clock").textContent = `${app.time.toFixed(2)} s`;
+  const v = currentView();
+  if (app.view3d && v) {
+    try {
+      const f = (app.time / T) * (v.times.length - 1);
+      const other = app.show === "both" ? app.before.view : null;
+      app.view3d.draw(v, other, f);
+      if (app.firstFrameMs === null) {
+        app.firstFrameMs = performance.now();
+        $("timing").textContent = `${app.view3d.backend} (${app.view3d.adapter}) · ${t("first_frame")} ${Math.round(app.firstFrameMs)} ms`;
+      }
+    } catch (e) {
+      message(`${t("renderer_failed")}: ${e.message || e}`);
+      app.view3d = null;
+    }
+  }
+  requestAnimationFrame(tick);
+}
+
+// ---------- wiring ----------
+function wire() {
+  $("move").addEventListener("change", () => {
+    message("");
+    loadOrDefault({ ...app.state, move: $("move").value, custom: null, optimized: false });
+  });
+  $("model").addEventListener("change", () => {
+    app.state.options.model = $("model").value;
+    $("epsilon-box").hidden = app.state.options.model !== "classic";
+    save();
+  });
+  $("epsilon").addEventListener("change", () => {
+    const e = Number($("epsilon").value);
+    if (e > 0 && Number.isFinite(e)) {
+      app.state.options.epsilon = e;
+      save();
+    } else message("epsilon must be a positive number");
+  });
+  $("optimize").addEventListener("click", () => {
+    message("");
+    optimise();
+  });
+  $("cancel").addEventListener("click", () => core.cancel());
+  $("share").addEventListener("click", async () => {
+    const hash = await encodeState(app.state);
+    history.replaceState(null, "", hash);
+    try {
+      await navigator.clipboard.writeText(location.href);
+      message(t("copied"), "info");
+    } catch {
+      message(location.href, "info");
+    }
+  });
+  $("lang").addEventListener("click", () => {
+    setLanguage(language() === "en" ? "zh" : "en");
+    $("lang").textContent = language() === "en" ? "中文" : "English";
+    localStorage.setItem(LANGUAGE_KEY, language());
+    fillMoves();
+    makePlots();
+    showReport();
+    plotAll();
+  });
+  for (const b of document.querySelectorAll("#views button")) b.addEventListener("click", () => app.view3d?.preset(b.dataset.view));
+  for (const r of document.querySelectorAll("input[name=show]")) {
+    r.addEventListener("change", () => {
+      setShow(r.value);
+      showMarks();
+    });
+  }
+  for (const b of document.querySelectorAll("#tabs button")) {
+    b.addEventListener("click", () => {
+      for (const x of document.querySelectorAll("#tabs button")) x.classList.toggle("active", x === b);
+      for (const p of document.querySelectorAll(".panel")) p.hidden = p.id !== `panel-${b.dataset.tab}`;
+    });
+  }
+  $("play").addEventListener("click", () => (app.playing = !app.playing));
+  $("timeline").addEventListener("input", () => {
+    app.playing = false;
+    app.time = (Number($("timeline").value) / 1000) * duration();
+  });
+  $("joint").addEventListener("change", plotAll);
+  $("csv").addEventListener("click", exportCsv);
+  $("preset-paper").addEventListener("click", async () => {
+    app.state.params = null;
+    await setParams(await core.call("params", { preset: "paper" }));
+    app.state.params = null;
+    save();
+  });
+  $("preset-thigh").addEventListener("click", async () => setParams(await core.call("params", { preset: "thigh+50" })));
+  $("scale").addEventListener("click", async () => {
+    const r = { params: app.params, height: Number($("scale-height").value), mass: Number($("scale-mass").value) };
+    try {
+      await setParams(await core.call("params", r));
+    } catch (e) {
+      message(e.message);
+    }
+  });
+  for (const id of ["p0", "p1", "p2", "v0", "v1", "v2", "flight"]) $(id).addEventListener("input", updateFlight);
+  $("takeoff-apply").addEventListener("click", applyTakeoff);
+  document.addEventListener("keydown", (e) => {
+    if (e.target.closest("input, select, textarea")) return;
+    if (e.code === "Space") {
+      e.preventDefault();
+      app.playing = !app.playing;
+    } else if (e.code === "ArrowRight" || e.code === "ArrowLeft") {
+      e.preventDefault();
+      stepFrame(e.code === "ArrowRight" ? 1 : -1);
+    }
+  });
+  window.addEventListener("hashchange", async () => {
+    const d = await decodeState(location.hash);
+    if (d.error) message(`${t("link_error")}: ${d.error}; ${t("default_state")}`);
+    if (d.state || d.error) loadOrDefault(d.state ?? defaultState());
+  });
+}
+
+function fillMoves() {
+  const sel = $("move");
+  sel.innerHTML = "";
+  for (const m of app.moves) {
+    const name = language() === "zh" && m.name_zh ? m.name_zh : m.name;
+    sel.add(new Option(`${m.id} · ${name} (${m.keyframes} ${t("keyframes")})`, m.id));
+  }
+  sel.add(new Option("—", ""));
+  sel.options[sel.options.length - 1].hidden = true;
+  sel.value = app.state.custom ? "" : app.state.move;
+}
+
+async function main() {
+  const lang = localStorage.getItem(LANGUAGE_KEY) ?? "en";
+  setLanguage(lang);
+  $("lang").textContent = language() === "en" ? "中文" : "English";
+  makePlots();
+  wire();
+  setButtons();
+  const viewReady = View3D.open($("view")).then(
+    (v) => {
+      app.view3d = v;
+      $("backend").textContent = v.backend;
+      if (app.before) {
+        v.frame(app.before.view);
+        v.setScene(sceneOf(app.spec));
+      }
+    },
+    (e) => {
+      $("backend").textContent = "–";
+      message(`${t("renderer_failed")}: ${e.message || e}`);
+    },
+  );
+  requestAnimationFrame(tick);
+  app.moves = await core.call("moves");
+  fillMoves();
+  const state = await initialState();
+  await loadOrDefault(state);
+  await viewReady;
+  app.status = app.running ? "optimising" : app.status === "starting" ? "ready" : app.status;
+}
+
+main().catch((e) => message(e.message || String(e)));

@@ -1,0 +1,54 @@
+// The page's client of the core worker: promises per request, progress callbacks, cancel by termination, and a
+// restart (with a message) when the worker dies.
+export class Core {
+  constructor(onCrash) {
+    this.onCrash = onCrash;
+    this.next = 1;
+    this.pending = new Map();
+    this.start();
+  }
+
+  start() {
+    this.worker = new Worker(new URL("./worker.js", import.meta.url), { type: "module" });
+    this.worker.onmessage = (e) => this.receive(e.data);
+    this.worker.onerror = (e) => {
+      e.preventDefault();
+      this.restart(`the computation worker stopped: ${e.message || "unknown error"}`);
+    };
+    this.worker.onmessageerror = () => this.restart("the computation worker sent a message that could not be read");
+  }
+
+  receive(msg) {
+    const p = this.pending.get(msg.id);
+    if (!p) return;
+    if (msg.progress) {
+      p.onProgress?.(msg.progress);
+      return;
+    }
+    this.pending.delete(msg.id);
+    if (msg.ok) p.resolve(msg.result);
+    else p.reject(new Error(msg.error));
+  }
+
+  call(op, request, onProgress) {
+    const id = this.next++;
+    return new Promise((resolve, reject) => {
+      this.pending.set(id, { resolve, reject, onProgress });
+      this.worker.postMessage({ id, op, request });
+    });
+  }
+
+  // Stops whatever runs (terminating the worker) and starts a fresh one; pending calls reject with `reason`.
+  restart(reason, crashed = true) {
+    this.worker.terminate();
+    const pending = [...this.pending.values()];
+    this.pending.clear();
+    this.start();
+    for (const p of pending) p.reject(Object.assign(new Error(reason), { cancelled: !crashed }));
+    if (crashed) this.onCrash?.(reason);
+  }
+
+  cancel() {
+    this.restart("cancelled", false);
+  }
+}

@@ -1,0 +1,63 @@
+// The page's words in English and Chinese. Elements carry data-i18n="key"; code asks t("key").
+const WORDS = {
+  en: {
+    move: "Move", model: "Model", model_paper: "Paper (Newton as objective)", model_classic: "Classic (Newton as constraint)",
+    optimize: "Optimise", cancel: "Cancel", share: "Copy share link", side: "Side", front: "Front", top: "Top",
+    interpolated: "Interpolated", optimised: "Optimised", side_by_side: "Side by side", loop: "Loop",
+    tab_numbers: "Numbers", tab_forces: "Forces", tab_body: "Body", tab_takeoff: "Take-off",
+    objective_per_iteration: "Objective per iteration", keyframe_times: "Keyframe times before and after (Fig. 9)",
+    root_force: "Root force (Fig. 4)", root_moment: "Root moment (Fig. 5)", joint_loads: "Joint force and moment (Fig. 8)",
+    export_csv: "Export plotted data (CSV)", preset_paper: "Paper's table", preset_thigh: "Thigh +50%",
+    height: "Height (m)", mass: "Mass (kg)", scale: "Scale body", total_mass: "Total mass", stature: "stature",
+    segment: "Segment", mass_kg: "Mass kg", length_m: "Length m",
+    takeoff_help: "Centre of mass at take-off (m, m/s; y up). Changing it changes the move's flight.",
+    flight_time: "Flight time (s)", peak_height: "Peak height of the centre of mass", landing_height: "at landing",
+    apply: "Apply", footer: "Method: keyframe times as variables, Newton's law as the objective (2008).",
+    keyframes: "keyframes", objective: "Objective (∫|root wrench|²)", mean_wrench: "Mean root wrench",
+    before: "before", after: "after", iterations: "Iterations", seconds: "Seconds", max_violation: "Max violation",
+    variables: "Variables", constraints: "Constraints", status: "Status", flight: "Flight time",
+    optimising: "Optimising", iteration: "iteration", cancelled: "Optimisation cancelled.", copied: "Share link copied to the clipboard.",
+    link_error: "Could not open the link", default_state: "showing the default state instead.",
+    worker_restarted: "The page restarted its computation worker.", first_frame: "first frame after",
+    force_n: "force (N)", moment_nm: "moment (N·m)", time_s: "time (s)", keyframe: "keyframe", body_b: "body B",
+    renderer_failed: "Drawing is not available in this browser",
+  },
+  zh: {
+    move: "动作", model: "模型", model_paper: "论文模型（牛顿定律作目标）", model_classic: "经典模型（牛顿定律作约束）",
+    optimize: "优化", cancel: "取消", share: "复制分享链接", side: "侧视", front: "正视", top: "俯视",
+    interpolated: "关键帧插值", optimised: "优化后", side_by_side: "并排", loop: "循环",
+    tab_numbers: "数据", tab_forces: "受力", tab_body: "人体参数", tab_takeoff: "起跳",
+    objective_per_iteration: "每次迭代的目标函数", keyframe_times: "优化前后的关键帧时间（图9）",
+    root_force: "根节点力（图4）", root_moment: "根节点力矩（图5）", joint_loads: "关节力与力矩（图8）",
+    export_csv: "导出绘图数据（CSV）", preset_paper: "论文参数表", preset_thigh: "大腿 +50%",
+    height: "身高（米）", mass: "体重（千克）", scale: "缩放人体", total_mass: "总质量", stature: "身高",
+    segment: "环节", mass_kg: "质量 kg", length_m: "长度 m",
+    takeoff_help: "起跳时的质心位置与速度（米、米/秒；y 向上）。修改后动作的腾空随之改变。",
+    flight_time: "腾空时间（秒）", peak_height: "质心最高点", landing_height: "落地时",
+    apply: "应用", footer: "方法：关键帧时间作为变量，牛顿定律作为目标函数（2008）。",
+    keyframes: "个关键帧", objective: "目标函数（∫|根节点广义力|²）", mean_wrench: "根节点平均广义力",
+    before: "优化前", after: "优化后", iterations: "迭代次数", seconds: "用时（秒）", max_violation: "最大约束违反",
+    variables: "变量数", constraints: "约束数", status: "状态", flight: "腾空时间",
+    optimising: "正在优化", iteration: "迭代", cancelled: "已取消优化。", copied: "分享链接已复制。",
+    link_error: "无法打开该链接", default_state: "已显示默认状态。",
+    worker_restarted: "页面已重启计算线程。", first_frame: "首帧用时",
+    force_n: "力（牛）", moment_nm: "力矩（牛·米）", time_s: "时间（秒）", keyframe: "关键帧", body_b: "人体 B",
+    renderer_failed: "此浏览器无法绘图",
+  },
+};
+
+let lang = "en";
+
+export function t(key) {
+  return WORDS[lang][key] ?? WORDS.en[key] ?? key;
+}
+
+export function language() {
+  return lang;
+}
+
+export function setLanguage(next) {
+  lang = WORDS[next] ? next : "en";
+  document.documentElement.lang = lang === "zh" ? "zh-CN" : "en";
+  for (const el of document.querySelectorAll("[data-i18n]")) el.textContent = t(el.dataset.i18n);
+}

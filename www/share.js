@@ -1,0 +1,93 @@
+// Share links: the whole page state in the URL fragment, as "#s1." + base64url(deflate-raw(JSON)).
+// Version 1 carries {move, custom, params, options, optimized}. Decoding never throws: it returns {state} or
+// {error} with a message naming the problem, so a bad link shows the message and the default state.
+
+export const LINK_VERSION = 1;
+const PREFIX = `#s${LINK_VERSION}.`;
+// Largest decoded state accepted (a link is typed or pasted; this bounds the inflate).
+export const MAX_STATE_BYTES = 1 << 20;
+
+export function defaultState() {
+  return { v: LINK_VERSION, move: "M1", custom: null, params: null, options: { model: "paper", epsilon: 100 }, optimized: false };
+}
+
+function toBase64Url(bytes) {
+  let s = "";
+  for (let i = 0; i < bytes.length; i += 0x8000) s += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+  return btoa(s).replace(/\+/g, "-").replace(/\//g, "_").replace(/=+$/, "");
+}
+
+function fromBase64Url(text) {
+  if (!/^[A-Za-z0-9_-]*$/.test(text)) throw new Error("the link contains characters that are not base64url");
+  const b = atob(text.replace(/-/g, "+").replace(/_/g, "/") + "===".slice((text.length + 3) % 4));
+  return Uint8Array.from(b, (c) => c.charCodeAt(0));
+}
+
+async function pipe(bytes, stream) {
+  const reader = new Blob([bytes]).stream().pipeThrough(stream).getReader();
+  const chunks = [];
+  let total = 0;
+  for (;;) {
+    const { done, value } = await reader.read();
+    if (done) break;
+    total += value.length;
+    if (total > MAX_STATE_BYTES) {
+      await reader.cancel();
+      throw new Error("the link's state is too large");
+    }
+    chunks.push(value);
+  }
+  const all = new Uint8Array(total);
+  let at = 0;
+  for (const c of chunks) {
+    all.set(c, at);
+    at += c.length;
+  }
+  return all;
+}
+
+// The fragment (with its leading "#") for a state.
+export async function encodeState(state) {
+  const json = new TextEncoder().encode(JSON.stringify({ ...state, v: LINK_VERSION }));
+  return PREFIX + toBase64Url(await pipe(json, new CompressionStream("deflate-raw")));
+}
+
+// Checks the shape of a decoded state; returns a message or null. The worker checks the contents (move, body).
+export function checkState(s) {
+  if (typeof s !== "object" || s === null || Array.isArray(s)) return "the link's state is not an object";
+  if (s.v !== LINK_VERSION) return `the link has version ${s.v}; this page reads version ${LINK_VERSION}`;
+  if (typeof s.move !== "string" || s.move.length === 0 || s.move.length > 64) return "the link names no move";
+  if (s.custom !== null && (typeof s.custom !== "object" || Array.isArray(s.custom))) return "the link's custom move is not an object";
+  if (s.params !== null && (typeof s.params !== "object" || Array.isArray(s.params))) return "the link's parameter set is not an object";
+  const o = s.options;
+  if (typeof o !== "object" || o === null) return "the link has no options";
+  if (o.model !== "paper" && o.model !== "classic") return `the link's model must be paper or classic, got ${JSON.stringify(o.model)}`;
+  if (typeof o.epsilon !== "number" || !(o.epsilon > 0) || !Number.isFinite(o.epsilon)) return "the link's epsilon must be a positive number";
+  if (typeof s.optimized !== "boolean") return "the link's optimised flag must be true or false";
+  return null;
+}
+
+// Decodes a fragment: {state} (state null when there is no fragment at all) or {error}.
+export async function decodeState(hash) {
+  if (!hash || hash === "#") return { state: null };
+  const m = /^#s(\d+)\.(.*)$/s.exec(hash);
+  if (!m) return { error: "this link is not a Salto share link (it should start with #s1.)" };
+  if (Number(m[1]) > LINK_VERSION) {
+    return { error: `this link was made by a newer version of Salto (link version ${m[1]}; this page reads version ${LINK_VERSION})` };
+  }
+  if (Number(m[1]) !== LINK_VERSION) return { error: `this link has an unknown version (${m[1]})` };
+  let text;
+  try {
+    text = new TextDecoder("utf-8", { fatal: true }).decode(await pipe(fromBase64Url(m[2]), new DecompressionStream("deflate-raw")));
+  } catch (e) {
+    return { error: `this share link is damaged or truncated (${e.message || e})` };
+  }
+  let state;
+  try {
+    state = JSON.parse(text);
+  } catch {
+    return { error: "this share link is damaged: its state is not valid JSON" };
+  }
+  const problem = checkState(state);
+  return problem ? { error: problem } : { state };
+}

@@ -1,0 +1,141 @@
+// The 3-D view: the renderer's wasm module (wgpu: WebGPU, or WebGL2), the orbit camera and the pose of the
+// current playback time, interpolated between the core's samples.
+import initRender, { Renderer } from "../pkg/salto_render.js";
+
+const POSE = 7; // floats per segment pose: origin (3), rotation [w, x, y, z] (4)
+const PRESETS = { side: [0, 0.12], front: [Math.PI / 2, 0.12], top: [0, 1.5] };
+const SIDE_BY_SIDE = 1.2; // m between the two athletes shown side by side
+
+// Pose of every segment at sample position `f` (fractional index): positions lerped, rotations nlerped.
+export function poseAt(view, f) {
+  const segments = view.shapes.length / 6;
+  const stride = segments * POSE;
+  const n = view.poses.length / stride;
+  const i = Math.max(0, Math.min(n - 1, Math.floor(f)));
+  const j = Math.min(n - 1, i + 1);
+  const a = Math.max(0, Math.min(1, f - i));
+  const out = new Float32Array(stride);
+  for (let s = 0; s < segments; s++) {
+    const p = i * stride + s * POSE;
+    const q = j * stride + s * POSE;
+    for (let k = 0; k < 3; k++) out[s * POSE + k] = view.poses[p + k] * (1 - a) + view.poses[q + k] * a;
+    let dot = 0;
+    for (let k = 3; k < 7; k++) dot += view.poses[p + k] * view.poses[q + k];
+    const sign = dot < 0 ? -1 : 1;
+    let norm = 0;
+    for (let k = 3; k < 7; k++) {
+      const v = view.poses[p + k] * (1 - a) + sign * view.poses[q + k] * a;
+      out[s * POSE + k] = v;
+      norm += v * v;
+    }
+    norm = Math.sqrt(norm) || 1;
+    for (let k = 3; k < 7; k++) out[s * POSE + k] /= norm;
+  }
+  return out;
+}
+
+function shifted(poses, dx) {
+  const out = Float32Array.from(poses);
+  for (let i = 0; i < out.length; i += POSE) out[i] += dx;
+  return out;
+}
+
+export class View3D {
+  static async open(canvas) {
+    await initRender();
+    const renderer = await Renderer.create(canvas);
+    return new View3D(canvas, renderer);
+  }
+
+  constructor(canvas, renderer) {
+    this.canvas = canvas;
+    this.r = renderer;
+    this.backend = renderer.backend();
+    this.adapter = renderer.adapter();
+    this.yaw = PRESETS.side[0];
+    this.pitch = PRESETS.side[1];
+    this.distance = 9;
+    this.target = [0, 2.5, 0];
+    this.frames = 0;
+    this.listen();
+    new ResizeObserver(() => this.fit()).observe(canvas);
+    this.fit();
+  }
+
+  fit() {
+    const dpr = window.devicePixelRatio || 1;
+    const w = Math.max(1, Math.round(this.canvas.clientWidth * dpr));
+    const h = Math.max(1, Math.round(this.canvas.clientHeight * dpr));
+    if (this.canvas.width !== w || this.canvas.height !== h) {
+      this.canvas.width = w;
+      this.canvas.height = h;
+    }
+    this.r.resize(w, h);
+  }
+
+  listen() {
+    let drag = null;
+    this.canvas.addEventListener("pointerdown", (e) => {
+      drag = { x: e.clientX, y: e.clientY };
+      this.canvas.setPointerCapture(e.pointerId);
+    });
+    this.canvas.addEventListener("pointermove", (e) => {
+      if (!drag) return;
+      this.yaw -= (e.clientX - drag.x) * 0.008;
+      this.pitch = Math.max(-1.5, Math.min(1.5, this.pitch + (e.clientY - drag.y) * 0.008));
+      drag = { x: e.clientX, y: e.clientY };
+    });
+    this.canvas.addEventListener("pointerup", () => (drag = null));
+    this.canvas.addEventListener(
+      "wheel",
+      (e) => {
+        e.preventDefault();
+        this.distance = Math.max(1.5, Math.min(60, this.distance * Math.exp(e.deltaY * 0.001)));
+      },
+      { passive: false },
+    );
+  }
+
+  preset(name) {
+    [this.yaw, this.pitch] = PRESETS[name];
+  }
+
+  // Frames the whole centre-of-mass path.
+  frame(view) {
+    let lo = [Infinity, Infinity, Infinity];
+    let hi = [-Infinity, -Infinity, -Infinity];
+    for (let i = 0; i < view.com.length; i += 3) {
+      for (let k = 0; k < 3; k++) {
+        lo[k] = Math.min(lo[k], view.com[i + k]);
+        hi[k] = Math.max(hi[k], view.com[i + k]);
+      }
+    }
+    this.target = lo.map((v, k) => (v + hi[k]) / 2);
+    const extent = Math.max(2.5, ...hi.map((v, k) => v - lo[k])) + 1.5;
+    this.distance = extent / Math.tan(0.375) / 1.6;
+  }
+
+  setScene(name) {
+    this.r.set_scene(name);
+  }
+
+  // main: the view shown; other: a second motion drawn beside it (or null); f: fractional sample index.
+  draw(main, other, f, ghosts = true) {
+    if (!main) return;
+    const a = poseAt(main, f);
+    if (other) {
+      this.r.set_athlete(0, main.shapes, shifted(a, -SIDE_BY_SIDE / 2));
+      this.r.set_athlete(1, other.shapes, shifted(poseAt(other, f * ((other.times.length - 1) / (main.times.length - 1))), SIDE_BY_SIDE / 2));
+      this.r.set_ghosts(new Float32Array(0));
+    } else {
+      this.r.set_athlete(0, main.shapes, a);
+      this.r.clear_athlete(1);
+      this.r.set_ghosts(ghosts ? main.keyframe_poses : new Float32Array(0));
+    }
+    this.r.set_path(main.com);
+    const [tx, ty, tz] = this.target;
+    this.r.set_camera(this.yaw, this.pitch, this.distance, tx, ty, tz);
+    this.r.render();
+    this.frames++;
+  }
+}

@@ -1,0 +1,58 @@
+// The module web worker: the whole Salto core (wasm) runs here, so the page never blocks. Messages in:
+// {id, op, request}; out: {id, ok: true, result} | {id, ok: false, error} | {id, progress}. Cancel is the page
+// terminating this worker (a computing single-threaded worker reads no messages).
+import init, { evaluate, move_spec, moves, optimize, params } from "../pkg/salto.js";
+
+const ready = init();
+
+// Typed arrays for the pose data, moved (not copied) to the page.
+function packView(view, transfer) {
+  const out = { ...view };
+  for (const key of ["poses", "com", "shapes", "keyframe_poses"]) {
+    out[key] = Float32Array.from(view[key]);
+    transfer.push(out[key].buffer);
+  }
+  return out;
+}
+
+function run(op, request, id) {
+  const transfer = [];
+  switch (op) {
+    case "moves":
+      return [JSON.parse(moves()), transfer];
+    case "move_spec":
+      return [JSON.parse(move_spec(request)), transfer];
+    case "params":
+      return [JSON.parse(params(JSON.stringify(request))), transfer];
+    case "evaluate": {
+      const r = JSON.parse(evaluate(JSON.stringify(request)));
+      r.view = packView(r.view, transfer);
+      return [r, transfer];
+    }
+    case "optimize": {
+      const r = JSON.parse(
+        optimize(JSON.stringify(request), (line) => {
+          const p = JSON.parse(line);
+          const t = [];
+          if (p.view) p.view = packView(p.view, t);
+          postMessage({ id, progress: p }, t);
+        }),
+      );
+      r.view = packView(r.view, transfer);
+      return [r, transfer];
+    }
+    default:
+      throw new Error(`unknown operation ${op}`);
+  }
+}
+
+onmessage = async (e) => {
+  const { id, op, request } = e.data;
+  try {
+    await ready;
+    const [result, transfer] = run(op, request, id);
+    postMessage({ id, ok: true, result }, transfer);
+  } catch (err) {
+    postMessage({ id, ok: false, error: String(err && err.message ? err.message : err) });
+  }
+};
