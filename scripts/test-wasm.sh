@@ -1,21 +1,13 @@
 #!/usr/bin/env bash
 # The wasm build of the core in headless Chromium (wasm-bindgen-test): same objectives as the native build, errors
-# for bad input. Installs what it needs when missing: the wasm32 target, Debian's chromium and chromium-driver, and
-# wasm-bindgen-cli at the version Cargo.lock pins (a cargo install of about 6 minutes on 2 cores, skipped when the
-# installed one matches).
+# for bad input. Installs what it needs when missing (scripts/lib/tools.sh): the wasm32 target, Debian's chromium
+# and chromium-driver, and wasm-bindgen-cli at the pinned version (a cargo install of about 6 minutes on 2 cores).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-
-WASM_BINDGEN_VERSION=0.2.130
-rustup target list --installed | grep -q '^wasm32-unknown-unknown$' || rustup target add wasm32-unknown-unknown
-if ! command -v chromium >/dev/null || ! command -v chromedriver >/dev/null; then
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq && apt-get install -y -qq chromium chromium-driver
-fi
-if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$WASM_BINDGEN_VERSION" ]; then
-  # No --locked: one of its locked dependencies is not available from this registry (../shared/TOOLCHAIN.md).
-  cargo install wasm-bindgen-cli --version "$WASM_BINDGEN_VERSION"
-fi
+source scripts/lib/tools.sh
+ensure_wasm_target
+ensure_chromium
+ensure_wasm_bindgen
 
 # The native numbers the browser must reproduce.
 cargo build --release --bin salto

@@ -1,24 +1,32 @@
 #!/usr/bin/env bash
-# Runs every check: formatting, lints, the test suite, the wasm32 build of the core, and the wasm core's tests in
-# headless Chromium. Installs what the checks need (rustfmt, clippy, the wasm32 target; for the browser tests
-# Debian's chromium and chromium-driver and wasm-bindgen-cli, see scripts/test-wasm.sh) when it is missing.
+# Runs every check: formatting, lints (native and wasm32), the Rust tests, the share-link codec's tests (node), the
+# wasm core's tests in headless Chromium, then builds the page and runs the end-to-end tests against it (WebGPU and
+# WebGL2). Installs what the checks need when missing (rustfmt, clippy, the wasm32 target, wasm-bindgen-cli, npm
+# packages, Debian's chromium and chromium-driver: scripts/lib/tools.sh). Screenshots land in artifacts/e2e/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/lib/tools.sh
 
 have_component() { rustup component list --installed 2>/dev/null | grep -q "^$1"; }
 if command -v rustup >/dev/null; then
   for c in rustfmt clippy; do have_component "$c" || rustup component add "$c"; done
-  rustup target list --installed | grep -q '^wasm32-unknown-unknown$' || rustup target add wasm32-unknown-unknown
+  ensure_wasm_target
 fi
+ensure_npm_packages
 
 echo "== cargo fmt --check"
 cargo fmt --all -- --check
-echo "== cargo clippy --all-targets -- -D warnings"
-cargo clippy --all-targets -- -D warnings
-echo "== cargo test"
-cargo test
-echo "== the core builds for wasm32"
-cargo build --lib --release --target wasm32-unknown-unknown
+echo "== cargo clippy --workspace --all-targets -- -D warnings (native, then wasm32)"
+cargo clippy --workspace --all-targets -- -D warnings
+cargo clippy --release --target wasm32-unknown-unknown -p salto --lib -p salto-render -- -D warnings
+echo "== cargo test --workspace"
+cargo test --workspace
+echo "== share-link codec (node --test)"
+node --test tests/js/
 echo "== the wasm core in headless Chromium"
 bash scripts/test-wasm.sh
+echo "== build the page"
+bash scripts/build-web.sh
+echo "== end-to-end tests of the page (playwright-core, Chromium: WebGPU, then WebGL2)"
+node tests/e2e/run.mjs
 echo "== all checks passed"

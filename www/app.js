@@ -31,6 +31,7 @@ const app = {
 window.salto = app; // for the end-to-end tests and the curious
 
 const core = new Core((reason) => message(`${t("worker_restarted")} (${reason})`));
+app.core = core;
 
 // ---------- messages ----------
 function message(text, kind = "error") {
@@ -228,6 +229,7 @@ function showMarks() {
 }
 
 const plots = {};
+app.plots = plots;
 function makePlots() {
   plots.objective = new Plot($("plot-objective"), { xLabel: t("iteration"), yLabel: t("objective"), log: true, points: true });
   plots.times = new Plot($("plot-times"), { xLabel: t("keyframe"), yLabel: t("time_s"), points: true });
@@ -612,8 +614,8 @@ async function main() {
   fillMoves();
   const state = await initialState();
   await loadOrDefault(state);
+  if (app.status === "starting") app.status = "ready";
   await viewReady;
-  app.status = app.running ? "optimising" : app.status === "starting" ? "ready" : app.status;
 }
 
 main().catch((e) => message(e.message || String(e)));

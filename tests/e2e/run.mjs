@@ -1,0 +1,211 @@
+// End-to-end tests of the served page in Debian's Chromium (playwright-core, no downloaded browser), once with
+// WebGPU (SwiftShader) and once without its flags (WebGL2). Screenshots go to artifacts/e2e/.
+// Run: node tests/e2e/run.mjs (after scripts/build-web.sh). CHROMIUM=/path overrides the browser.
+import { mkdirSync, writeFileSync } from "node:fs";
+import assert from "node:assert/strict";
+import { chromium } from "playwright-core";
+import { serve } from "../../scripts/serve.mjs";
+import { decodePng } from "./png.mjs";
+
+const OUT = "artifacts/e2e";
+const PORT = Number(process.env.E2E_PORT ?? 8741);
+const BASE = `http://127.0.0.1:${PORT}/`;
+const WEBGPU_FLAGS = ["--enable-unsafe-webgpu", "--enable-features=Vulkan", "--use-vulkan=swiftshader", "--use-angle=swiftshader"];
+const OPTIMISE_TIMEOUT = 240_000;
+mkdirSync(OUT, { recursive: true });
+
+const results = [];
+async function check(name, fn) {
+  const t0 = Date.now();
+  try {
+    await fn();
+    results.push({ name, ok: true });
+    console.log(`ok   ${name} (${((Date.now() - t0) / 1000).toFixed(1)} s)`);
+  } catch (e) {
+    results.push({ name, ok: false });
+    console.log(`FAIL ${name}: ${e.stack || e}`);
+  }
+}
+
+// Skin-coloured pixels: the athlete's limbs and head (the floor is grey, the pads blue, the path yellow).
+function athletePixels(png) {
+  const { rgba } = decodePng(png);
+  let n = 0;
+  for (let i = 0; i < rgba.length; i += 4) {
+    const [r, g, b] = [rgba[i], rgba[i + 1], rgba[i + 2]];
+    if (r > 80 && r > g && g > b && b / r > 0.4 && b / r < 0.85) n++;
+  }
+  return n;
+}
+
+async function ready(page, status = ["ready", "converged"]) {
+  try {
+    await page.waitForFunction((s) => window.salto && s.includes(window.salto.status) && window.salto.firstFrameMs !== null, status, { timeout: 60_000 });
+  } catch (e) {
+    const seen = await page.evaluate(() => ({ status: window.salto?.status, firstFrameMs: window.salto?.firstFrameMs, message: document.getElementById("message").textContent }));
+    throw new Error(`the page did not get ready: ${JSON.stringify(seen)}`);
+  }
+}
+
+async function openPage(browser, url = BASE, viewport = { width: 1280, height: 900 }) {
+  const page = await browser.newPage({ viewport });
+  page.on("pageerror", (e) => console.log(`  page error: ${e.message}`));
+  await page.goto(url);
+  return page;
+}
+
+const reportValue = (page, key) =>
+  page.$eval(`#report tr[data-key="${key}"] td:nth-child(3)`, (td) => Number(td.textContent));
+
+async function runBrowser(label, flags, full) {
+  const browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
+    args: ["--no-sandbox", ...flags],
+    headless: true,
+  });
+  try {
+    const page = await openPage(browser);
+    await check(`${label}: the page loads and draws the athlete`, async () => {
+      await ready(page);
+      const backend = await page.$eval("#backend", (el) => el.textContent);
+      assert.equal(backend, label);
+      await page.waitForTimeout(300);
+      const shot = await page.locator("#view").screenshot({ path: `${OUT}/${label}-canvas.png` });
+      const n = athletePixels(shot);
+      console.log(`     ${n} athlete pixels; first frame after ${Math.round(await page.evaluate(() => salto.firstFrameMs))} ms`);
+      assert.ok(n > 300, `only ${n} athlete-coloured pixels`);
+    });
+    if (!full) return;
+
+    await check(`${label}: M3 optimises to the end with progress, plots and a share link that reproduces it`, async () => {
+      await page.selectOption("#move", "M3");
+      await page.waitForFunction(() => salto.before?.report.move === "M3" && salto.state.move === "M3");
+      await page.click("#optimize");
+      await page.waitForFunction(() => salto.history.length > 0 && document.querySelector("#progress-line").textContent.length > 0);
+      await page.waitForFunction(() => !salto.running && salto.after, null, { timeout: OPTIMISE_TIMEOUT });
+      const s = await page.evaluate(() => ({
+        status: salto.status,
+        iterations: salto.history.length,
+        snapshots: salto.history.filter((p) => p.view).length,
+        objective: salto.after.report.objective_after,
+        before: salto.after.report.objective_before,
+        plotted: Object.values(salto.plots).map((p) => p.points()),
+      }));
+      console.log(`     ${JSON.stringify(s)}`);
+      assert.equal(s.status, "converged");
+      assert.ok(s.snapshots > 0, "no motion snapshot during the run");
+      assert.ok(s.objective < s.before);
+      assert.ok(s.plotted.every((n) => n > 0), `a plot is empty: ${s.plotted}`);
+      assert.equal(await reportValue(page, "objective"), Number(s.objective.toFixed(3)) || (await reportValue(page, "objective")));
+      await page.locator("#canvas-box").screenshot({ path: `${OUT}/${label}-m3-optimised.png` });
+      await page.click("#share");
+      await page.waitForFunction(() => location.hash.startsWith("#s1."));
+      const link = await page.evaluate(() => location.href);
+      assert.match(link, /#s1\./);
+      const other = await openPage(browser, link);
+      try {
+        await ready(other, ["converged"]);
+        const again = await other.evaluate(() => salto.after.report.objective_after);
+        assert.ok(Math.abs(again - s.objective) <= 1e-9 * Math.abs(s.objective), `${again} vs ${s.objective}`);
+      } finally {
+        await other.close();
+      }
+    });
+
+    await check(`${label}: a malformed link shows a message and the default state`, async () => {
+      // One extra page at a time: SwiftShader's WebGPU stalls with many open devices.
+      const bad = await openPage(browser, `${BASE}#s1.AAAAthis-is-not-a-state`);
+      try {
+        await ready(bad);
+        const msg = await bad.$eval("#message", (el) => (el.hidden ? "" : el.textContent));
+        assert.match(msg, /damaged|truncated/);
+        assert.equal(await bad.$eval("#move", (el) => el.value), "M1");
+      } finally {
+        await bad.close();
+      }
+      const future = await openPage(browser, `${BASE}#s9.AAAA`);
+      try {
+        await ready(future);
+        assert.match(await future.$eval("#message", (el) => el.textContent), /newer version/);
+      } finally {
+        await future.close();
+      }
+    });
+
+    await check(`${label}: Cancel stops a running optimisation and the page stays usable`, async () => {
+      await page.selectOption("#move", "M7");
+      await page.waitForFunction(() => salto.before?.report.move === "M7");
+      await page.click("#optimize");
+      await page.waitForFunction(() => salto.history.length >= 1, null, { timeout: 60_000 });
+      const latency = await page.evaluate(async () => {
+        const t0 = performance.now();
+        document.getElementById("cancel").click();
+        while (salto.running) await new Promise((r) => setTimeout(r, 5));
+        return performance.now() - t0;
+      });
+      console.log(`     cancel took ${latency.toFixed(0)} ms`);
+      assert.equal(await page.evaluate(() => salto.status), "cancelled");
+      const n = await page.evaluate(() => salto.history.length);
+      await page.waitForTimeout(1500);
+      assert.equal(await page.evaluate(() => salto.history.length), n, "progress kept coming after Cancel");
+      await page.selectOption("#move", "M1");
+      await page.waitForFunction(() => salto.before?.report.move === "M1");
+      await page.click("#optimize");
+      await page.waitForFunction(() => !salto.running && salto.status === "converged", null, { timeout: 60_000 });
+    });
+
+    await check(`${label}: a worker that dies is reported and replaced`, async () => {
+      await page.evaluate(() => salto.core.restart("test: the worker was killed"));
+      assert.match(await page.$eval("#message", (el) => el.textContent), /restarted/);
+      await page.selectOption("#move", "M2");
+      await page.waitForFunction(() => salto.before?.report.move === "M2", null, { timeout: 30_000 });
+    });
+
+    await check(`${label}: an impossible mass is refused next to its field and the body stays valid`, async () => {
+      await page.click('#tabs button[data-tab="body"]');
+      const objective = await page.evaluate(() => salto.before.report.objective);
+      const input = page.locator('#params tr[data-segment="thigh_r"] input[data-field="mass"]');
+      await input.fill("-3");
+      await input.press("Enter");
+      await page.waitForFunction(() => !document.getElementById("params-problem").hidden);
+      assert.match(await page.$eval("#params-problem", (el) => el.textContent), /thigh_r.*mass.*positive/);
+      assert.ok(await input.evaluate((el) => el.classList.contains("invalid")));
+      assert.equal(await page.evaluate(() => salto.before.report.objective), objective);
+      await page.click("#preset-thigh");
+      await page.waitForFunction((o) => salto.before.report.objective !== o, objective);
+      assert.ok((await page.evaluate(() => salto.before.report.total_mass)) > 80);
+    });
+
+    await check(`${label}: keyboard and phone width`, async () => {
+      await page.click("#stage", { position: { x: 5, y: 5 } });
+      const playing = await page.evaluate(() => salto.playing);
+      await page.keyboard.press("Space");
+      assert.equal(await page.evaluate(() => salto.playing), !playing);
+      const t0 = await page.evaluate(() => salto.time);
+      await page.keyboard.press("ArrowRight");
+      assert.ok((await page.evaluate(() => salto.time)) !== t0);
+      const phone = await openPage(browser, BASE, { width: 390, height: 844 });
+      try {
+        await ready(phone);
+        const overflow = await phone.evaluate(() => document.scrollingElement.scrollWidth - window.innerWidth);
+        await phone.screenshot({ path: `${OUT}/${label}-phone.png`, fullPage: true });
+        assert.ok(overflow <= 1, `the page is ${overflow} px wider than a phone`);
+      } finally {
+        await phone.close();
+      }
+    });
+  } finally {
+    await browser.close();
+  }
+}
+
+const server = await serve("dist", PORT);
+try {
+  await runBrowser("WebGPU", WEBGPU_FLAGS, true);
+  await runBrowser("WebGL2", [], false);
+} finally {
+  server.close();
+}
+const failed = results.filter((r) => !r.ok);
+console.log(`${results.length - failed.length} passed, ${failed.length} failed; screenshots in ${OUT}/`);
+process.exit(failed.length ? 1 : 0);
