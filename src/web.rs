@@ -70,3 +70,9 @@ pub fn move_spec(id: &str) -> Result<String, JsError> {
 pub fn params(request: &str) -> Result<String, JsError> {
     to_js(api::params_request(request))
 }
+
+/// Joint names in segment order (`"root"` first): the keys of a move's `joints` and of the force plots.
+#[wasm_bindgen]
+pub fn joints() -> String {
+    serde_json::to_string(&crate::model::JOINT_NAMES).unwrap_or_default()
+}

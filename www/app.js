@@ -5,6 +5,7 @@ import { View3D } from "./view3d.js";
 import { Plot, download } from "./plots.js";
 import { t, setLanguage, language } from "./i18n.js";
 import { checkState, decodeState, defaultState, encodeState } from "./share.js";
+import { Editor } from "./editor.js";
 
 const $ = (id) => document.getElementById(id);
 const STORAGE_KEY = "salto.state.v1";
@@ -42,12 +43,17 @@ function message(text, kind = "error") {
 }
 
 // ---------- state ----------
+// Keeps the last state for a reload (localStorage) and the address bar's link in step with it, so a reload or a
+// bookmark never brings back an older state.
+let linkUpdate = null;
 function save() {
   try {
     localStorage.setItem(STORAGE_KEY, JSON.stringify(app.state));
   } catch {
     // Private windows may refuse storage; the share link still works.
   }
+  clearTimeout(linkUpdate);
+  linkUpdate = setTimeout(async () => history.replaceState(null, "", await encodeState(app.state)), 200);
 }
 
 function request(extra = {}) {
@@ -89,8 +95,29 @@ async function load(state) {
   $("epsilon").value = state.options.epsilon;
   $("epsilon-box").hidden = state.options.model !== "classic";
   await evaluate();
+  app.editor?.reset();
   save();
   if (state.optimized) await optimise();
+}
+
+// The editor's way in: the core accepts the design (null) or names its problem; the last valid design stays.
+async function applyDesign(spec) {
+  const previous = { custom: app.state.custom, spec: app.spec, optimized: app.state.optimized };
+  app.state.custom = spec;
+  app.spec = spec;
+  app.state.optimized = false;
+  try {
+    await evaluate({ keepView: true });
+    $("move").value = "";
+    showTakeoff();
+    save();
+    return null;
+  } catch (e) {
+    if (e.cancelled) return null;
+    Object.assign(app.state, { custom: previous.custom, optimized: previous.optimized });
+    app.spec = previous.spec;
+    return e.message;
+  }
 }
 
 async function loadOrDefault(state) {
@@ -103,12 +130,14 @@ async function loadOrDefault(state) {
   }
 }
 
-async function evaluate() {
+async function evaluate({ keepView = false } = {}) {
   app.before = await core.call("evaluate", request());
   app.after = null;
   app.live = null;
-  app.time = 0;
-  app.view3d?.frame(app.before.view);
+  if (!keepView) {
+    app.time = 0;
+    app.view3d?.frame(app.before.view);
+  }
   app.view3d?.setScene(sceneOf(app.spec));
   setShow("before");
   showReport();
@@ -174,7 +203,8 @@ async function optimise() {
 function setButtons() {
   $("optimize").disabled = app.running;
   $("cancel").disabled = !app.running;
-  for (const id of ["move", "model", "epsilon", "preset-paper", "preset-thigh", "scale", "takeoff-apply"]) $(id).disabled = app.running;
+  for (const id of ["move", "model", "epsilon", "preset-paper", "preset-thigh", "scale", "takeoff-apply", "kf-add", "kf-dup", "kf-del", "kf-time", "design-load"]) $(id).disabled = app.running;
+  if (!app.running) app.editor?.refresh();
 }
 
 function setShow(which) {
@@ -221,11 +251,13 @@ function showMarks() {
   const v = currentView();
   if (!v) return;
   const T = v.times[v.times.length - 1];
-  for (const tk of v.keyframe_times) {
+  v.keyframe_times.forEach((tk, k) => {
     const s = document.createElement("span");
     s.style.left = `${(100 * tk) / T}%`;
+    s.title = `${t("keyframe")} ${k + 1}: ${tk.toFixed(3)} s`;
+    s.addEventListener("click", () => app.editor?.select(k));
     marks.appendChild(s);
-  }
+  });
 }
 
 const plots = {};
@@ -271,7 +303,7 @@ function plotAll() {
   const joint = $("joint");
   if (!joint.options.length) {
     app.before.trajectory.segments.forEach((s, i) => {
-      if (i > 0) joint.add(new Option(`${s.name} (${s.parent} → ${s.name})`, String(i)));
+      if (i > 0) joint.add(new Option(`${app.joints?.[i] ?? s.name} (${s.parent} → ${s.name})`, String(i)));
     });
   }
 }
@@ -504,6 +536,7 @@ function wire() {
   });
   $("cancel").addEventListener("click", () => core.cancel());
   $("share").addEventListener("click", async () => {
+    clearTimeout(linkUpdate);
     const hash = await encodeState(app.state);
     history.replaceState(null, "", hash);
     try {
@@ -521,6 +554,7 @@ function wire() {
     makePlots();
     showReport();
     plotAll();
+    app.editor?.refresh();
   });
   for (const b of document.querySelectorAll("#views button")) b.addEventListener("click", () => app.view3d?.preset(b.dataset.view));
   for (const r of document.querySelectorAll("input[name=show]")) {
@@ -611,9 +645,20 @@ async function main() {
   );
   requestAnimationFrame(tick);
   app.moves = await core.call("moves");
+  app.joints = await core.call("joints");
   fillMoves();
   const state = await initialState();
   await loadOrDefault(state);
+  app.editor = new Editor({
+    joints: app.joints,
+    getSpec: () => app.spec,
+    apply: applyDesign,
+    onSelect: (time) => {
+      app.playing = false;
+      app.time = time;
+    },
+  });
+  app.editor.reset();
   if (app.status === "starting") app.status = "ready";
   await viewReady;
 }

@@ -21,6 +21,14 @@ const WORDS = {
     worker_restarted: "The page restarted its computation worker.", first_frame: "first frame after",
     force_n: "force (N)", moment_nm: "moment (N·m)", time_s: "time (s)", keyframe: "keyframe", body_b: "body B",
     renderer_failed: "Drawing is not available in this browser",
+    tab_design: "Design", design_help: "Edit the keyframes: the motion and its forces follow each change.",
+    kf_add: "Add after", kf_dup: "Duplicate", kf_del: "Delete", undo: "Undo", redo: "Redo", joint: "Joint",
+    saved_designs: "Saved designs", save: "Save", open: "Open", name: "name",
+    flexion: "Flexion", abduction: "Abduction", rotation: "Rotation", somersault: "Somersault", tilt: "Tilt", twist: "Twist",
+    ends_fixed: "The first keyframe is the take-off and the last the landing: change the flight time under Take-off.",
+    angle_number: "An angle must be a number (degrees).", time_number: "A time must be a number (s).",
+    after_last: "The last keyframe is the landing: add keyframes before it.", two_keyframes: "A move needs at least two keyframes.",
+    name_needed: "Give the design a name first.", edited: "edited",
   },
   zh: {
     move: "动作", model: "模型", model_paper: "论文模型（牛顿定律作目标）", model_classic: "经典模型（牛顿定律作约束）",
@@ -43,6 +51,14 @@ const WORDS = {
     worker_restarted: "页面已重启计算线程。", first_frame: "首帧用时",
     force_n: "力（牛）", moment_nm: "力矩（牛·米）", time_s: "时间（秒）", keyframe: "关键帧", body_b: "人体 B",
     renderer_failed: "此浏览器无法绘图",
+    tab_design: "动作设计", design_help: "编辑关键帧：运动与受力随每次修改更新。",
+    kf_add: "在后面添加", kf_dup: "复制", kf_del: "删除", undo: "撤销", redo: "重做", joint: "关节",
+    saved_designs: "已保存的设计", save: "保存", open: "打开", name: "名称",
+    flexion: "屈/伸", abduction: "外展/内收", rotation: "旋转", somersault: "空翻", tilt: "侧倾", twist: "转体",
+    ends_fixed: "第一个关键帧是起跳，最后一个是落地：请在“起跳”中修改腾空时间。",
+    angle_number: "角度必须是数字（度）。", time_number: "时间必须是数字（秒）。",
+    after_last: "最后一个关键帧是落地：请在它之前添加关键帧。", two_keyframes: "一个动作至少需要两个关键帧。",
+    name_needed: "请先为设计命名。", edited: "已编辑",
   },
 };
 
@@ -60,4 +76,5 @@ export function setLanguage(next) {
   lang = WORDS[next] ? next : "en";
   document.documentElement.lang = lang === "zh" ? "zh-CN" : "en";
   for (const el of document.querySelectorAll("[data-i18n]")) el.textContent = t(el.dataset.i18n);
+  for (const el of document.querySelectorAll("[data-i18n-placeholder]")) el.placeholder = t(el.dataset.i18nPlaceholder);
 }

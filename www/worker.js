@@ -1,7 +1,7 @@
 // The module web worker: the whole Salto core (wasm) runs here, so the page never blocks. Messages in:
 // {id, op, request}; out: {id, ok: true, result} | {id, ok: false, error} | {id, progress}. Cancel is the page
 // terminating this worker (a computing single-threaded worker reads no messages).
-import init, { evaluate, move_spec, moves, optimize, params } from "../pkg/salto.js";
+import init, { evaluate, joints, move_spec, moves, optimize, params } from "../pkg/salto.js";
 
 const ready = init();
 
@@ -20,6 +20,8 @@ function run(op, request, id) {
   switch (op) {
     case "moves":
       return [JSON.parse(moves()), transfer];
+    case "joints":
+      return [JSON.parse(joints()), transfer];
     case "move_spec":
       return [JSON.parse(move_spec(request)), transfer];
     case "params":

@@ -54,6 +54,16 @@ async function openPage(browser, url = BASE, viewport = { width: 1280, height: 9
   return page;
 }
 
+// Clicks "Copy share link" and reads the link it made.
+async function shareLink(page) {
+  await page.evaluate(() => (document.getElementById("message").hidden = true));
+  await page.click("#share");
+  await page.waitForFunction(() => !document.getElementById("message").hidden);
+  const link = await page.evaluate(() => location.href);
+  assert.match(link, /#s1\./);
+  return link;
+}
+
 const reportValue = (page, key) =>
   page.$eval(`#report tr[data-key="${key}"] td:nth-child(3)`, (td) => Number(td.textContent));
 
@@ -98,9 +108,7 @@ async function runBrowser(label, flags, full) {
       assert.ok(s.plotted.every((n) => n > 0), `a plot is empty: ${s.plotted}`);
       assert.equal(await reportValue(page, "objective"), Number(s.objective.toFixed(3)) || (await reportValue(page, "objective")));
       await page.locator("#canvas-box").screenshot({ path: `${OUT}/${label}-m3-optimised.png` });
-      await page.click("#share");
-      await page.waitForFunction(() => location.hash.startsWith("#s1."));
-      const link = await page.evaluate(() => location.href);
+      const link = await shareLink(page);
       assert.match(link, /#s1\./);
       const other = await openPage(browser, link);
       try {
@@ -174,6 +182,49 @@ async function runBrowser(label, flags, full) {
       await page.click("#preset-thigh");
       await page.waitForFunction((o) => salto.before.report.objective !== o, objective);
       assert.ok((await page.evaluate(() => salto.before.report.total_mass)) > 80);
+    });
+
+    await check(`${label}: the keyframe editor changes the motion, refuses bad times, undoes and saves designs`, async () => {
+      await page.selectOption("#move", "M2");
+      await page.waitForFunction(() => salto.before?.report.move === "M2" && !salto.state.custom);
+      await page.click('#tabs button[data-tab="design"]');
+      const original = await page.evaluate(() => salto.before.report.objective);
+      await page.selectOption("#kf", "2");
+      await page.selectOption("#joint-edit", "knee_r");
+      const flexion = page.locator("#angles .angle").first().locator('input[type="number"]');
+      await flexion.fill("20");
+      await flexion.dispatchEvent("change");
+      await page.waitForFunction((o) => salto.before.report.objective !== o && !salto.editor.busy, original);
+      const edited = await page.evaluate(() => ({ o: salto.before.report.objective, knee: salto.spec.keyframes[2].joints.knee_r[0] }));
+      assert.equal(edited.knee, 20);
+      // Keyframe 3's time onto keyframe 2's: refused next to the control, the last valid design stays.
+      const t1 = await page.evaluate(() => salto.spec.keyframes[1].t);
+      await page.fill("#kf-time", String(t1));
+      await page.dispatchEvent("#kf-time", "change");
+      await page.waitForFunction(() => !document.getElementById("kf-problem").hidden);
+      assert.match(await page.$eval("#kf-problem", (el) => el.textContent), /increas|time/i);
+      const after = await page.evaluate(() => ({ o: salto.before.report.objective, move: salto.before.report.move, spec: salto.spec.id, state: salto.state.move, custom: !!salto.state.custom, msg: document.getElementById("kf-problem").textContent }));
+      assert.equal(after.o, edited.o, JSON.stringify(after));
+      await page.click("#kf-add");
+      await page.waitForFunction(() => salto.before.report.keyframes === 8);
+      await page.click("#undo");
+      await page.waitForFunction(() => salto.before.report.keyframes === 7);
+      await page.click("#undo");
+      await page.waitForFunction((o) => salto.before.report.objective === o, original);
+      await page.click("#redo");
+      await page.waitForFunction((o) => salto.before.report.objective === o, edited.o);
+      await page.fill("#design-name", "knee test");
+      await page.click("#design-save");
+      assert.ok(await page.evaluate(() => JSON.parse(localStorage.getItem("salto.designs.v1"))["knee test"].keyframes.length === 7));
+      // The share link carries the custom keyframes.
+      const link = await shareLink(page);
+      const other = await openPage(browser, link);
+      try {
+        await ready(other);
+        assert.equal(await other.evaluate(() => salto.before.report.objective), edited.o);
+      } finally {
+        await other.close();
+      }
     });
 
     await check(`${label}: keyboard and phone width`, async () => {

@@ -1,0 +1,265 @@
+// The keyframe editor: pick a keyframe and a joint, set its three angles (degrees, in the anatomical terms of the
+// move format), move, add, duplicate and delete keyframes, undo and redo, and keep named designs in localStorage.
+// Every edit goes to the worker; a design the core refuses shows its message here and the last valid one stays.
+import { t } from "./i18n.js";
+
+const $ = (id) => document.getElementById(id);
+const DESIGNS_KEY = "salto.designs.v1";
+const ROOT_LABELS = ["somersault", "tilt", "twist"];
+const JOINT_LABELS = ["flexion", "abduction", "rotation"];
+const ROOT_RANGE = [[-1440, 1440], [-90, 90], [-1440, 1440]];
+const JOINT_RANGE = [-180, 180];
+
+const clone = (x) => structuredClone(x);
+
+export class Editor {
+  // apply(spec): resolves to null when the core accepts the design, else to the core's message.
+  constructor({ joints, getSpec, apply, onSelect }) {
+    this.joints = joints;
+    this.getSpec = getSpec;
+    this.apply = apply;
+    this.onSelect = onSelect;
+    this.k = 0;
+    this.joint = "root";
+    this.undo = [];
+    this.redo = [];
+    this.dragStart = null; // the spec before a slider drag, for one undo step per drag
+    this.busy = false;
+    this.pending = null;
+    this.build();
+  }
+
+  build() {
+    const sel = $("joint-edit");
+    for (const j of this.joints) sel.add(new Option(j, j));
+    sel.addEventListener("change", () => {
+      this.joint = sel.value;
+      this.refresh();
+    });
+    $("kf").addEventListener("change", () => this.select(Number($("kf").value)));
+    $("kf-time").addEventListener("change", () => this.setTime(Number($("kf-time").value)));
+    $("kf-add").addEventListener("click", () => this.insert(true));
+    $("kf-dup").addEventListener("click", () => this.insert(false));
+    $("kf-del").addEventListener("click", () => this.remove());
+    $("undo").addEventListener("click", () => this.step(this.undo, this.redo));
+    $("redo").addEventListener("click", () => this.step(this.redo, this.undo));
+    $("design-save").addEventListener("click", () => this.save());
+    $("design-load").addEventListener("click", () => this.load());
+    $("design-delete").addEventListener("click", () => this.forget());
+    const box = $("angles");
+    for (let a = 0; a < 3; a++) {
+      const row = document.createElement("div");
+      row.className = "angle";
+      row.innerHTML = `<span></span><input type="range" step="1"><input type="number" step="1">`;
+      const [range, num] = row.querySelectorAll("input");
+      const live = (input) => () => {
+        if (!this.dragStart) this.dragStart = clone(this.getSpec());
+        (input === range ? num : range).value = input.value;
+        this.setAngle(a, Number(input.value));
+      };
+      range.addEventListener("input", live(range));
+      num.addEventListener("input", live(num));
+      for (const el of [range, num]) el.addEventListener("change", () => this.commitDrag());
+      box.appendChild(row);
+    }
+    this.listDesigns();
+  }
+
+  problem(text) {
+    const el = $("kf-problem");
+    el.hidden = !text;
+    el.textContent = text || "";
+  }
+
+  // Called when the page's move changes (a new spec, or a reload).
+  reset() {
+    this.undo = [];
+    this.redo = [];
+    this.k = Math.min(this.k, this.getSpec().keyframes.length - 1);
+    this.refresh();
+  }
+
+  refresh() {
+    const spec = this.getSpec();
+    const kf = $("kf");
+    kf.innerHTML = "";
+    spec.keyframes.forEach((k, i) => kf.add(new Option(`${i + 1} · ${k.t.toFixed(3)} s`, String(i))));
+    this.k = Math.min(this.k, spec.keyframes.length - 1);
+    kf.value = String(this.k);
+    const key = spec.keyframes[this.k];
+    $("kf-time").value = key.t;
+    const ends = this.k === 0 || this.k === spec.keyframes.length - 1;
+    $("kf-time").disabled = ends;
+    $("kf-time").title = ends ? t("ends_fixed") : "";
+    const angles = this.angles(key);
+    const rows = $("angles").querySelectorAll(".angle");
+    rows.forEach((row, a) => {
+      const [range, num] = row.querySelectorAll("input");
+      const [lo, hi] = this.joint === "root" ? ROOT_RANGE[a] : JOINT_RANGE;
+      range.min = lo;
+      range.max = hi;
+      range.value = num.value = Math.round(angles[a] * 1000) / 1000;
+      row.querySelector("span").textContent = t(this.joint === "root" ? ROOT_LABELS[a] : JOINT_LABELS[a]);
+    });
+    $("undo").disabled = !this.undo.length;
+    $("redo").disabled = !this.redo.length;
+  }
+
+  angles(key) {
+    if (this.joint === "root") return ROOT_LABELS.map((n) => key.root[n]);
+    return key.joints[this.joint] ?? [0, 0, 0];
+  }
+
+  select(k) {
+    this.k = k;
+    this.refresh();
+    this.onSelect(this.getSpec().keyframes[k].t);
+  }
+
+  // Sends a design to the core, coalescing edits that arrive while one is computed (a slider drag).
+  async submit(spec, undoFrom) {
+    if (this.busy) {
+      this.pending = { spec, undoFrom };
+      return;
+    }
+    this.busy = true;
+    const problem = await this.apply(spec);
+    this.busy = false;
+    if (problem) {
+      this.problem(problem);
+    } else {
+      this.problem("");
+      if (undoFrom) {
+        this.undo.push(undoFrom);
+        this.redo = [];
+      }
+    }
+    if (this.pending) {
+      const p = this.pending;
+      this.pending = null;
+      await this.submit(p.spec, p.undoFrom);
+    } else {
+      this.refresh();
+    }
+  }
+
+  setAngle(a, value) {
+    if (!Number.isFinite(value)) return this.problem(t("angle_number"));
+    const spec = clone(this.getSpec());
+    const key = spec.keyframes[this.k];
+    if (this.joint === "root") key.root[ROOT_LABELS[a]] = value;
+    else {
+      const v = key.joints[this.joint] ?? [0, 0, 0];
+      v[a] = value;
+      key.joints[this.joint] = v;
+    }
+    this.submit(spec, null);
+  }
+
+  commitDrag() {
+    if (this.dragStart) {
+      this.undo.push(this.dragStart);
+      this.redo = [];
+      this.dragStart = null;
+      this.refresh();
+    }
+  }
+
+  setTime(value) {
+    const spec = clone(this.getSpec());
+    if (this.k === 0 || this.k === spec.keyframes.length - 1) return this.problem(t("ends_fixed"));
+    if (!Number.isFinite(value)) return this.problem(t("time_number"));
+    spec.keyframes[this.k].t = value;
+    this.submit(spec, clone(this.getSpec()));
+  }
+
+  // A new keyframe half way to the next one: interpolated angles (`between`) or a copy of this one.
+  insert(between) {
+    const old = this.getSpec();
+    if (this.k === old.keyframes.length - 1) return this.problem(t("after_last"));
+    const spec = clone(old);
+    const a = spec.keyframes[this.k];
+    const b = spec.keyframes[this.k + 1];
+    const key = clone(a);
+    key.t = (a.t + b.t) / 2;
+    if (between) {
+      for (const n of ROOT_LABELS) key.root[n] = (a.root[n] + b.root[n]) / 2;
+      for (const j of new Set([...Object.keys(a.joints), ...Object.keys(b.joints)])) {
+        const va = a.joints[j] ?? [0, 0, 0];
+        const vb = b.joints[j] ?? [0, 0, 0];
+        key.joints[j] = va.map((x, i) => (x + vb[i]) / 2);
+      }
+    }
+    spec.keyframes.splice(this.k + 1, 0, key);
+    this.k += 1;
+    this.submit(spec, clone(old));
+  }
+
+  remove() {
+    const old = this.getSpec();
+    if (old.keyframes.length <= 2) return this.problem(t("two_keyframes"));
+    if (this.k === 0 || this.k === old.keyframes.length - 1) return this.problem(t("ends_fixed"));
+    const spec = clone(old);
+    spec.keyframes.splice(this.k, 1);
+    this.k -= 1;
+    this.submit(spec, clone(old));
+  }
+
+  async step(from, to) {
+    if (!from.length) return;
+    const spec = from.pop();
+    to.push(clone(this.getSpec()));
+    const problem = await this.apply(spec);
+    this.problem(problem);
+    this.refresh();
+  }
+
+  designs() {
+    try {
+      return JSON.parse(localStorage.getItem(DESIGNS_KEY)) ?? {};
+    } catch {
+      return {};
+    }
+  }
+
+  listDesigns() {
+    const sel = $("designs");
+    sel.innerHTML = "";
+    for (const name of Object.keys(this.designs()).sort()) sel.add(new Option(name, name));
+  }
+
+  save() {
+    const name = $("design-name").value.trim();
+    if (!name) return this.problem(t("name_needed"));
+    const all = this.designs();
+    const spec = clone(this.getSpec());
+    spec.name = name;
+    all[name] = spec;
+    localStorage.setItem(DESIGNS_KEY, JSON.stringify(all));
+    this.listDesigns();
+    $("designs").value = name;
+    this.problem("");
+  }
+
+  async load() {
+    const spec = this.designs()[$("designs").value];
+    if (!spec) return;
+    const old = clone(this.getSpec());
+    const problem = await this.apply(spec);
+    if (problem) this.problem(problem);
+    else {
+      this.undo.push(old);
+      this.redo = [];
+      this.k = 0;
+      this.problem("");
+    }
+    this.refresh();
+  }
+
+  forget() {
+    const all = this.designs();
+    delete all[$("designs").value];
+    localStorage.setItem(DESIGNS_KEY, JSON.stringify(all));
+    this.listDesigns();
+  }
+}
