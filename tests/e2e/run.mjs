@@ -8,8 +8,9 @@ import { serve } from "../../scripts/serve.mjs";
 import { decodePng } from "./png.mjs";
 
 const OUT = "artifacts/e2e";
-const PORT = Number(process.env.E2E_PORT ?? 8741);
-const BASE = `http://127.0.0.1:${PORT}/`;
+// A free port unless E2E_PORT names one (two runs on one machine must not collide).
+const server = await serve("dist", Number(process.env.E2E_PORT ?? 0));
+const BASE = `http://127.0.0.1:${server.address().port}/`;
 const WEBGPU_FLAGS = ["--enable-unsafe-webgpu", "--enable-features=Vulkan", "--use-vulkan=swiftshader", "--use-angle=swiftshader"];
 const OPTIMISE_TIMEOUT = 240_000;
 mkdirSync(OUT, { recursive: true });
@@ -250,7 +251,6 @@ async function runBrowser(label, flags, full) {
   }
 }
 
-const server = await serve("dist", PORT);
 try {
   await runBrowser("WebGPU", WEBGPU_FLAGS, true);
   await runBrowser("WebGL2", [], false);
