@@ -21,6 +21,7 @@ const app = {
   after: null, // {report, trajectory, view} of the optimisation
   live: null, // the motion of the optimisation's latest progress report
   history: [], // progress reports of the running or last optimisation
+  compare: { before: null, after: null }, // body B's interpolated and optimised motions
   running: false,
   playing: true,
   time: 0,
@@ -88,6 +89,11 @@ async function load(state) {
   const checked = await core.call("params", state.params ? { params: state.params } : { preset: "paper" });
   if (checked.problem) throw new Error(`parameter set: ${checked.problem.message}`);
   app.params = checked.params;
+  if (state.compare) {
+    const b = await core.call("params", { params: state.compare });
+    if (b.problem) throw new Error(`body B: ${b.problem.message}`);
+    state.compare = b.params;
+  }
   showParams(checked);
   showTakeoff();
   $("move").value = state.custom ? "" : state.move;
@@ -139,10 +145,31 @@ async function evaluate({ keepView = false } = {}) {
     app.view3d?.frame(app.before.view);
   }
   app.view3d?.setScene(sceneOf(app.spec));
+  await evaluateCompare();
   setShow("before");
   showReport();
   showMarks();
   plotAll();
+}
+
+// Body B (state.compare) on the same move: the same keyframes, its own ballistic path and loads.
+async function evaluateCompare() {
+  app.compare = { before: null, after: null };
+  if (app.state.compare) app.compare.before = await core.call("evaluate", { ...request(), params: app.state.compare });
+  showCompareStatus();
+}
+
+function showCompareStatus() {
+  const b = app.compare.before?.report;
+  $("compare-status").textContent = b ? `${t("compare_set")}: ${b.total_mass.toFixed(2)} kg` : t("compare_none");
+}
+
+async function setCompare(params) {
+  app.state.compare = params;
+  app.state.optimized = false;
+  await evaluate({ keepView: true });
+  if (params) setShow("compare");
+  save();
 }
 
 function sceneOf(spec) {
@@ -171,6 +198,11 @@ async function optimise() {
         `${t("max_violation")} ${p.max_violation.toExponential(2)} · ${p.elapsed.toFixed(1)} s`;
       plotObjective();
     });
+    if (app.state.compare) {
+      app.compare.after = await core.call("optimize", { ...request(extra), params: app.state.compare }, (p) => {
+        $("progress-line").textContent = `${t("compare_set")}: ${t("iteration")} ${p.iteration} · ${t("objective")} ${p.objective.toExponential(3)}`;
+      });
+    }
     app.after = r;
     app.live = null;
     app.state.optimized = true;
@@ -203,17 +235,20 @@ async function optimise() {
 function setButtons() {
   $("optimize").disabled = app.running;
   $("cancel").disabled = !app.running;
-  for (const id of ["move", "model", "epsilon", "preset-paper", "preset-thigh", "scale", "takeoff-apply", "kf-add", "kf-dup", "kf-del", "kf-time", "design-load"]) $(id).disabled = app.running;
+  for (const id of ["move", "model", "epsilon", "preset-paper", "preset-thigh", "scale", "takeoff-apply", "compare-thigh", "compare-copy", "compare-clear", "kf-add", "kf-dup", "kf-del", "kf-time", "design-load"]) $(id).disabled = app.running;
   if (!app.running) app.editor?.refresh();
 }
 
 function setShow(which) {
   const haveAfter = !!(app.after || app.live);
+  const haveB = !!app.compare.before;
+  const allowed = (v) => v === "before" || (v === "compare" ? haveB : haveAfter);
+  const show = allowed(which) ? which : "before";
   for (const r of document.querySelectorAll("input[name=show]")) {
-    r.disabled = r.value !== "before" && !haveAfter;
-    r.checked = r.value === which;
+    r.disabled = !allowed(r.value);
+    r.checked = r.value === show;
   }
-  app.show = haveAfter ? which : "before";
+  app.show = show;
 }
 
 // ---------- numbers and plots ----------
@@ -293,8 +328,10 @@ function plotAll() {
   plots.rootForce.set(x, runs.map(([r, n]) => series(r, (s) => norm3(s.root_wrench, 0), n)));
   plots.rootMoment.set(x, runs.map(([r, n]) => series(r, (s) => norm3(s.root_wrench, 3), n)));
   const j = Number($("joint").value || 1);
-  plots.jointForce.set(x, runs.map(([r, n]) => series(r, (s) => norm3(s.joint_wrenches[j], 0), n)));
-  plots.jointMoment.set(x, runs.map(([r, n]) => series(r, (s) => norm3(s.joint_wrenches[j], 3), n)));
+  const jointRuns = app.compare.before ? jointPairs() : runs;
+  plots.jointForce.set(x, jointRuns.map(([r, n]) => series(r, (s) => norm3(s.joint_wrenches[j], 0), n)));
+  plots.jointMoment.set(x, jointRuns.map(([r, n]) => series(r, (s) => norm3(s.joint_wrenches[j], 3), n)));
+  showCompareSummary(j);
   const kb = app.before.view.keyframe_times;
   const times = [{ name: t("before"), values: kb }];
   if (app.after) times.push({ name: t("after"), values: app.after.view.keyframe_times });
@@ -306,6 +343,32 @@ function plotAll() {
       if (i > 0) joint.add(new Option(`${app.joints?.[i] ?? s.name} (${s.parent} → ${s.name})`, String(i)));
     });
   }
+}
+
+// Bodies A and B, interpolated and (when both ran) optimised.
+function jointPairs() {
+  const a = t("body_a");
+  const b = t("body_b_short");
+  const out = [[app.before, `${a} ${t("before")}`], [app.compare.before, `${b} ${t("before")}`]];
+  if (app.after && app.compare.after) out.push([app.after, `${a} ${t("after")}`], [app.compare.after, `${b} ${t("after")}`]);
+  return out;
+}
+
+// Mean joint force and moment of A and B and their ratio (the CLI's `salto compare` summary).
+function showCompareSummary(j) {
+  const el = $("compare-summary");
+  if (!app.compare.before) {
+    el.textContent = "";
+    return;
+  }
+  const both = app.after && app.compare.after;
+  const [ra, rb] = both ? [app.after, app.compare.after] : [app.before, app.compare.before];
+  const mean = (r, k) => r.trajectory.samples.reduce((acc, s) => acc + norm3(s.joint_wrenches[j], k), 0) / r.trajectory.samples.length;
+  const [fa, fb, ma, mb] = [mean(ra, 0), mean(rb, 0), mean(ra, 3), mean(rb, 3)];
+  el.textContent =
+    `${both ? t("after") : t("before")}: ${t("mean_force")} ${fa.toFixed(1)} → ${fb.toFixed(1)} N (×${(fb / fa).toFixed(3)}), ` +
+    `${t("mean_moment")} ${ma.toFixed(2)} → ${mb.toFixed(2)} N·m (×${(mb / ma).toFixed(3)})`;
+  app.compareRatios = { force: fb / fa, moment: mb / ma };
 }
 
 function exportCsv() {
@@ -458,8 +521,16 @@ async function applyTakeoff() {
 
 // ---------- playback ----------
 function currentView() {
+  if (app.show === "compare") return (app.after ?? app.before)?.view;
   if (app.show === "before" || !(app.after || app.live)) return app.before?.view;
   return app.live ?? app.after.view;
+}
+
+// The motion drawn beside the main one: the interpolation (side by side) or body B.
+function otherView() {
+  if (app.show === "both") return app.before.view;
+  if (app.show === "compare") return ((app.after && app.compare.after) || app.compare.before)?.view ?? null;
+  return null;
 }
 
 function duration() {
@@ -498,7 +569,7 @@ function tick(now) {
   if (app.view3d && v) {
     try {
       const f = (app.time / T) * (v.times.length - 1);
-      const other = app.show === "both" ? app.before.view : null;
+      const other = otherView();
       app.view3d.draw(v, other, f);
       if (app.firstFrameMs === null) {
         app.firstFrameMs = performance.now();
@@ -583,6 +654,9 @@ function wire() {
     save();
   });
   $("preset-thigh").addEventListener("click", async () => setParams(await core.call("params", { preset: "thigh+50" })));
+  $("compare-thigh").addEventListener("click", async () => setCompare((await core.call("params", { preset: "thigh+50" })).params));
+  $("compare-copy").addEventListener("click", () => setCompare(structuredClone(app.params)));
+  $("compare-clear").addEventListener("click", () => setCompare(null));
   $("scale").addEventListener("click", async () => {
     const r = { params: app.params, height: Number($("scale-height").value), mass: Number($("scale-mass").value) };
     try {

@@ -29,6 +29,9 @@ const WORDS = {
     angle_number: "An angle must be a number (degrees).", time_number: "A time must be a number (s).",
     after_last: "The last keyframe is the landing: add keyframes before it.", two_keyframes: "A move needs at least two keyframes.",
     name_needed: "Give the design a name first.", edited: "edited",
+    a_and_b: "Bodies A and B", compare_title: "Compare with body B (paper section 6.1)", compare_thigh: "B = thigh +50%",
+    compare_copy: "B = this body", compare_clear: "No body B", body_a: "A", body_b_short: "B",
+    compare_none: "No body B: the plots show body A only.", compare_set: "Body B", mean_force: "mean force", mean_moment: "mean moment",
   },
   zh: {
     move: "动作", model: "模型", model_paper: "论文模型（牛顿定律作目标）", model_classic: "经典模型（牛顿定律作约束）",
@@ -59,6 +62,9 @@ const WORDS = {
     angle_number: "角度必须是数字（度）。", time_number: "时间必须是数字（秒）。",
     after_last: "最后一个关键帧是落地：请在它之前添加关键帧。", two_keyframes: "一个动作至少需要两个关键帧。",
     name_needed: "请先为设计命名。", edited: "已编辑",
+    a_and_b: "人体 A 与 B", compare_title: "与人体 B 比较（论文 6.1 节）", compare_thigh: "B = 大腿 +50%",
+    compare_copy: "B = 当前人体", compare_clear: "不比较", body_a: "A", body_b_short: "B",
+    compare_none: "未设人体 B：图中只有人体 A。", compare_set: "人体 B", mean_force: "平均力", mean_moment: "平均力矩",
   },
 };
 

@@ -1,5 +1,5 @@
 // Share links: the whole page state in the URL fragment, as "#s1." + base64url(deflate-raw(JSON)).
-// Version 1 carries {move, custom, params, options, optimized}. Decoding never throws: it returns {state} or
+// Version 1 carries {move, custom, params, options, optimized, compare?}. Decoding never throws: it returns {state} or
 // {error} with a message naming the problem, so a bad link shows the message and the default state.
 
 export const LINK_VERSION = 1;
@@ -64,6 +64,10 @@ export function checkState(s) {
   if (o.model !== "paper" && o.model !== "classic") return `the link's model must be paper or classic, got ${JSON.stringify(o.model)}`;
   if (typeof o.epsilon !== "number" || !(o.epsilon > 0) || !Number.isFinite(o.epsilon)) return "the link's epsilon must be a positive number";
   if (typeof s.optimized !== "boolean") return "the link's optimised flag must be true or false";
+  // Added within version 1 (older links lack it): a second body to compare.
+  if (s.compare !== undefined && s.compare !== null && (typeof s.compare !== "object" || Array.isArray(s.compare))) {
+    return "the link's body B is not an object";
+  }
   return null;
 }
 

@@ -34,9 +34,12 @@ export function poseAt(view, f) {
   return out;
 }
 
-function shifted(poses, dx) {
+function shifted(poses, [dx, dz]) {
   const out = Float32Array.from(poses);
-  for (let i = 0; i < out.length; i += POSE) out[i] += dx;
+  for (let i = 0; i < out.length; i += POSE) {
+    out[i] += dx;
+    out[i + 2] += dz;
+  }
   return out;
 }
 
@@ -124,8 +127,12 @@ export class View3D {
     if (!main) return;
     const a = poseAt(main, f);
     if (other) {
-      this.r.set_athlete(0, main.shapes, shifted(a, -SIDE_BY_SIDE / 2));
-      this.r.set_athlete(1, other.shapes, shifted(poseAt(other, f * ((other.times.length - 1) / (main.times.length - 1))), SIDE_BY_SIDE / 2));
+      // Apart across the line of sight, whatever the view.
+      const h = SIDE_BY_SIDE / 2;
+      const right = [-Math.sin(this.yaw) * h, Math.cos(this.yaw) * h];
+      const fb = f * ((other.times.length - 1) / (main.times.length - 1));
+      this.r.set_athlete(0, main.shapes, shifted(a, right.map((v) => -v)));
+      this.r.set_athlete(1, other.shapes, shifted(poseAt(other, fb), right));
       this.r.set_ghosts(new Float32Array(0));
     } else {
       this.r.set_athlete(0, main.shapes, a);

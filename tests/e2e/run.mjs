@@ -185,6 +185,30 @@ async function runBrowser(label, flags, full) {
       assert.ok((await page.evaluate(() => salto.before.report.total_mass)) > 80);
     });
 
+    await check(`${label}: body B (thigh +50%) beside body A, with both bodies' joint loads`, async () => {
+      await page.click('#tabs button[data-tab="body"]');
+      await page.click("#preset-paper");
+      await page.waitForFunction(() => !salto.state.params);
+      await page.click("#compare-thigh");
+      await page.waitForFunction(() => salto.compare.before && salto.show === "compare");
+      await page.click('#tabs button[data-tab="forces"]');
+      const ratios = {};
+      for (const [name, index] of [["hip_r", "5"], ["shoulder_r", "12"]]) {
+        await page.selectOption("#joint", index);
+        ratios[name] = await page.evaluate(() => ({ ...salto.compareRatios, series: salto.plots.jointForce.names.length }));
+      }
+      console.log(`     B/A mean joint loads: ${JSON.stringify(ratios)}`);
+      assert.equal(ratios.hip_r.series, 2);
+      // Heavier thighs: the hip carries more force; the shoulder barely notices.
+      assert.ok(ratios.hip_r.force > 1.02, `hip force ratio ${ratios.hip_r.force}`);
+      assert.ok(Math.abs(ratios.shoulder_r.force - 1) < 0.1, `shoulder force ratio ${ratios.shoulder_r.force}`);
+      await page.waitForTimeout(200);
+      await page.locator("#canvas-box").screenshot({ path: `${OUT}/${label}-bodies-a-b.png` });
+      await page.click('#tabs button[data-tab="body"]');
+      await page.click("#compare-clear");
+      await page.waitForFunction(() => !salto.compare.before && salto.show !== "compare");
+    });
+
     await check(`${label}: the keyframe editor changes the motion, refuses bad times, undoes and saves designs`, async () => {
       await page.selectOption("#move", "M2");
       await page.waitForFunction(() => salto.before?.report.move === "M2" && !salto.state.custom);
