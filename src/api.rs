@@ -1,17 +1,23 @@
 //! Requests and reports as JSON-ready values: one layer shared by the command line and the browser's web worker,
 //! so both give the same numbers for the same request.
 
+use std::collections::BTreeMap;
+
 use serde::{Deserialize, Serialize};
 
+use crate::io::bvh::parse as parse_bvh;
+use crate::io::bvh_motion::motion_to_bvh;
 use crate::io::{export_trajectory, TrajectoryExport};
 use crate::model::{Body, ParameterSet};
+use crate::motion::capture::Capture;
+use crate::motion::from_capture::{move_from_capture, suggest_keyframes, ImportReport};
 use crate::motion::{library_move, move_ids, Motion, Move, MoveSpec};
 use crate::objective::evaluate;
 use crate::optimize::paper_model_size;
 use crate::optimize::run::{optimize_move, ModelChoice, OptimizeReport};
 use crate::optimize::sqp::{Options, Progress};
 use crate::optimize::MotionState;
-use crate::view::{view_data, ViewData};
+use crate::view::{capture_view, view_data, ViewData};
 
 /// Default number of trajectory samples in a response.
 pub const DEFAULT_SAMPLES: usize = 101;
@@ -179,15 +185,103 @@ pub fn optimize_request(
     options: &Options,
     progress: &mut dyn FnMut(&Progress<MotionState>, &Prepared),
 ) -> Result<OptimizeResponse, String> {
+    optimize_request_motion(request_json, options, progress).map(|(r, _)| r)
+}
+
+/// As [`optimize_request`], also handing back the optimised motion (for exports that follow).
+pub fn optimize_request_motion(
+    request_json: &str,
+    options: &Options,
+    progress: &mut dyn FnMut(&Progress<MotionState>, &Prepared),
+) -> Result<(OptimizeResponse, Motion<f64>), String> {
     let p = prepare(request_json)?;
     let choice = model_choice(p.request.model.as_deref(), p.request.epsilon)?;
     let mut report_progress = |s: &Progress<MotionState>| progress(s, &p);
     let r = optimize_move(&p.m, &p.body, choice, options, &mut report_progress)?;
-    Ok(OptimizeResponse {
+    let response = OptimizeResponse {
         trajectory: export_trajectory(&p.m.spec.id, &p.body, &r.after, p.samples),
         view: view_data(&p.body, &p.params, &r.after, p.samples),
         report: r.report,
-    })
+    };
+    Ok((response, r.after))
+}
+
+/// The requested move as BVH at about `fps` frames per second: the given motion (an optimised one), or the
+/// keyframe interpolation.
+pub fn bvh_request(request_json: &str, fps: f64, motion: Option<&Motion<f64>>) -> Result<String, String> {
+    let p = prepare(request_json)?;
+    let interpolated;
+    let motion = match motion {
+        Some(m) => m,
+        None => {
+            interpolated = Motion::interpolate(&p.m, &p.body)?;
+            &interpolated
+        }
+    };
+    motion_to_bvh(&p.params, &p.body, motion, fps)
+}
+
+/// Largest BVH text accepted (bytes); the parser bounds the rest.
+pub const MAX_BVH_BYTES: usize = 200 << 20;
+
+/// How to turn a capture into a move. Frames are counted from 0.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ImportOptions {
+    /// Segment name -> capture joint name, over the built-in names.
+    #[serde(default)]
+    pub map: BTreeMap<String, String>,
+    /// Keyframes at these frames; suggested when absent.
+    #[serde(default)]
+    pub keyframes: Option<Vec<usize>>,
+    /// First and last frame of the flight, for suggestions (default: the whole capture).
+    #[serde(default)]
+    pub range: Option<[usize; 2]>,
+    #[serde(default)]
+    pub params: Option<serde_json::Value>,
+    #[serde(default)]
+    pub id: Option<String>,
+    #[serde(default)]
+    pub name: Option<String>,
+}
+
+/// A capture turned into a move, with what the import found and the capture's view (keyframe ghosts at the
+/// chosen frames).
+#[derive(Clone, Debug, Serialize)]
+pub struct ImportResponse {
+    #[serde(rename = "move")]
+    pub spec: MoveSpec,
+    pub report: ImportReport,
+    pub capture_view: ViewData,
+}
+
+/// Most frames of a capture's view (longer captures are thinned evenly).
+pub const MAX_CAPTURE_VIEW_FRAMES: usize = 600;
+
+/// Reads a BVH text and makes a move of it.
+pub fn import_bvh(text: &str, options: &ImportOptions) -> Result<ImportResponse, String> {
+    if text.len() > MAX_BVH_BYTES {
+        return Err(format!("the BVH file is {} MB; at most {} MB are read", text.len() >> 20, MAX_BVH_BYTES >> 20));
+    }
+    let bvh = parse_bvh(text).map_err(|e| e.to_string())?;
+    let params = match &options.params {
+        None => ParameterSet::default(),
+        Some(v) => ParameterSet::from_json(&v.to_string()).map_err(|e| e.to_string())?,
+    };
+    let body = Body::new(&params).map_err(|e| e.to_string())?;
+    let capture = Capture::from_bvh(&bvh, &options.map, &body)?;
+    let frames = match (&options.keyframes, options.range) {
+        (Some(k), _) => k.clone(),
+        (None, range) => {
+            let [a, b] = range.unwrap_or([0, capture.frame_count() - 1]);
+            suggest_keyframes(&capture, a, b)?.0
+        }
+    };
+    let id = options.id.clone().unwrap_or_else(|| "capture".into());
+    let name = options.name.clone().unwrap_or_else(|| "Imported capture".into());
+    let (m, report) = move_from_capture(&capture, &frames, body.gravity, &id, &name)?;
+    let capture_view = capture_view(&body, &params, &capture, &frames, MAX_CAPTURE_VIEW_FRAMES);
+    Ok(ImportResponse { spec: m.spec, report, capture_view })
 }
 
 /// Samples in the motion snapshots that progress reports carry.

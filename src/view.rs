@@ -7,6 +7,7 @@ use serde::Serialize;
 use crate::dynamics::kinematics::centre_of_mass;
 use crate::dynamics::{forward_pass, Gravity, Kinematics, MotionSample, Workspace};
 use crate::model::{Body, ParameterSet, NSEG, PARENT};
+use crate::motion::capture::Capture;
 use crate::motion::Motion;
 
 /// Floats per segment pose: world position of the segment frame's origin, world orientation `[w, x, y, z]`.
@@ -87,4 +88,50 @@ pub fn view_data(body: &Body, params: &ParameterSet, motion: &Motion<f64>, sampl
         push_poses(body, &s, &mut k, &mut keyframe_poses);
     }
     ViewData { times, poses, com, shapes: shapes(body, params), keyframe_times: motion.times.clone(), keyframe_poses }
+}
+
+/// The view of a capture on our body: its frames (thinned evenly to at most `max_frames`, both ends kept), with the
+/// chosen keyframe frames as ghosts. Times count from the first keyframe.
+pub fn capture_view(
+    body: &Body,
+    params: &ParameterSet,
+    c: &Capture,
+    keyframes: &[usize],
+    max_frames: usize,
+) -> ViewData {
+    let n = c.frame_count();
+    let first = keyframes.first().copied().unwrap_or(0).min(n - 1);
+    let last = keyframes.last().copied().unwrap_or(n - 1).min(n - 1);
+    let span = last - first;
+    let count = (span + 1).min(max_frames.max(2));
+    let frames: Vec<usize> = (0..count).map(|k| first + (k * span + (count - 1) / 2) / (count - 1).max(1)).collect();
+    let mut k = Kinematics::default();
+    let time = |f: usize| (f - first) as f64 * c.frame_time;
+    let pose = |f: usize| {
+        let mut s = MotionSample::rest();
+        s.root_position = c.root_position[f];
+        for i in 0..NSEG {
+            s.joints[i].q = c.poses[f][i];
+        }
+        s
+    };
+    let mut poses = Vec::with_capacity(frames.len() * NSEG * POSE_FLOATS);
+    let mut com = Vec::with_capacity(frames.len() * 3);
+    for &f in &frames {
+        push_poses(body, &pose(f), &mut k, &mut poses);
+        com.extend([c.com[f].x, c.com[f].y, c.com[f].z].map(|v| v as f32));
+    }
+    let shown: Vec<usize> = keyframes.iter().copied().filter(|&f| f >= first && f < n).collect();
+    let mut keyframe_poses = Vec::with_capacity(shown.len() * NSEG * POSE_FLOATS);
+    for &f in &shown {
+        push_poses(body, &pose(f), &mut k, &mut keyframe_poses);
+    }
+    ViewData {
+        times: frames.iter().map(|&f| time(f)).collect(),
+        poses,
+        com,
+        shapes: shapes(body, params),
+        keyframe_times: shown.iter().map(|&f| time(f)).collect(),
+        keyframe_poses,
+    }
 }

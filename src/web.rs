@@ -21,6 +21,16 @@ fn to_js<T: serde::Serialize>(value: Result<T, String>) -> Result<String, JsErro
     serde_json::to_string(&v).map_err(|e| JsError::new(&e.to_string()))
 }
 
+/// Solver options in the worker: no time budget (the page's Cancel terminates the worker), the browser's clock.
+fn browser_options() -> Options {
+    Options {
+        max_iterations: DEFAULT_MAX_ITERATIONS,
+        time_budget: f64::INFINITY,
+        clock: Arc::new(|| js_sys::Date::now() / 1000.0),
+        cancel: Arc::new(|| false),
+    }
+}
+
 /// The seven moves: `[{"id", "name", "keyframes"}]`.
 #[wasm_bindgen]
 pub fn moves() -> Result<String, JsError> {
@@ -38,12 +48,7 @@ pub fn evaluate(request: &str) -> Result<String, JsError> {
 /// `{"report", "trajectory", "view"}`.
 #[wasm_bindgen]
 pub fn optimize(request: &str, on_progress: &js_sys::Function) -> Result<String, JsError> {
-    let options = Options {
-        max_iterations: DEFAULT_MAX_ITERATIONS,
-        time_budget: f64::INFINITY,
-        clock: Arc::new(|| js_sys::Date::now() / 1000.0),
-        cancel: Arc::new(|| false),
-    };
+    let options = browser_options();
     // The current motion rides along at most every VIEW_INTERVAL seconds so the page can show it improving.
     let mut last_view = f64::NEG_INFINITY;
     let mut progress = |s: &Progress<MotionState>, p: &api::Prepared| {
@@ -55,7 +60,57 @@ pub fn optimize(request: &str, on_progress: &js_sys::Function) -> Result<String,
         // A throwing callback must not stop the optimisation.
         let _ = on_progress.call1(&JsValue::NULL, &JsValue::from_str(&line));
     };
-    to_js(api::optimize_request(request, &options, &mut progress))
+    let result = api::optimize_request_motion(request, &options, &mut progress).map(|(response, motion)| {
+        LAST_OPTIMIZED.with(|c| {
+            let mut c = c.borrow_mut();
+            c.retain(|(r, _)| r != request);
+            if c.len() == OPTIMIZED_KEPT {
+                c.remove(0);
+            }
+            c.push((request.to_owned(), motion));
+        });
+        response
+    });
+    to_js(result)
+}
+
+/// Optimised motions kept for export: bodies A and B.
+const OPTIMIZED_KEPT: usize = 2;
+
+thread_local! {
+    /// The last optimisations' requests and motions, so that exporting one does not optimise again.
+    static LAST_OPTIMIZED: std::cell::RefCell<Vec<(String, crate::motion::Motion<f64>)>> =
+        const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// The request's motion as BVH text at about `fps` frames per second: optimised (the last optimisation of the
+/// same request, or a new one) or the keyframe interpolation.
+#[wasm_bindgen]
+pub fn export_bvh(request: &str, fps: f64, optimized: bool) -> Result<String, JsError> {
+    let cached = if optimized {
+        LAST_OPTIMIZED.with(|c| c.borrow().iter().find(|(r, _)| r == request).map(|(_, m)| m.clone()))
+    } else {
+        None
+    };
+    let motion = match (optimized, cached) {
+        (true, Some(m)) => Some(m),
+        (true, None) => {
+            let (_, m) = api::optimize_request_motion(request, &browser_options(), &mut |_, _| {})
+                .map_err(|e| JsError::new(&e))?;
+            Some(m)
+        }
+        (false, _) => None,
+    };
+    api::bvh_request(request, fps, motion.as_ref()).map_err(|e| JsError::new(&e))
+}
+
+/// A BVH capture as a move: `options` `{"map"?, "keyframes"?, "range"?, "params"?, "id"?, "name"?}` gives
+/// `{"move", "report", "capture_view"}`.
+#[wasm_bindgen]
+pub fn import_bvh(text: &str, options: &str) -> Result<String, JsError> {
+    let options: api::ImportOptions =
+        serde_json::from_str(options).map_err(|e| JsError::new(&format!("import options: {e}")))?;
+    to_js(api::import_bvh(text, &options))
 }
 
 /// A library move written out in full (`salto-move/1` JSON).

@@ -242,3 +242,43 @@ fn compare_of_a_body_with_itself_changes_nothing() {
     assert_eq!((m(&thigh, "thigh_l"), m(&thigh, "shank_l")), (15.0, 3.2));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn bvh_export_imports_back_into_a_move_that_evaluates_like_the_original() {
+    let out = salto(&["export", "M1", "--bvh", "--fps", "50"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let dir = std::env::temp_dir().join(format!("salto-cli-bvh-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bvh = dir.join("m1.bvh");
+    std::fs::write(&bvh, &out.stdout).unwrap();
+    let imported = salto(&["import-bvh", bvh.to_str().unwrap(), "--id", "M1capture"]);
+    assert!(imported.status.success(), "{}", String::from_utf8_lossy(&imported.stderr));
+    let spec: Value = serde_json::from_slice(&imported.stdout).expect("a move file on stdout");
+    assert_eq!(spec["format"], "salto-move/1");
+    assert_eq!(spec["id"], "M1capture");
+    let file = dir.join("m1capture.json");
+    std::fs::write(&file, &imported.stdout).unwrap();
+    let (a, b) = (json(&["eval", "M1", "--json"]), json(&["eval", file.to_str().unwrap(), "--json"]));
+    assert_eq!(a["flight_time"], b["flight_time"]);
+    // Keyframes within 10 degrees of the capture: the root's residual moment stays of the same size.
+    let (wa, wb) = (a["mean_root_wrench"].as_f64().unwrap(), b["mean_root_wrench"].as_f64().unwrap());
+    assert!((wb / wa - 1.0).abs() < 0.5, "mean root wrench {wa} vs {wb}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn bvh_mistakes_are_one_line_errors() {
+    assert!(one_line_error(&["export", "M1", "--bvh", "--fps", "0"]).contains("frame rate"));
+    assert!(one_line_error(&["export", "M1", "--bvh", "--json"]).contains("--bvh"));
+    assert!(one_line_error(&["import-bvh", "/nonexistent.bvh"]).contains("cannot read"));
+    let fixture = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/cmu_names.bvh");
+    assert!(one_line_error(&["import-bvh", fixture, "--keyframes", "0,x"]).contains("--keyframes"));
+    assert!(one_line_error(&["import-bvh", fixture, "--keyframes", "0,2,1,3"]).contains("increase"));
+    assert!(one_line_error(&["import-bvh", fixture, "--range", "3"]).contains("--range"));
+    let dir = std::env::temp_dir().join(format!("salto-cli-badbvh-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad = dir.join("bad.bvh");
+    std::fs::write(&bad, "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 zero\n").unwrap();
+    assert!(one_line_error(&["import-bvh", bad.to_str().unwrap()]).contains("line 4"));
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -3,8 +3,9 @@
 use std::process::ExitCode;
 use std::time::Instant;
 
-use salto::api::{eval_report, list_moves, DEFAULT_SAMPLES, MAX_SAMPLES};
+use salto::api::{eval_report, import_bvh, list_moves, ImportOptions, DEFAULT_SAMPLES, MAX_BVH_BYTES, MAX_SAMPLES};
 use salto::dynamics::{rnea, Workspace};
+use salto::io::bvh_motion::{motion_to_bvh, DEFAULT_BVH_FPS};
 use salto::io::export_trajectory;
 use salto::model::{Body, ParameterSet};
 use salto::motion::{library_move, Motion, Move, PAPER_MOVES};
@@ -23,6 +24,10 @@ const USAGE: &str = "usage:
   salto eval MOVE [--params FILE] [--json]               objective of the keyframe-interpolated motion
   salto export MOVE [--optimized] [--samples N] [--params FILE] --json
                                                          the body and the sampled motion (salto-trajectory/1)
+  salto export MOVE --bvh [--fps F] [--optimized] [--params FILE]
+                                                         the motion as BVH (our skeleton, cm), for Blender & co.
+  salto import-bvh FILE [--map MAP.json] [--keyframes F,F,..] [--range A:B] [--id ID] [--params FILE]
+                                                         a capture as a move (salto-move/1 on stdout); frames from 0
   salto optimize MOVE [--model paper|classic] [--epsilon E] [--max-iter N] [--params FILE] [--json]
                                                          optimise (classic: Newton's law as |root wrench| <= E)
   salto table1 [--max-iter N] [--json]                   all seven moves optimised, beside the paper's Table 1
@@ -55,7 +60,12 @@ struct Args {
 }
 
 /// Flags that take a value.
-const VALUE_FLAGS: [&str; 11] = [
+const VALUE_FLAGS: [&str; 16] = [
+    "--fps",
+    "--map",
+    "--keyframes",
+    "--range",
+    "--id",
     "--params",
     "--samples",
     "--repeat",
@@ -68,7 +78,7 @@ const VALUE_FLAGS: [&str; 11] = [
     "--joint",
     "--preset",
 ];
-const SWITCH_FLAGS: [&str; 2] = ["--json", "--optimized"];
+const SWITCH_FLAGS: [&str; 3] = ["--json", "--optimized", "--bvh"];
 
 impl Args {
     fn parse(raw: &[String]) -> Result<Self, Failure> {
@@ -189,13 +199,92 @@ fn cmd_eval(args: &Args) -> Result<(), Failure> {
 }
 
 fn cmd_export(args: &Args) -> Result<(), Failure> {
-    args.allow(&["--json", "--params", "--samples", "--optimized", "--max-iter"])?;
+    args.allow(&["--json", "--params", "--samples", "--optimized", "--max-iter", "--bvh", "--fps"])?;
+    let bvh = args.has("--bvh");
+    if bvh && (args.has("--json") || args.has("--samples")) {
+        return usage("--bvh writes BVH: it takes --fps, not --json or --samples");
+    }
+    if !bvh && args.has("--fps") {
+        return usage("--fps applies to --bvh");
+    }
     let samples = args.count("--samples", DEFAULT_SAMPLES, MAX_SAMPLES)?;
     let (m, body, mut motion) = setup(args, args.one_positional("MOVE")?)?;
     if args.has("--optimized") {
         motion = optimize_paper(&m, &body, &solver_options(args)?, &mut print_progress).or_else(fail)?.after;
     }
-    print_json(&export_trajectory(&m.spec.id, &body, &motion, samples));
+    if bvh {
+        let fps = match args.value("--fps") {
+            None => DEFAULT_BVH_FPS,
+            Some(v) => v.parse().or_else(|_| usage(format!("--fps must be a number, got '{v}'")))?,
+        };
+        print!("{}", motion_to_bvh(&load_params(args)?, &body, &motion, fps).or_else(usage)?);
+    } else {
+        print_json(&export_trajectory(&m.spec.id, &body, &motion, samples));
+    }
+    Ok(())
+}
+
+/// "3,10,24" as frame numbers.
+fn frame_list(v: &str) -> Result<Vec<usize>, Failure> {
+    v.split(',')
+        .map(|f| {
+            f.trim().parse().or_else(|_| usage(format!("--keyframes takes frame numbers like 0,12,30; got '{f}'")))
+        })
+        .collect()
+}
+
+fn cmd_import_bvh(args: &Args) -> Result<(), Failure> {
+    args.allow(&["--map", "--keyframes", "--range", "--id", "--params"])?;
+    let path = args.one_positional("FILE")?;
+    let size = std::fs::metadata(path).or_else(|e| fail(format!("cannot read '{path}': {e}")))?.len();
+    if size > MAX_BVH_BYTES as u64 {
+        return fail(format!("'{path}' is {} MB; at most {} MB are read", size >> 20, MAX_BVH_BYTES >> 20));
+    }
+    let text = std::fs::read_to_string(path).or_else(|e| fail(format!("cannot read '{path}': {e}")))?;
+    let map = match args.value("--map") {
+        None => Default::default(),
+        Some(f) => {
+            let t = std::fs::read_to_string(f).or_else(|e| fail(format!("cannot read '{f}': {e}")))?;
+            serde_json::from_str(&t)
+                .or_else(|e| fail(format!("'{f}': a joint map is {{\"segment\": \"joint\"}}: {e}")))?
+        }
+    };
+    let range = match args.value("--range") {
+        None => None,
+        Some(v) => match v.split_once(':').map(|(a, b)| (a.trim().parse(), b.trim().parse())) {
+            Some((Ok(a), Ok(b))) => Some([a, b]),
+            _ => return usage(format!("--range takes FIRST:LAST frame numbers, got '{v}'")),
+        },
+    };
+    let stem = std::path::Path::new(path).file_stem().and_then(|s| s.to_str()).unwrap_or("capture");
+    let params = match args.value("--params") {
+        None => None,
+        Some(_) => Some(serde_json::from_str(&load_params(args)?.to_json()).or_else(|e| fail(e.to_string()))?),
+    };
+    let options = ImportOptions {
+        map,
+        keyframes: args.value("--keyframes").map(frame_list).transpose()?,
+        range,
+        params,
+        id: Some(args.value("--id").unwrap_or(stem).to_owned()),
+        name: Some(format!("Imported: {stem}")),
+    };
+    let r = import_bvh(&text, &options).or_else(|e| fail(format!("'{path}': {e}")))?;
+    let rep = &r.report;
+    eprintln!("{} frames at {:.4} s, {:.5} m per unit", rep.frames, rep.frame_time, rep.scale);
+    let pairs: Vec<String> = rep.mapping.iter().map(|(s, j)| format!("{s}={j}")).collect();
+    eprintln!("mapping: {}", pairs.join(" "));
+    eprintln!(
+        "{} keyframes at frames {:?}; worst joint deviation from the capture {:.2} degrees",
+        rep.keyframe_frames.len(),
+        rep.keyframe_frames,
+        rep.max_fit_error_deg
+    );
+    eprintln!("centre of mass: {:.4} m RMS from its ballistic arc", rep.ballistic_rms);
+    for w in &rep.warnings {
+        eprintln!("warning: {w}");
+    }
+    print_json(&r.spec);
     Ok(())
 }
 
@@ -517,6 +606,7 @@ fn run(raw: &[String]) -> Result<(), Failure> {
         "moves" => cmd_moves(&args),
         "eval" => cmd_eval(&args),
         "export" => cmd_export(&args),
+        "import-bvh" => cmd_import_bvh(&args),
         "params" => cmd_params(&args),
         "optimize" => cmd_optimize(&args),
         "table1" => cmd_table1(&args),

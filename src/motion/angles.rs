@@ -13,7 +13,7 @@
 //! seen from above), composed as q = Rx(somersault) Rz(-tilt) Ry(twist): the somersault about the world's lateral
 //! axis, the twist about the body's long axis (Yeadon's somersault-tilt-twist angles).
 
-use crate::math::{axis_rotation, Quat};
+use crate::math::{axis_rotation, rotation_matrix, Quat};
 use crate::model::segments::seg;
 
 /// Signs turning anatomical angles into rotations about the segment's x, z, y axes.
@@ -46,10 +46,57 @@ pub fn root_quaternion(somersault_deg: f64, tilt_deg: f64, twist_deg: f64) -> Qu
         * axis_rotation(1, twist_deg.to_radians())
 }
 
+/// The two angle triples [a, b, c] (rad) with R = Rx(a) Rz(b) Ry(c); at gimbal lock (|b| = 90 degrees) c is set to 0.
+fn euler_xzy(q: &Quat<f64>) -> [[f64; 3]; 2] {
+    let r = rotation_matrix(&q.normalize());
+    let b = (-r[(0, 1)]).clamp(-1.0, 1.0).asin();
+    let (a, c) = if b.cos() > 1e-9 {
+        (r[(2, 1)].atan2(r[(1, 1)]), r[(0, 2)].atan2(r[(0, 0)]))
+    } else {
+        // Rx(a) Rz(+-pi/2): only a -+ c is determined; take c = 0 and read a from the remaining columns.
+        (r[(2, 0)].atan2(r[(2, 2)]) * b.signum(), 0.0)
+    };
+    let pi = std::f64::consts::PI;
+    [[a, b, c], [a + pi, pi - b, c + pi]]
+}
+
+/// The candidate angles closest to `near` (degrees): each angle may shift by whole turns.
+fn closest(candidates: [[f64; 3]; 2], near: [f64; 3]) -> [f64; 3] {
+    let unwrap = |x: f64, n: f64| x + 360.0 * ((n - x) / 360.0).round();
+    let shifted = candidates.map(|c| std::array::from_fn(|i| unwrap(c[i].to_degrees(), near[i])));
+    let dist = |c: &[f64; 3]| c.iter().zip(near).map(|(x, n)| (x - n).powi(2)).sum::<f64>();
+    if dist(&shifted[0]) <= dist(&shifted[1]) {
+        shifted[0]
+    } else {
+        shifted[1]
+    }
+}
+
+/// [flexion, abduction, rotation] (degrees) of a joint quaternion: the inverse of [`joint_quaternion`], choosing
+/// among the equivalent triples the one nearest `near` (the previous frame's angles, for continuity).
+pub fn joint_angles(joint: usize, q: &Quat<f64>, near: [f64; 3]) -> [f64; 3] {
+    let [sx, sz, sy] = signs(joint);
+    // Angles a = sx flex, b = sz abd, c = sy rot; the signs are +-1, so dividing is multiplying.
+    let [a, b, c] = xzy_angles(q, [sx * near[0], sz * near[1], sy * near[2]]);
+    [sx * a, sz * b, sy * c]
+}
+
+/// Angles [a, b, c] (degrees) with q = Rx(a) Rz(b) Ry(c) (BVH channels "Xrotation Zrotation Yrotation"), nearest
+/// `near`.
+pub fn xzy_angles(q: &Quat<f64>, near: [f64; 3]) -> [f64; 3] {
+    closest(euler_xzy(q), near)
+}
+
+/// [somersault, tilt, twist] (degrees) of a root orientation: the inverse of [`root_quaternion`], nearest `near`.
+pub fn root_angles(q: &Quat<f64>, near: [f64; 3]) -> [f64; 3] {
+    let [a, b, c] = xzy_angles(q, [near[0], -near[1], near[2]]);
+    [a, -b, c]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::math::{rotation_matrix, Vec3};
+    use crate::math::{rotation_angle_between, Vec3};
 
     fn distal_direction(joint: usize, angles: [f64; 3], rest: Vec3<f64>) -> Vec3<f64> {
         rotation_matrix(&joint_quaternion(joint, angles)) * rest
@@ -71,6 +118,36 @@ mod tests {
         // Spine flexion bends the thorax forward; neck rotation turns the face (+z) to the left (+x).
         assert!(distal_direction(seg::THORAX, [45.0, 0.0, 0.0], Vec3::y()).z > 0.5);
         assert!(distal_direction(seg::HEAD, [0.0, 0.0, 45.0], Vec3::z()).x > 0.5);
+    }
+
+    #[test]
+    fn angles_invert_the_quaternions() {
+        let mut x = 0.3_f64;
+        let mut next = || {
+            x = (x * 997.0 + 0.123).fract();
+            360.0 * x - 180.0
+        };
+        for _ in 0..200 {
+            let a = [next(), 0.45 * next(), next()];
+            let q = root_quaternion(a[0], a[1], a[2]);
+            let back = root_angles(&q, a);
+            assert!(a.iter().zip(back).all(|(u, v)| (u - v).abs() < 1e-7), "{a:?} {back:?}");
+            for j in 1..crate::model::NSEG {
+                let q = joint_quaternion(j, a);
+                let b = joint_angles(j, &q, [0.0; 3]);
+                let again = joint_quaternion(j, b);
+                assert!(rotation_angle_between(&q, &again) < 1e-9, "joint {j}: {a:?} -> {b:?}");
+                let near = joint_angles(j, &q, a);
+                assert!(a.iter().zip(near).all(|(u, v)| (u - v).abs() < 1e-7), "joint {j}: {a:?} -> {near:?}");
+            }
+        }
+        // Whole turns follow the reference: a somersault of 400 degrees reads back as 400 beside 390.
+        let q = root_quaternion(400.0, 0.0, 0.0);
+        assert!((root_angles(&q, [390.0, 0.0, 0.0])[0] - 400.0).abs() < 1e-9);
+        // Gimbal lock still returns angles that rebuild the rotation.
+        let q = root_quaternion(30.0, 90.0, 20.0);
+        let b = root_angles(&q, [0.0; 3]);
+        assert!(rotation_angle_between(&q, &root_quaternion(b[0], b[1], b[2])) < 1e-7);
     }
 
     #[test]

@@ -1,0 +1,226 @@
+//! BVH export and import: round trips through our own skeleton, a hand-written capture in the CMU naming, and
+//! hostile input.
+
+use std::collections::BTreeMap;
+
+use salto::io::bvh::{channel_rotation, parse};
+use salto::io::bvh_motion::{motion_to_bvh, BVH_UNITS_PER_METRE};
+use salto::math::{rotation_angle_between, Vec3};
+use salto::model::{joint_index, Body, ParameterSet, NSEG};
+use salto::motion::capture::Capture;
+use salto::motion::from_capture::{move_from_capture, suggest_keyframes, FIT_TOLERANCE_DEG};
+use salto::motion::{library_move, Motion};
+
+fn m3() -> (ParameterSet, Body, salto::motion::Move, Motion<f64>) {
+    let p = ParameterSet::default();
+    let body = Body::new(&p).unwrap();
+    let m = library_move("M3").unwrap();
+    let motion = Motion::interpolate(&m, &body).unwrap();
+    (p, body, m, motion)
+}
+
+#[test]
+fn written_motion_reads_back_to_the_same_rotations_and_root_path() {
+    let (p, body, _, motion) = m3();
+    let text = motion_to_bvh(&p, &body, &motion, 60.0).unwrap();
+    let bvh = parse(&text).unwrap();
+    let frames = bvh.frame_count();
+    let dt = bvh.frame_time;
+    assert!(((frames - 1) as f64 * dt - motion.flight_time()).abs() < 1e-12, "frames span the flight");
+    let mut ws = salto::dynamics::Workspace::default();
+    let mut worst: f64 = 0.0;
+    for f in 0..frames {
+        let t = if f + 1 == frames { motion.flight_time() } else { f as f64 * dt };
+        let s = motion.sample(&body, t, &mut ws);
+        let row = &bvh.values[f * bvh.channel_count..(f + 1) * bvh.channel_count];
+        let root = Vec3::new(row[0], row[1], row[2]) / BVH_UNITS_PER_METRE;
+        assert!((root - s.root_position).norm() < 1e-12, "frame {f}: root position");
+        for i in 0..NSEG {
+            let at = 3 + 3 * i;
+            let q = channel_rotation(&bvh.joints[i].channels, &row[at - if i == 0 { 3 } else { 0 }..at + 3]);
+            worst = worst.max(rotation_angle_between(&q, &s.joints[i].q));
+        }
+    }
+    assert!(worst < 1e-9, "joint rotations agree to {worst:e} rad");
+}
+
+#[test]
+fn our_own_export_imports_back_into_the_same_move() {
+    let (p, body, m, motion) = m3();
+    let bvh = parse(&motion_to_bvh(&p, &body, &motion, 100.0).unwrap()).unwrap();
+    let capture = Capture::from_bvh(&bvh, &BTreeMap::new(), &body).unwrap();
+    assert!((capture.scale - 1.0 / BVH_UNITS_PER_METRE).abs() < 1e-12);
+    let mut ws = salto::dynamics::Workspace::default();
+    for f in (0..capture.frame_count()).step_by(7) {
+        let s = motion.sample(&body, (f as f64 * bvh.frame_time).min(motion.flight_time()), &mut ws);
+        for i in 0..NSEG {
+            assert!(rotation_angle_between(&capture.poses[f][i], &s.joints[i].q) < 1e-9, "frame {f} joint {i}");
+        }
+    }
+    let last = capture.frame_count() - 1;
+    let (keys, worst) = suggest_keyframes(&capture, 0, last).unwrap_or_else(|e| panic!("{e}"));
+    assert!(worst <= FIT_TOLERANCE_DEG, "suggested keyframes fit the capture within {worst} degrees");
+    let (imported, report) = move_from_capture(&capture, &keys, body.gravity, "M3bvh", "M3 from BVH").unwrap();
+    assert!(report.warnings.is_empty(), "{:?}", report.warnings);
+    // The ballistic fit of the centre of mass recovers the take-off the motion was made from.
+    assert!(report.ballistic_rms < 1e-9, "the exported centre of mass is ballistic: {}", report.ballistic_rms);
+    assert!((imported.takeoff_velocity() - m.takeoff_velocity()).norm() < 1e-7);
+    assert!((imported.takeoff_position() - m.takeoff_position()).norm() < 1e-7);
+    assert!((imported.flight_time() - m.flight_time()).abs() < 1e-12);
+    // The imported move interpolates to a motion close to the original in every frame.
+    let again = Motion::interpolate(&imported, &body).unwrap();
+    for f in 0..=last {
+        let t = (f as f64 * bvh.frame_time).min(m.flight_time());
+        let (a, b) = (again.joint_states(t), motion.joint_states(t));
+        for i in 0..NSEG {
+            let d = rotation_angle_between(&a[i].q, &b[i].q).to_degrees();
+            assert!(d <= FIT_TOLERANCE_DEG + 0.01, "frame {f} joint {i}: {d} degrees");
+        }
+    }
+}
+
+#[test]
+fn a_capture_in_cmu_naming_maps_and_corrects_its_t_pose() {
+    let p = ParameterSet::default();
+    let body = Body::new(&p).unwrap();
+    let bvh = parse(include_str!("fixtures/cmu_names.bvh")).unwrap();
+    let c = Capture::from_bvh(&bvh, &BTreeMap::new(), &body).unwrap();
+    let expected_map = [
+        ("abdomen", "LowerBack"),
+        ("pelvis", "Hips"),
+        ("thigh_l", "LeftUpLeg"),
+        ("shank_r", "RightLeg"),
+        ("foot_l", "LeftFoot"),
+        ("thorax", "Spine1"),
+        ("head", "Head"),
+        ("upper_arm_l", "LeftArm"),
+        ("forearm_r", "RightForeArm"),
+    ];
+    for (segment, joint) in expected_map {
+        let i = salto::model::segment_index(segment).unwrap();
+        assert_eq!(c.mapping[i], joint, "{segment}");
+    }
+    // Scale from the legs: our thigh and shank against the file's 7.2 + 7.0 units.
+    let ours = p.segments[2].length + p.segments[3].length;
+    assert!((c.scale - ours / 14.2).abs() < 1e-12);
+    assert!((c.root_position[0] - Vec3::new(0.0, 20.0 * c.scale, 0.0)).norm() < 1e-12);
+
+    let angle = |f: usize, joint: &str, k: usize| c.angles[f][joint_index(joint).unwrap()][k];
+    // Frame 0 is the file's T-pose: our arms (hanging at rest) come out abducted 90 degrees, all else at rest.
+    for f in 0..4 {
+        assert!((angle(f, "shoulder_l", 1) - 90.0).abs() < 1e-9, "frame {f}");
+        assert!((angle(f, "shoulder_r", 1) - 90.0).abs() < 1e-9, "frame {f}");
+    }
+    let others_at_rest = |f: usize, except: &[(&str, usize)]| {
+        for j in 0..NSEG {
+            for k in 0..3 {
+                let name = salto::model::JOINT_NAMES[j];
+                let skip = name.starts_with("shoulder") && k == 1 || except.contains(&(name, k));
+                if !skip {
+                    assert!(c.angles[f][j][k].abs() < 1e-9, "frame {f}: {name}[{k}] = {}", c.angles[f][j][k]);
+                }
+            }
+        }
+    };
+    others_at_rest(0, &[]);
+    // Frame 1: LeftUpLeg Xrotation -45 swings the thigh forward: hip flexion 45.
+    assert!((angle(1, "hip_l", 0) - 45.0).abs() < 1e-9);
+    others_at_rest(1, &[("hip_l", 0)]);
+    // Frame 2: Hips Yrotation 90 turns the whole body to its left: twist 90.
+    assert!((angle(2, "root", 2) - 90.0).abs() < 1e-9);
+    others_at_rest(2, &[("root", 2)]);
+    // Frame 3: LeftForeArm Yrotation -90 swings the T-posed forearm forward: elbow flexion 90.
+    assert!((angle(3, "elbow_l", 0) - 90.0).abs() < 1e-9);
+    others_at_rest(3, &[("elbow_l", 0)]);
+
+    let (m, report) = move_from_capture(&c, &[0, 1, 2, 3], body.gravity, "cmu", "CMU fixture").unwrap();
+    assert_eq!(m.keyframe_count(), 4);
+    assert!((m.flight_time() - 0.3).abs() < 1e-12);
+    assert_eq!(report.mapping["thigh_l"], "LeftUpLeg");
+}
+
+#[test]
+fn a_joint_map_overrides_and_unknown_names_are_explained() {
+    let body = Body::new(&ParameterSet::default()).unwrap();
+    let bvh = parse(include_str!("fixtures/cmu_names.bvh")).unwrap();
+    let map = BTreeMap::from([("thorax".to_owned(), "Spine".to_owned())]);
+    let c = Capture::from_bvh(&bvh, &map, &body).unwrap();
+    assert_eq!(c.mapping[8], "Spine");
+    let bad = BTreeMap::from([("thorax".to_owned(), "Chest".to_owned())]);
+    let e = Capture::from_bvh(&bvh, &bad, &body).unwrap_err();
+    assert!(e.contains("no joint 'Chest'") && e.contains("Spine1"), "{e}");
+    let bad = BTreeMap::from([("tail".to_owned(), "Spine".to_owned())]);
+    assert!(Capture::from_bvh(&bvh, &bad, &body).unwrap_err().contains("unknown segment 'tail'"));
+    let renamed = include_str!("fixtures/cmu_names.bvh").replace("LeftUpLeg", "Femur_L");
+    let e = Capture::from_bvh(&parse(&renamed).unwrap(), &BTreeMap::new(), &body).unwrap_err();
+    assert!(e.contains("thigh_l") && e.contains("Femur_L"), "{e}");
+}
+
+#[test]
+fn bad_keyframe_choices_are_refused() {
+    let body = Body::new(&ParameterSet::default()).unwrap();
+    let c =
+        Capture::from_bvh(&parse(include_str!("fixtures/cmu_names.bvh")).unwrap(), &BTreeMap::new(), &body).unwrap();
+    let g = body.gravity;
+    assert!(move_from_capture(&c, &[0], g, "x", "x").unwrap_err().contains("two keyframes"));
+    assert!(move_from_capture(&c, &[0, 2, 1, 3], g, "x", "x").unwrap_err().contains("increase"));
+    assert!(move_from_capture(&c, &[0, 9], g, "x", "x").unwrap_err().contains("within"));
+}
+
+/// A small deterministic generator for the fuzz tests.
+struct Lcg(u64);
+
+impl Lcg {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        self.0 >> 33
+    }
+
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n.max(1) as u64) as usize
+    }
+}
+
+#[test]
+fn mutated_and_random_files_never_panic() {
+    let body = Body::new(&ParameterSet::default()).unwrap();
+    let base = include_str!("fixtures/cmu_names.bvh").as_bytes().to_vec();
+    let alphabet = b" \n{}-.0123456789eEJOINTRootEndSiteCHANNELSXrotation:Frames";
+    let mut rng = Lcg(7);
+    let (mut parsed, mut imported) = (0, 0);
+    for case in 0..3000 {
+        let mut bytes = if case % 10 == 0 {
+            (0..rng.below(400)).map(|_| alphabet[rng.below(alphabet.len())]).collect()
+        } else {
+            base.clone()
+        };
+        for _ in 0..1 + rng.below(4) {
+            if bytes.is_empty() {
+                break;
+            }
+            let at = rng.below(bytes.len());
+            match rng.below(4) {
+                0 => bytes[at] = alphabet[rng.below(alphabet.len())],
+                1 => {
+                    bytes.remove(at);
+                }
+                2 => bytes.truncate(at),
+                _ => bytes.insert(at, alphabet[rng.below(alphabet.len())]),
+            }
+        }
+        let text = String::from_utf8_lossy(&bytes);
+        if let Ok(bvh) = parse(&text) {
+            parsed += 1;
+            if let Ok(c) = Capture::from_bvh(&bvh, &BTreeMap::new(), &body) {
+                imported += 1;
+                if let Ok((keys, _)) = suggest_keyframes(&c, 0, c.frame_count() - 1) {
+                    let _ = move_from_capture(&c, &keys, body.gravity, "fuzz", "fuzz");
+                }
+            }
+        } else {
+            let e = parse(&text).unwrap_err();
+            assert!(e.line >= 1 && !e.message.is_empty());
+        }
+    }
+    assert!(parsed > 100 && imported > 50, "the mutations leave some files readable: {parsed} {imported}");
+}
