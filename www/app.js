@@ -6,6 +6,7 @@ import { Plot, download } from "./plots.js";
 import { t, setLanguage, language } from "./i18n.js";
 import { checkState, decodeState, defaultState, encodeState } from "./share.js";
 import { Editor } from "./editor.js";
+import { CapturePanel } from "./capture.js";
 
 const $ = (id) => document.getElementById(id);
 const STORAGE_KEY = "salto.state.v1";
@@ -22,6 +23,8 @@ const app = {
   live: null, // the motion of the optimisation's latest progress report
   history: [], // progress reports of the running or last optimisation
   compare: { before: null, after: null }, // body B's interpolated and optimised motions
+  capture: null, // the imported capture's view, while its move is the design on show
+  optimizeRequest: null, // the request of the last optimisation (the worker keeps its motion for export)
   running: false,
   playing: true,
   time: 0,
@@ -82,6 +85,7 @@ async function initialState() {
 // Loads the state's move, body and motion; `optimise` follows the state's flag.
 async function load(state) {
   app.state = state;
+  app.capture = null;
   app.after = null;
   app.live = null;
   app.history = [];
@@ -109,6 +113,7 @@ async function load(state) {
 // The editor's way in: the core accepts the design (null) or names its problem; the last valid design stays.
 async function applyDesign(spec) {
   const previous = { custom: app.state.custom, spec: app.spec, optimized: app.state.optimized };
+  app.capture = null;
   app.state.custom = spec;
   app.spec = spec;
   app.state.optimized = false;
@@ -189,7 +194,8 @@ async function optimise() {
   setButtons();
   const started = performance.now();
   try {
-    const r = await core.call("optimize", request(extra), (p) => {
+    app.optimizeRequest = request(extra);
+    const r = await core.call("optimize", app.optimizeRequest, (p) => {
       app.history.push(p);
       if (p.view) app.live = p.view;
       if (app.show === "before" && app.live) setShow("after");
@@ -235,14 +241,14 @@ async function optimise() {
 function setButtons() {
   $("optimize").disabled = app.running;
   $("cancel").disabled = !app.running;
-  for (const id of ["move", "model", "epsilon", "preset-paper", "preset-thigh", "scale", "takeoff-apply", "compare-thigh", "compare-copy", "compare-clear", "kf-add", "kf-dup", "kf-del", "kf-time", "design-load"]) $(id).disabled = app.running;
+  for (const id of ["move", "model", "epsilon", "preset-paper", "preset-thigh", "scale", "takeoff-apply", "compare-thigh", "compare-copy", "compare-clear", "kf-add", "kf-dup", "kf-del", "kf-time", "design-load", "bvh-file", "capture-apply", "capture-suggest", "export-bvh"]) $(id).disabled = app.running;
   if (!app.running) app.editor?.refresh();
 }
 
 function setShow(which) {
   const haveAfter = !!(app.after || app.live);
   const haveB = !!app.compare.before;
-  const allowed = (v) => v === "before" || (v === "compare" ? haveB : haveAfter);
+  const allowed = (v) => v === "before" || (v === "compare" ? haveB : v === "capture" ? !!app.capture : haveAfter);
   const show = allowed(which) ? which : "before";
   for (const r of document.querySelectorAll("input[name=show]")) {
     r.disabled = !allowed(r.value);
@@ -521,6 +527,7 @@ async function applyTakeoff() {
 
 // ---------- playback ----------
 function currentView() {
+  if (app.show === "capture" && app.capture) return app.capture;
   if (app.show === "compare") return (app.after ?? app.before)?.view;
   if (app.show === "before" || !(app.after || app.live)) return app.before?.view;
   return app.live ?? app.after.view;
@@ -528,7 +535,7 @@ function currentView() {
 
 // The motion drawn beside the main one: the interpolation (side by side) or body B.
 function otherView() {
-  if (app.show === "both") return app.before.view;
+  if (app.show === "both" || app.show === "capture") return app.before.view;
   if (app.show === "compare") return ((app.after && app.compare.after) || app.compare.before)?.view ?? null;
   return null;
 }
@@ -733,6 +740,22 @@ async function main() {
     },
   });
   app.editor.reset();
+  app.capturePanel = new CapturePanel({
+    core,
+    adopt: (spec) => app.editor.replace(spec),
+    getTime: () => app.time,
+    getSpec: () => app.spec,
+    exportRequest: () => {
+      const optimized = !!app.after && ["after", "both"].includes(app.show);
+      return { request: optimized ? app.optimizeRequest : request(), optimized };
+    },
+    onImported: (r) => {
+      app.capture = r.capture_view;
+      setShow("capture");
+      showMarks();
+      app.time = 0;
+    },
+  });
   if (app.status === "starting") app.status = "ready";
   await viewReady;
 }

@@ -243,7 +243,11 @@ export class Editor {
 
   async load() {
     const spec = this.designs()[$("designs").value];
-    if (!spec) return;
+    if (spec) await this.replace(spec);
+  }
+
+  // A whole new design (a saved one, an imported capture), one undo step; returns the core's problem or null.
+  async replace(spec) {
     const old = clone(this.getSpec());
     const problem = await this.apply(spec);
     if (problem) this.problem(problem);
@@ -254,6 +258,7 @@ export class Editor {
       this.problem("");
     }
     this.refresh();
+    return problem;
   }
 
   forget() {

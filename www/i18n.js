@@ -1,6 +1,16 @@
 // The page's words in English and Chinese. Elements carry data-i18n="key"; code asks t("key").
 const WORDS = {
   en: {
+    tab_capture: "Capture & export", capture_beside: "Capture beside its move", import_bvh: "Import a motion capture (BVH)",
+    import_help: "Drop a .bvh file on the page or pick one. Its skeleton is mapped by joint names (CMU, Mixamo, Salto's own); keyframes are suggested at the root's turning points and where the interpolation strays from the capture.",
+    keyframe_frames: "Keyframes at frames", capture_here: "Toggle the frame at the playhead", capture_apply: "Make the move",
+    capture_suggest: "Suggest keyframes", joint_map: "Joint map",
+    joint_map_help: "JSON from our segment names to the file's joint names, over the built-in names, e.g. {\"thigh_l\": \"LThigh\"}.",
+    export: "Export", fps: "Frames per second", export_bvh: "Motion on show as BVH", export_move: "Move as JSON",
+    file_too_large: "the file is larger than 200 MB", imported: "Imported", capture_none: "import a BVH file first",
+    frames_whole: "keyframe frames are whole numbers from 0", importing: "importing…", frames: "frames", unit: "unit",
+    fit_error: "worst joint deviation from the capture", ballistic_rms: "centre of mass off its ballistic arc (RMS)",
+    fps_range: "frames per second must be from 1 to 1000", exporting_optimised: "exporting the optimised motion…",
     move: "Move", model: "Model", model_paper: "Paper (Newton as objective)", model_classic: "Classic (Newton as constraint)",
     optimize: "Optimise", cancel: "Cancel", share: "Copy share link", side: "Side", front: "Front", top: "Top",
     interpolated: "Interpolated", optimised: "Optimised", side_by_side: "Side by side", loop: "Loop",
@@ -34,6 +44,16 @@ const WORDS = {
     compare_none: "No body B: the plots show body A only.", compare_set: "Body B", mean_force: "mean force", mean_moment: "mean moment",
   },
   zh: {
+    tab_capture: "动作捕捉与导出", capture_beside: "捕捉数据与其动作并排", import_bvh: "导入动作捕捉（BVH）",
+    import_help: "把 .bvh 文件拖到页面上或选择文件。骨架按关节名映射（CMU、Mixamo、Salto 自身）；关键帧建议取在根节点转动的极值处和插值偏离捕捉数据之处。",
+    keyframe_frames: "关键帧所在帧", capture_here: "切换播放头所在帧", capture_apply: "生成动作",
+    capture_suggest: "建议关键帧", joint_map: "关节映射",
+    joint_map_help: "JSON：从本模型的环节名到文件中的关节名，覆盖内置名称，例如 {\"thigh_l\": \"LThigh\"}。",
+    export: "导出", fps: "每秒帧数", export_bvh: "当前运动导出为 BVH", export_move: "动作导出为 JSON",
+    file_too_large: "文件超过 200 MB", imported: "导入", capture_none: "请先导入 BVH 文件",
+    frames_whole: "关键帧帧号须为从 0 起的整数", importing: "导入中…", frames: "帧", unit: "单位",
+    fit_error: "关节与捕捉数据的最大偏差", ballistic_rms: "质心偏离抛物线（均方根）",
+    fps_range: "每秒帧数须在 1 到 1000 之间", exporting_optimised: "正在导出优化后的运动…",
     move: "动作", model: "模型", model_paper: "论文模型（牛顿定律作目标）", model_classic: "经典模型（牛顿定律作约束）",
     optimize: "优化", cancel: "取消", share: "复制分享链接", side: "侧视", front: "正视", top: "俯视",
     interpolated: "关键帧插值", optimised: "优化后", side_by_side: "并排", loop: "循环",

@@ -1,7 +1,7 @@
 // The module web worker: the whole Salto core (wasm) runs here, so the page never blocks. Messages in:
 // {id, op, request}; out: {id, ok: true, result} | {id, ok: false, error} | {id, progress}. Cancel is the page
 // terminating this worker (a computing single-threaded worker reads no messages).
-import init, { evaluate, joints, move_spec, moves, optimize, params } from "../pkg/salto.js";
+import init, { evaluate, export_bvh, import_bvh, joints, move_spec, moves, optimize, params } from "../pkg/salto.js";
 
 const ready = init();
 
@@ -41,6 +41,13 @@ function run(op, request, id) {
         }),
       );
       r.view = packView(r.view, transfer);
+      return [r, transfer];
+    }
+    case "export_bvh":
+      return [export_bvh(JSON.stringify(request.request), request.fps, request.optimized), transfer];
+    case "import_bvh": {
+      const r = JSON.parse(import_bvh(request.text, JSON.stringify(request.options || {})));
+      r.capture_view = packView(r.capture_view, transfer);
       return [r, transfer];
     }
     default:

@@ -1,7 +1,7 @@
 // End-to-end tests of the served page in Debian's Chromium (playwright-core, no downloaded browser), once with
 // WebGPU (SwiftShader) and once without its flags (WebGL2). Screenshots go to artifacts/e2e/.
 // Run: node tests/e2e/run.mjs (after scripts/build-web.sh). CHROMIUM=/path overrides the browser.
-import { mkdirSync, writeFileSync } from "node:fs";
+import { mkdirSync, readFileSync, writeFileSync } from "node:fs";
 import assert from "node:assert/strict";
 import { chromium } from "playwright-core";
 import { serve } from "../../scripts/serve.mjs";
@@ -217,9 +217,12 @@ async function runBrowser(label, flags, full) {
       await page.selectOption("#kf", "2");
       await page.selectOption("#joint-edit", "knee_r");
       const flexion = page.locator("#angles .angle").first().locator('input[type="number"]');
+      const rootPlot = () => page.evaluate(() => JSON.stringify(salto.plots.rootMoment.data));
+      const plotBefore = await rootPlot();
       await flexion.fill("20");
       await flexion.dispatchEvent("change");
       await page.waitForFunction((o) => salto.before.report.objective !== o && !salto.editor.busy, original);
+      assert.notEqual(await rootPlot(), plotBefore, "the root moment plot follows the edit");
       const edited = await page.evaluate(() => ({ o: salto.before.report.objective, knee: salto.spec.keyframes[2].joints.knee_r[0] }));
       assert.equal(edited.knee, 20);
       // Keyframe 3's time onto keyframe 2's: refused next to the control, the last valid design stays.
@@ -241,8 +244,11 @@ async function runBrowser(label, flags, full) {
       await page.fill("#design-name", "knee test");
       await page.click("#design-save");
       assert.ok(await page.evaluate(() => JSON.parse(localStorage.getItem("salto.designs.v1"))["knee test"].keyframes.length === 7));
-      // The share link carries the custom keyframes.
+      // A reload brings the design back (localStorage), and the share link carries the custom keyframes.
       const link = await shareLink(page);
+      await page.goto(BASE);
+      await ready(page);
+      assert.equal(await page.evaluate(() => salto.before.report.objective), edited.o, "the reload kept the design");
       const other = await openPage(browser, link);
       try {
         await ready(other);
@@ -250,6 +256,51 @@ async function runBrowser(label, flags, full) {
       } finally {
         await other.close();
       }
+    });
+
+    await check(`${label}: a motion leaves as BVH and comes back as a move; a bad file is refused by line`, async () => {
+      await page.selectOption("#move", "M1");
+      await page.waitForFunction(() => salto.before?.report.move === "M1" && !salto.state.custom);
+      await page.click('#tabs button[data-tab="capture"]');
+      await page.fill("#bvh-fps", "50");
+      const [download] = await Promise.all([page.waitForEvent("download"), page.click("#export-bvh")]);
+      const file = `${OUT}/exported-M1.bvh`;
+      await download.saveAs(file);
+      const text = readFileSync(file, "utf8");
+      const flight = await page.evaluate(() => salto.before.report.flight_time);
+      assert.match(text, /^HIERARCHY\nROOT abdomen/);
+      assert.equal(Number(/Frames: (\d+)/.exec(text)[1]), Math.round(flight * 50) + 1);
+      const original = await page.evaluate(() => salto.before.report);
+      await page.setInputFiles("#bvh-file", file);
+      await page.waitForFunction(() => salto.capture && salto.show === "capture" && salto.state.custom);
+      const got = await page.evaluate(() => ({ report: salto.before.report, capture: salto.capturePanel.result.report, id: salto.spec.id }));
+      console.log(`     ${got.capture.keyframe_frames.length} keyframes, fit ${got.capture.max_fit_error_deg.toFixed(2)} degrees, objective ${got.report.objective.toFixed(1)} (M1: ${original.objective.toFixed(1)})`);
+      assert.equal(got.id, "exported-M1");
+      assert.ok(Math.abs(got.report.flight_time - flight) < 1e-9);
+      assert.ok(got.capture.max_fit_error_deg <= 10);
+      assert.ok(got.capture.ballistic_rms < 1e-6, `the exported centre of mass is ballistic: ${got.capture.ballistic_rms}`);
+      await page.waitForTimeout(200);
+      const n = athletePixels(await page.locator("#view").screenshot({ path: `${OUT}/${label}-capture.png` }));
+      assert.ok(n > 300, `capture view: only ${n} athlete pixels`);
+      // Keyframes picked by hand: drop one from the field, put it back with the playhead, make the move.
+      const frames = got.capture.keyframe_frames;
+      await page.fill("#capture-frames", frames.filter((_, i) => i !== 1).join(", "));
+      await page.evaluate(([f, dt]) => { salto.playing = false; salto.time = f * dt; }, [frames[1], got.capture.frame_time]);
+      await page.click("#capture-here");
+      assert.equal(await page.inputValue("#capture-frames"), frames.join(", "));
+      await page.fill("#capture-frames", frames.filter((_, i) => i !== 1).join(", "));
+      await page.click("#capture-apply");
+      await page.waitForFunction((n) => salto.before.report.keyframes === n, frames.length - 1);
+      // Only the ends: the somersault turns too far in one step; refused, the last good design stays.
+      await page.fill("#capture-frames", `0, ${frames.at(-1)}`);
+      await page.click("#capture-apply");
+      await page.waitForFunction(() => !document.getElementById("capture-problem").hidden);
+      assert.match(await page.$eval("#capture-problem", (el) => el.textContent), /keyframe|degrees/);
+      assert.equal(await page.evaluate(() => salto.before.report.keyframes), frames.length - 1);
+      await page.setInputFiles("#bvh-file", { name: "bad.bvh", mimeType: "text/plain", buffer: Buffer.from("HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 zero\n") });
+      await page.waitForFunction(() => !document.getElementById("capture-problem").hidden);
+      assert.match(await page.$eval("#capture-problem", (el) => el.textContent), /bad\.bvh.*line 4/);
+      assert.equal(await page.evaluate(() => salto.before.report.keyframes), frames.length - 1, "the last good design stays");
     });
 
     await check(`${label}: keyboard and phone width`, async () => {

@@ -1,0 +1,148 @@
+// Motion capture in and motions out: a BVH file dropped on the page (or picked) becomes a move; its keyframes
+// are suggested or picked by hand from the capture's frames; any motion leaves as BVH, the move as JSON.
+import { download } from "./plots.js";
+import { t } from "./i18n.js";
+
+const $ = (id) => document.getElementById(id);
+// Larger files are refused before reading (the core refuses above 200 MB as well).
+const MAX_FILE_BYTES = 200 * 1024 * 1024;
+
+export class CapturePanel {
+  // core: the worker client; adopt(spec): makes a move the current design (returns a problem or null);
+  // getTime(): the playback time; exportRequest(): {request, optimized} of the motion on show; getSpec(): the move.
+  constructor({ core, adopt, getTime, exportRequest, getSpec, onImported }) {
+    Object.assign(this, { core, adopt, getTime, exportRequest, getSpec, onImported });
+    this.text = null; // the BVH text
+    this.fileName = "";
+    this.result = null; // {move, report, capture_view}
+    this.wire();
+  }
+
+  problem(text) {
+    const el = $("capture-problem");
+    el.hidden = !text;
+    el.textContent = text || "";
+  }
+
+  wire() {
+    $("bvh-file").addEventListener("change", (e) => e.target.files[0] && this.readFile(e.target.files[0]));
+    // Dropping a file anywhere on the page imports it.
+    document.addEventListener("dragover", (e) => {
+      if ([...(e.dataTransfer?.types ?? [])].includes("Files")) {
+        e.preventDefault();
+        document.body.classList.add("dropping");
+      }
+    });
+    document.addEventListener("dragleave", (e) => {
+      if (!e.relatedTarget) document.body.classList.remove("dropping");
+    });
+    document.addEventListener("drop", (e) => {
+      document.body.classList.remove("dropping");
+      const file = e.dataTransfer?.files?.[0];
+      if (!file) return;
+      e.preventDefault();
+      this.readFile(file);
+    });
+    $("capture-suggest").addEventListener("click", () => this.run(null));
+    $("capture-apply").addEventListener("click", () => this.run(this.framesFromField()));
+    $("capture-here").addEventListener("click", () => this.toggleFrameAtTime());
+    $("export-bvh").addEventListener("click", () => this.exportBvh());
+    $("export-move").addEventListener("click", () => {
+      const spec = this.getSpec();
+      download(`${spec.id}.json`, JSON.stringify(spec, null, 2) + "\n", "application/json");
+    });
+  }
+
+  async readFile(file) {
+    this.problem("");
+    if (file.size > MAX_FILE_BYTES) return this.problem(`${file.name}: ${t("file_too_large")}`);
+    this.fileName = file.name;
+    this.text = await file.text();
+    await this.run(null);
+  }
+
+  options(keyframes) {
+    const o = { id: this.fileName.replace(/\.[^.]*$/, "").replace(/[^\w-]/g, "_") || "capture", name: `${t("imported")}: ${this.fileName}` };
+    const map = $("capture-map").value.trim();
+    if (map) o.map = JSON.parse(map);
+    if (keyframes) o.keyframes = keyframes;
+    return o;
+  }
+
+  framesFromField() {
+    return $("capture-frames")
+      .value.split(/[\s,]+/)
+      .filter(Boolean)
+      .map(Number);
+  }
+
+  // Imports with these keyframe frames (null: suggested) and makes the move the current design.
+  async run(keyframes) {
+    if (!this.text) return this.problem(t("capture_none"));
+    let options;
+    try {
+      options = this.options(keyframes);
+    } catch (e) {
+      return this.problem(`${t("joint_map")}: ${e.message}`);
+    }
+    if (keyframes && keyframes.some((f) => !Number.isInteger(f) || f < 0)) return this.problem(t("frames_whole"));
+    $("capture-status").textContent = t("importing");
+    let r;
+    try {
+      r = await this.core.call("import_bvh", { text: this.text, options });
+    } catch (e) {
+      $("capture-status").textContent = "";
+      return this.problem(`${this.fileName}: ${e.message}`);
+    }
+    const problem = await this.adopt(r.move);
+    if (problem) return this.problem(problem);
+    this.result = r;
+    this.problem("");
+    this.show();
+    this.onImported?.(r);
+  }
+
+  show() {
+    const rep = this.result.report;
+    $("capture-frames").value = rep.keyframe_frames.join(", ");
+    const lines = [
+      `${this.fileName}: ${rep.frames} ${t("frames")}, ${(1 / rep.frame_time).toFixed(1)} fps, ${rep.scale.toPrecision(4)} m/${t("unit")}`,
+      `${rep.keyframe_frames.length} ${t("keyframes")} · ${t("fit_error")} ${rep.max_fit_error_deg.toFixed(2)}° · ${t("ballistic_rms")} ${rep.ballistic_rms.toFixed(3)} m`,
+      ...rep.warnings,
+    ];
+    $("capture-status").textContent = lines.join("\n");
+    $("capture-mapping").textContent = Object.entries(rep.mapping)
+      .map(([s, j]) => `${s} ← ${j}`)
+      .join("\n");
+  }
+
+  // Adds the frame under the playhead to the keyframes, or removes it if it is one.
+  toggleFrameAtTime() {
+    if (!this.result) return this.problem(t("capture_none"));
+    const rep = this.result.report;
+    const f = rep.keyframe_frames[0] + Math.round(this.getTime() / rep.frame_time);
+    const frames = this.framesFromField();
+    const at = frames.indexOf(f);
+    if (at >= 0) frames.splice(at, 1);
+    else frames.push(f);
+    frames.sort((a, b) => a - b);
+    $("capture-frames").value = frames.join(", ");
+  }
+
+  async exportBvh() {
+    const fps = Number($("bvh-fps").value);
+    if (!(fps >= 1 && fps <= 1000)) return this.problem(t("fps_range"));
+    this.problem("");
+    const { request, optimized } = this.exportRequest();
+    $("export-status").textContent = optimized ? t("exporting_optimised") : "";
+    try {
+      const text = await this.core.call("export_bvh", { request, fps, optimized });
+      download(`${this.getSpec().id}${optimized ? "-optimised" : ""}.bvh`, text, "text/plain");
+      $("export-status").textContent = "";
+      this.lastExport = text;
+    } catch (e) {
+      $("export-status").textContent = "";
+      if (!e.cancelled) this.problem(e.message);
+    }
+  }
+}
