@@ -296,7 +296,27 @@ function showMarks() {
     const s = document.createElement("span");
     s.style.left = `${(100 * tk) / T}%`;
     s.title = `${t("keyframe")} ${k + 1}: ${tk.toFixed(3)} s`;
-    s.addEventListener("click", () => app.editor?.select(k));
+    // Click selects the keyframe; dragging an interior mark of the interpolated motion retimes it (the editor
+    // checks the time and keeps one undo step).
+    s.addEventListener("pointerdown", (e) => {
+      e.preventDefault();
+      s.setPointerCapture(e.pointerId);
+      const box = marks.getBoundingClientRect();
+      const at = (ev) => Math.max(0, Math.min(1, (ev.clientX - box.left) / box.width)) * T;
+      const draggable = app.show === "before" && !app.running && k > 0 && k < v.keyframe_times.length - 1;
+      let moved = false;
+      s.onpointermove = (ev) => {
+        if (!draggable || Math.abs(ev.clientX - e.clientX) < 3) return;
+        moved = true;
+        s.style.left = `${(100 * at(ev)) / T}%`;
+        $("clock").textContent = `${at(ev).toFixed(3)} s`;
+      };
+      s.onpointerup = (ev) => {
+        s.onpointermove = s.onpointerup = null;
+        app.editor?.select(k);
+        if (moved) app.editor?.setTime(Number(at(ev).toFixed(3)));
+      };
+    });
     marks.appendChild(s);
   });
 }
@@ -578,6 +598,7 @@ function tick(now) {
       const f = (app.time / T) * (v.times.length - 1);
       const other = otherView();
       app.view3d.draw(v, other, f);
+      placeHandle();
       if (app.firstFrameMs === null) {
         app.firstFrameMs = performance.now();
         $("timing").textContent = `${app.view3d.backend} (${app.view3d.adapter}) · ${t("first_frame")} ${Math.round(app.firstFrameMs)} ms`;
@@ -588,6 +609,47 @@ function tick(now) {
     }
   }
   requestAnimationFrame(tick);
+}
+
+// ---------- the 3-D view's joint picking and drag handle ----------
+const designOpen = () => !$("panel-design").hidden;
+
+// The ring sits on the selected joint (the proximal joint of the segment it moves) while the Design tab is open.
+function placeHandle() {
+  const el = $("joint-handle");
+  const segment = app.joints?.indexOf(app.editor?.joint) ?? -1;
+  const points = segment >= 0 && designOpen() && !app.running ? app.view3d.segmentPoints(segment) : null;
+  const at = points && app.view3d.screenOf(segment === 0 ? points.centre : points.joint);
+  el.hidden = !(at && at.depth > 0 && at.depth < 1);
+  if (!el.hidden) {
+    el.style.left = `${at.x}px`;
+    el.style.top = `${at.y}px`;
+  }
+}
+
+function wireHandle() {
+  const el = $("joint-handle");
+  let from = null;
+  el.addEventListener("pointerdown", (e) => {
+    e.preventDefault();
+    e.stopPropagation();
+    el.setPointerCapture(e.pointerId);
+    from = { x: e.clientX, y: e.clientY };
+    app.playing = false;
+    app.editor.beginHandleDrag();
+  });
+  el.addEventListener("pointermove", (e) => from && app.editor.handleDrag(e.clientX - from.x, e.clientY - from.y));
+  const end = (e) => {
+    if (!from) return;
+    const click = Math.hypot(e.clientX - from.x, e.clientY - from.y) < 4;
+    from = null;
+    app.editor.endHandleDrag();
+    // A click on the ring picks what lies under it, as a click on the athlete does.
+    const segment = click ? app.view3d.pick(e.clientX, e.clientY) : -1;
+    if (segment >= 0) app.editor.selectJoint(app.joints[segment]);
+  };
+  el.addEventListener("pointerup", end);
+  el.addEventListener("pointercancel", end);
 }
 
 // ---------- wiring ----------
@@ -709,10 +771,12 @@ async function main() {
   $("lang").textContent = language() === "en" ? "中文" : "English";
   makePlots();
   wire();
+  wireHandle();
   setButtons();
   const viewReady = View3D.open($("view")).then(
     (v) => {
       app.view3d = v;
+      v.onPick = (segment) => designOpen() && app.editor?.selectJoint(app.joints[segment]);
       $("backend").textContent = v.backend;
       if (app.before) {
         v.frame(app.before.view);

@@ -12,6 +12,8 @@ const JOINT_RANGE = [-180, 180];
 
 const clone = (x) => structuredClone(x);
 
+const DEGREES_PER_PX = 0.5; // the 3-D drag handle's gain
+
 export class Editor {
   // apply(spec): resolves to null when the core accepts the design, else to the core's message.
   constructor({ joints, getSpec, apply, onSelect }) {
@@ -144,16 +146,50 @@ export class Editor {
   }
 
   setAngle(a, value) {
-    if (!Number.isFinite(value)) return this.problem(t("angle_number"));
+    this.setAngles({ [a]: value });
+  }
+
+  // Several angles of the selected joint at once ({index: degrees}), as one submission.
+  setAngles(values) {
+    if (!Object.values(values).every(Number.isFinite)) return this.problem(t("angle_number"));
     const spec = clone(this.getSpec());
     const key = spec.keyframes[this.k];
-    if (this.joint === "root") key.root[ROOT_LABELS[a]] = value;
-    else {
-      const v = key.joints[this.joint] ?? [0, 0, 0];
-      v[a] = value;
-      key.joints[this.joint] = v;
+    for (const [a, value] of Object.entries(values)) {
+      if (this.joint === "root") key.root[ROOT_LABELS[a]] = value;
+      else {
+        const v = key.joints[this.joint] ?? [0, 0, 0];
+        v[a] = value;
+        key.joints[this.joint] = v;
+      }
     }
     this.submit(spec, null);
+  }
+
+  selectJoint(name) {
+    this.joint = name;
+    $("joint-edit").value = name;
+    this.refresh();
+  }
+
+  // The 3-D view's drag handle: the first two angles (flexion / somersault, abduction / tilt) follow the pointer
+  // from where the drag began, in DEGREES_PER_PX; the whole drag is one undo step.
+  beginHandleDrag() {
+    this.dragStart = clone(this.getSpec());
+    this.handleFrom = this.angles(this.getSpec().keyframes[this.k]).slice();
+    this.handleMoved = false;
+  }
+
+  handleDrag(dx, dy) {
+    if (!this.handleFrom) return;
+    this.handleMoved = true;
+    const [a, b] = this.handleFrom;
+    this.setAngles({ 0: Math.round(a + dx * DEGREES_PER_PX), 1: Math.round(b - dy * DEGREES_PER_PX) });
+  }
+
+  endHandleDrag() {
+    this.handleFrom = null;
+    if (this.handleMoved) this.commitDrag();
+    else this.dragStart = null;
   }
 
   commitDrag() {
@@ -169,6 +205,7 @@ export class Editor {
     const spec = clone(this.getSpec());
     if (this.k === 0 || this.k === spec.keyframes.length - 1) return this.problem(t("ends_fixed"));
     if (!Number.isFinite(value)) return this.problem(t("time_number"));
+    if (spec.keyframes[this.k].t === value) return; // nothing to change, nothing to undo
     spec.keyframes[this.k].t = value;
     this.submit(spec, clone(this.getSpec()));
   }

@@ -1,6 +1,8 @@
 // The page's words in English and Chinese. Elements carry data-i18n="key"; code asks t("key").
 const WORDS = {
   en: {
+    handle_help: "Drag: flexion left and right, abduction up and down",
+    design_3d_help: "Click a segment of the athlete to pick its joint; drag the ring at the joint to rotate it; drag a keyframe's mark on the timeline to retime it.",
     tab_capture: "Capture & export", capture_beside: "Capture beside its move", import_bvh: "Import a motion capture (BVH)",
     import_help: "Drop a .bvh file on the page or pick one. Its skeleton is mapped by joint names (CMU, Mixamo, Salto's own); keyframes are suggested at the root's turning points and where the interpolation strays from the capture.",
     keyframe_frames: "Keyframes at frames", capture_here: "Toggle the frame at the playhead", capture_apply: "Make the move",
@@ -44,6 +46,8 @@ const WORDS = {
     compare_none: "No body B: the plots show body A only.", compare_set: "Body B", mean_force: "mean force", mean_moment: "mean moment",
   },
   zh: {
+    handle_help: "拖动：左右为屈伸，上下为外展内收",
+    design_3d_help: "点击运动员的环节选择其关节；拖动关节处的圆环旋转它；在时间轴上拖动关键帧标记改变其时间。",
     tab_capture: "动作捕捉与导出", capture_beside: "捕捉数据与其动作并排", import_bvh: "导入动作捕捉（BVH）",
     import_help: "把 .bvh 文件拖到页面上或选择文件。骨架按关节名映射（CMU、Mixamo、Salto 自身）；关键帧建议取在根节点转动的极值处和插值偏离捕捉数据之处。",
     keyframe_frames: "关键帧所在帧", capture_here: "切换播放头所在帧", capture_apply: "生成动作",
@@ -103,4 +107,5 @@ export function setLanguage(next) {
   document.documentElement.lang = lang === "zh" ? "zh-CN" : "en";
   for (const el of document.querySelectorAll("[data-i18n]")) el.textContent = t(el.dataset.i18n);
   for (const el of document.querySelectorAll("[data-i18n-placeholder]")) el.placeholder = t(el.dataset.i18nPlaceholder);
+  for (const el of document.querySelectorAll("[data-i18n-title]")) el.title = t(el.dataset.i18nTitle);
 }

@@ -5,6 +5,8 @@ import initRender, { Renderer } from "../pkg/salto_render.js";
 const POSE = 7; // floats per segment pose: origin (3), rotation [w, x, y, z] (4)
 const PRESETS = { side: [0, 0.12], front: [Math.PI / 2, 0.12], top: [0, 1.5] };
 const SIDE_BY_SIDE = 1.2; // m between the two athletes shown side by side
+const CLICK_SLOP = 4; // px a press may move and still count as a click
+const PICK_RADIUS = 40; // px from a segment's centre within which a click picks it
 
 // Pose of every segment at sample position `f` (fractional index): positions lerped, rotations nlerped.
 export function poseAt(view, f) {
@@ -32,6 +34,15 @@ export function poseAt(view, f) {
     for (let k = 3; k < 7; k++) out[s * POSE + k] /= norm;
   }
   return out;
+}
+
+// Rotation of vector v by the unit quaternion q = [w, x, y, z].
+function rotate(q, v) {
+  const [w, x, y, z] = q;
+  const [a, b, c] = v;
+  // v + 2 w (u x v) + 2 u x (u x v), u = (x, y, z)
+  const t = [2 * (y * c - z * b), 2 * (z * a - x * c), 2 * (x * b - y * a)];
+  return [a + w * t[0] + (y * t[2] - z * t[1]), b + w * t[1] + (z * t[0] - x * t[2]), c + w * t[2] + (x * t[1] - y * t[0])];
 }
 
 function shifted(poses, [dx, dz]) {
@@ -79,16 +90,24 @@ export class View3D {
   listen() {
     let drag = null;
     this.canvas.addEventListener("pointerdown", (e) => {
-      drag = { x: e.clientX, y: e.clientY };
+      drag = { x: e.clientX, y: e.clientY, x0: e.clientX, y0: e.clientY };
       this.canvas.setPointerCapture(e.pointerId);
     });
     this.canvas.addEventListener("pointermove", (e) => {
       if (!drag) return;
       this.yaw -= (e.clientX - drag.x) * 0.008;
       this.pitch = Math.max(-1.5, Math.min(1.5, this.pitch + (e.clientY - drag.y) * 0.008));
-      drag = { x: e.clientX, y: e.clientY };
+      Object.assign(drag, { x: e.clientX, y: e.clientY });
     });
-    this.canvas.addEventListener("pointerup", () => (drag = null));
+    this.canvas.addEventListener("pointerup", (e) => {
+      // A press that did not orbit is a click: on a segment of the athlete, it picks it.
+      const click = drag && Math.hypot(e.clientX - drag.x0, e.clientY - drag.y0) < CLICK_SLOP;
+      drag = null;
+      if (click && this.onPick) {
+        const segment = this.pick(e.clientX, e.clientY);
+        if (segment >= 0) this.onPick(segment);
+      }
+    });
     this.canvas.addEventListener(
       "wheel",
       (e) => {
@@ -97,6 +116,36 @@ export class View3D {
       },
       { passive: false },
     );
+  }
+
+  // Canvas position (CSS px from its top left) and depth of a world point, through the last camera.
+  screenOf([x, y, z]) {
+    const [nx, ny, depth] = this.r.project(x, y, z);
+    return { x: ((nx + 1) / 2) * this.canvas.clientWidth, y: ((1 - ny) / 2) * this.canvas.clientHeight, depth };
+  }
+
+  // World position of a segment's proximal joint (its frame's origin) and of its solid's centre, as last drawn.
+  segmentPoints(segment) {
+    const d = this.drawn;
+    if (!d) return null;
+    const p = d.poses.subarray(segment * POSE, segment * POSE + POSE);
+    const c = d.shapes.subarray(segment * 6, segment * 6 + 3);
+    return { joint: [p[0], p[1], p[2]], centre: rotate(p.subarray(3, 7), c).map((v, k) => v + p[k]) };
+  }
+
+  // The main athlete's segment whose solid's centre is nearest the canvas point (within PICK_RADIUS), or -1.
+  pick(clientX, clientY) {
+    if (!this.drawn) return -1;
+    const box = this.canvas.getBoundingClientRect();
+    const [x, y] = [clientX - box.left, clientY - box.top];
+    let best = -1;
+    let bestDistance = PICK_RADIUS;
+    for (let s = 0; s < this.drawn.shapes.length / 6; s++) {
+      const q = this.screenOf(this.segmentPoints(s).centre);
+      const d = Math.hypot(q.x - x, q.y - y);
+      if (q.depth > 0 && q.depth < 1 && d < bestDistance) [best, bestDistance] = [s, d];
+    }
+    return best;
   }
 
   preset(name) {
@@ -131,10 +180,13 @@ export class View3D {
       const h = SIDE_BY_SIDE / 2;
       const right = [-Math.sin(this.yaw) * h, Math.cos(this.yaw) * h];
       const fb = f * ((other.times.length - 1) / (main.times.length - 1));
-      this.r.set_athlete(0, main.shapes, shifted(a, right.map((v) => -v)));
+      const shown = shifted(a, right.map((v) => -v));
+      this.drawn = { poses: shown, shapes: main.shapes };
+      this.r.set_athlete(0, main.shapes, shown);
       this.r.set_athlete(1, other.shapes, shifted(poseAt(other, fb), right));
       this.r.set_ghosts(new Float32Array(0));
     } else {
+      this.drawn = { poses: a, shapes: main.shapes };
       this.r.set_athlete(0, main.shapes, a);
       this.r.clear_athlete(1);
       this.r.set_ghosts(ghosts ? main.keyframe_poses : new Float32Array(0));

@@ -254,6 +254,11 @@ impl Gpu {
         }
     }
 
+    /// Width over height of the drawing buffer.
+    pub fn aspect(&self) -> f32 {
+        self.config.width as f32 / self.config.height as f32
+    }
+
     pub fn render(&mut self, scene: &Scene, orbit: &Orbit) -> Result<(), String> {
         let frame = match self.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(f) | wgpu::CurrentSurfaceTexture::Suboptimal(f) => f,
@@ -264,7 +269,7 @@ impl Gpu {
             }
             wgpu::CurrentSurfaceTexture::Validation => return Err("the canvas surface reported an error".into()),
         };
-        let aspect = self.config.width as f32 / self.config.height as f32;
+        let aspect = self.aspect();
         let mut uniform = [0.0f32; 24];
         uniform[..16].copy_from_slice(&orbit.view_proj(aspect).to_cols_array());
         uniform[16..19].copy_from_slice(&orbit.eye().to_array());

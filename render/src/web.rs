@@ -80,6 +80,13 @@ impl Renderer {
         self.gpu.resize(width, height);
     }
 
+    /// Where a world point lands on the canvas through the camera last set: [x, y] in normalised device
+    /// coordinates (-1 to 1, y up) and the depth (0 near to 1 far), for picking and overlays in the page.
+    pub fn project(&self, x: f32, y: f32, z: f32) -> Vec<f32> {
+        let p = self.orbit.view_proj(self.gpu.aspect()).project_point3(Vec3::new(x, y, z));
+        vec![p.x, p.y, p.z]
+    }
+
     pub fn render(&mut self) -> Result<(), JsError> {
         self.gpu.render(&self.scene, &self.orbit).map_err(|e| JsError::new(&e))
     }

@@ -256,6 +256,47 @@ async function runBrowser(label, flags, full) {
       } finally {
         await other.close();
       }
+      // Dragging keyframe 4's mark along the timeline retimes it; undo puts it back.
+      await page.click('#tabs button[data-tab="design"]');
+      await page.check('input[name="show"][value="before"]');
+      const t3 = await page.evaluate(() => salto.spec.keyframes[3].t);
+      const mark = await page.locator("#marks span").nth(3).boundingBox();
+      const bar = await page.locator("#marks").boundingBox();
+      const flight = await page.evaluate(() => salto.before.report.flight_time);
+      await page.mouse.move(mark.x + mark.width / 2, mark.y + mark.height / 2);
+      await page.mouse.down();
+      await page.mouse.move(mark.x + mark.width / 2 + 0.04 * bar.width, mark.y + mark.height / 2, { steps: 5 });
+      await page.mouse.up();
+      await page.waitForFunction((t) => salto.spec.keyframes[3].t !== t && !salto.editor.busy, t3);
+      const moved = await page.evaluate(() => salto.spec.keyframes[3].t);
+      assert.ok(Math.abs(moved - t3 - 0.04 * flight) < 0.02 * flight, `dragged from ${t3} to ${moved}`);
+      await page.click("#undo");
+      await page.waitForFunction((t) => salto.spec.keyframes[3].t === t, t3);
+      // Front view: a click on the right thigh picks the right hip; dragging the ring 40 px right flexes it 20 degrees.
+      await page.click('#views button[data-view="front"]');
+      await page.evaluate(() => (salto.playing = false));
+      await page.waitForTimeout(200);
+      const thigh = await page.evaluate(() => {
+        const v = salto.view3d;
+        const c = v.screenOf(v.segmentPoints(5).centre);
+        const b = v.canvas.getBoundingClientRect();
+        return { x: b.left + c.x, y: b.top + c.y };
+      });
+      await page.mouse.click(thigh.x, thigh.y);
+      await page.waitForFunction(() => salto.editor.joint === "hip_r" && !document.getElementById("joint-handle").hidden);
+      const hip = () => page.evaluate(() => salto.spec.keyframes[salto.editor.k].joints.hip_r?.[0] ?? 0);
+      const hip0 = await hip();
+      // The ring moves to the picked joint on the next frames.
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+      const ring = await page.locator("#joint-handle").boundingBox();
+      await page.mouse.move(ring.x + ring.width / 2, ring.y + ring.height / 2);
+      await page.mouse.down();
+      await page.mouse.move(ring.x + ring.width / 2 + 40, ring.y + ring.height / 2, { steps: 4 });
+      await page.mouse.up();
+      await page.waitForFunction((h) => Math.abs((salto.spec.keyframes[salto.editor.k].joints.hip_r?.[0] ?? 0) - h - 20) <= 1 && !salto.editor.busy, hip0);
+      await page.click("#undo");
+      await page.waitForFunction((h) => (salto.spec.keyframes[salto.editor.k].joints.hip_r?.[0] ?? 0) === h, hip0);
+      await page.click('#views button[data-view="side"]');
     });
 
     await check(`${label}: a motion leaves as BVH and comes back as a move; a bad file is refused by line`, async () => {
