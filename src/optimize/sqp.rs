@@ -11,8 +11,9 @@
 //! linearised constraints promise (feasibility first). A rejected step is tried at half and a quarter length before
 //! a new subproblem; mu shrinks and the box grows after good full steps, the reverse after poor or shortened ones.
 //!
-//! Stops (stated tolerances): converged when an accepted step lowers the objective by less than `F_TOL` relative, or
-//! reaches the model's objective target, with all constraints met to `VIOLATION_TOL`, or when no damping or box
+//! Stops (stated tolerances): converged when an accepted step lowers the objective by less than `F_TOL` relative,
+//! or the last `STALL_WINDOW` steps by less than `STALL_TOL` together, or it reaches the model's objective target,
+//! with all constraints met to `VIOLATION_TOL`, or when no damping or box
 //! lets a step lower the objective (box below `MIN_RADIUS` or mu above `MU_MAX`) and the constraints hold (a point
 //! left within the slack first gets a feasibility-restoration step); otherwise at the iteration or time budget, or
 //! on cancel. Never returns a state with a non-finite objective: the start is checked, and a trial that is not
@@ -27,6 +28,11 @@ use std::sync::Arc;
 
 /// Relative objective decrease below which an accepted step means convergence.
 pub const F_TOL: f64 = 1e-4;
+/// Converged also when the last `STALL_WINDOW` accepted steps together lowered the objective by less than
+/// `STALL_TOL` relative: Gauss-Newton on a problem whose residual stays large converges linearly, and its long
+/// tail (fractions of a percent per iteration) changes the motion imperceptibly while taking most of the time.
+pub const STALL_WINDOW: usize = 5;
+pub const STALL_TOL: f64 = 1e-2;
 /// Largest scaled constraint violation of a converged result.
 pub const VIOLATION_TOL: f64 = 1e-6;
 /// Scaled violation a trial step may reach during the iterations (the margin pulls it back to zero).
@@ -181,6 +187,8 @@ pub fn solve<M: Model>(
     let mut radius = START_RADIUS;
     let mut mu = MU_START;
     let mut iteration = 0;
+    // Objectives of the recent feasible iterates, oldest first, for the stall test.
+    let mut recent: std::collections::VecDeque<f64> = std::collections::VecDeque::with_capacity(STALL_WINDOW + 1);
     let stop = || stopper();
     let interrupted = |iteration, state, f, viol| {
         let status = if (options.cancel)() { Status::Cancelled } else { Status::TimeLimit };
@@ -267,7 +275,16 @@ pub fn solve<M: Model>(
             mu,
             state: &state,
         });
-        if (decrease < F_TOL || f <= model.objective_target()) && viol <= VIOLATION_TOL {
+        if viol <= VIOLATION_TOL {
+            recent.push_back(f);
+            if recent.len() > STALL_WINDOW + 1 {
+                recent.pop_front();
+            }
+        } else {
+            recent.clear();
+        }
+        let stalled = recent.len() == STALL_WINDOW + 1 && recent[0] - f < STALL_TOL * recent[0];
+        if (decrease < F_TOL || stalled || f <= model.objective_target()) && viol <= VIOLATION_TOL {
             return finish(state, Status::Converged, iteration, f, viol, elapsed());
         }
     }
