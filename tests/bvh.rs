@@ -224,3 +224,35 @@ fn mutated_and_random_files_never_panic() {
     }
     assert!(parsed > 100 && imported > 50, "the mutations leave some files readable: {parsed} {imported}");
 }
+
+#[test]
+fn a_z_up_file_written_by_blender_imports_to_the_motion_it_came_from() {
+    // `salto export M5 --bvh --fps 30`, imported into Blender 3.4 (y up, scale 0.01) and exported again by Blender:
+    // z up, six decimals, position channels on every joint (scripts/check-blender.sh made it).
+    let p = ParameterSet::default();
+    let body = Body::new(&p).unwrap();
+    let m = library_move("M5").unwrap();
+    let motion = Motion::interpolate(&m, &body).unwrap();
+    let bvh = parse(include_str!("fixtures/blender_m5.bvh")).unwrap();
+    let c = Capture::from_bvh(&bvh, &BTreeMap::new(), &body).unwrap();
+    assert_eq!(c.up_axis, "+z");
+    let frames = c.frame_count();
+    let dt = m.flight_time() / (frames - 1) as f64;
+    let mut ws = salto::dynamics::Workspace::default();
+    let (mut rotation, mut position): (f64, f64) = (0.0, 0.0);
+    for f in 0..frames {
+        let s = motion.sample(&body, f as f64 * dt, &mut ws);
+        for i in 0..NSEG {
+            rotation = rotation.max(rotation_angle_between(&c.poses[f][i], &s.joints[i].q));
+        }
+        position = position.max((c.root_position[f] - s.root_position).norm());
+    }
+    // Blender keeps single precision and writes six decimals (of degrees and of centimetres).
+    assert!(rotation < 1e-4, "joint rotations agree to {rotation:e} rad");
+    assert!(position < 1e-4, "root positions agree to {position:e} m");
+    let (keys, _) = suggest_keyframes(&c, 0, frames - 1).unwrap();
+    let (imported, report) = move_from_capture(&c, &keys, body.gravity, "M5blender", "M5 via Blender").unwrap();
+    assert!(report.warnings.is_empty(), "{:?}", report.warnings);
+    assert!((imported.takeoff_velocity() - m.takeoff_velocity()).norm() < 0.01);
+    assert!((imported.flight_time() - m.flight_time()).abs() < 1e-3, "Blender rounds the frame time to 1e-6 s");
+}

@@ -6,6 +6,10 @@
 //! joint's world rotation and A_i the rest correction, the smallest rotation taking our segment's rest direction
 //! (towards its distal joint) onto the capture bone's rest direction (so a capture in T-pose drives our
 //! arms-down reference correctly). Joint rotations follow as q_i = W_parent(i)^-1 W_i.
+//!
+//! Captures are y-up by convention, but some tools write z-up (Blender's exporter, for one). The file's up axis is
+//! the coordinate axis closest to its rest pose's pelvis-to-head direction; a fixed rotation C turns that axis into
+//! our y, and W_i = C G_b(i) A_i, positions C p.
 
 use std::collections::BTreeMap;
 
@@ -141,7 +145,7 @@ fn bone_direction(bvh: &Bvh, joint: usize) -> Vec3<f64> {
 }
 
 /// Rest directions of every segment, ours (body frames) and the capture's (file units).
-fn rest_directions(bvh: &Bvh, map: &[usize; NSEG], body: &Body) -> [(Vec3<f64>, Vec3<f64>); NSEG] {
+fn rest_directions(bvh: &Bvh, map: &[usize; NSEG], body: &Body, up: Vec3<f64>) -> [(Vec3<f64>, Vec3<f64>); NSEG] {
     let rest = bvh.rest_positions();
     std::array::from_fn(|i| {
         let (ours, theirs) = match (DISTAL[i], i) {
@@ -156,12 +160,31 @@ fn rest_directions(bvh: &Bvh, map: &[usize; NSEG], body: &Body) -> [(Vec3<f64>, 
                 // Only the foot's heading counts: captures put the toe joint lower than the ankle by different
                 // amounts, while both rest poses stand flat.
                 let t = bone_direction(bvh, map[i]);
-                (Vec3::z(), Vec3::new(t.x, 0.0, t.z))
+                (Vec3::z(), t - up * t.dot(&up))
             }
             (None, _) => (-Vec3::y(), bone_direction(bvh, map[i])),
         };
         (ours, theirs)
     })
+}
+
+/// The coordinate axis (as a signed unit vector) nearest the capture's rest pelvis-to-head direction.
+fn up_axis(bvh: &Bvh, map: &[usize; NSEG]) -> Result<Vec3<f64>, String> {
+    let rest = bvh.rest_positions();
+    let up = rest[map[seg::HEAD]] - rest[map[seg::PELVIS]];
+    let k = (0..3).max_by(|&a, &b| up[a].abs().total_cmp(&up[b].abs())).unwrap_or(1);
+    if up[k].abs() < 1e-9 {
+        return Err("the capture's head and pelvis coincide in its rest pose: check the joint map".into());
+    }
+    let mut axis = Vec3::zeros();
+    axis[k] = up[k].signum();
+    Ok(axis)
+}
+
+/// Name of a signed axis, as "+y".
+fn axis_name(a: &Vec3<f64>) -> String {
+    let k = (0..3).find(|&k| a[k] != 0.0).unwrap_or(1);
+    format!("{}{}", if a[k] > 0.0 { '+' } else { '-' }, ['x', 'y', 'z'][k])
 }
 
 /// Metres per capture unit: our legs' length over the capture's (hip to knee to ankle, both legs).
@@ -196,6 +219,8 @@ pub struct Capture {
     pub mapping: [String; NSEG],
     /// Metres per capture unit.
     pub scale: f64,
+    /// The file's up axis ("+y" for the usual BVH, "+z" for a z-up one).
+    pub up_axis: String,
 }
 
 impl Capture {
@@ -207,7 +232,10 @@ impl Capture {
     pub fn from_bvh(bvh: &Bvh, overrides: &BTreeMap<String, String>, body: &Body) -> Result<Self, String> {
         let map = map_joints(bvh, overrides)?;
         let scale = scale(bvh, &map, body)?;
-        let correction: [Quat<f64>; NSEG] = rest_directions(bvh, &map, body).map(|(o, t)| rotation_between(o, t));
+        let up = up_axis(bvh, &map)?;
+        let to_ours = rotation_between(up, Vec3::y());
+        let to_ours_m = crate::math::rotation_matrix(&to_ours);
+        let correction: [Quat<f64>; NSEG] = rest_directions(bvh, &map, body, up).map(|(o, t)| rotation_between(o, t));
         let frames = bvh.frame_count();
         let mut c = Self {
             frame_time: bvh.frame_time,
@@ -217,12 +245,13 @@ impl Capture {
             com: Vec::with_capacity(frames),
             mapping: map.map(|b| bvh.joints[b].name.clone()),
             scale,
+            up_axis: axis_name(&up),
         };
         let mut kin = Kinematics::default();
         let mut near = [[0.0; 3]; NSEG];
         for f in 0..frames {
             let g = bvh.world_poses(f);
-            let world: [Quat<f64>; NSEG] = std::array::from_fn(|i| g[map[i]].rotation * correction[i]);
+            let world: [Quat<f64>; NSEG] = std::array::from_fn(|i| to_ours * g[map[i]].rotation * correction[i]);
             let q: [Quat<f64>; NSEG] =
                 std::array::from_fn(|i| PARENT[i].map_or(world[i], |p| world[p].conjugate() * world[i]).normalize());
             let angles: [[f64; 3]; NSEG] =
@@ -236,7 +265,7 @@ impl Capture {
                     },
                 );
             near = angles;
-            let root = g[map[0]].position * scale;
+            let root = to_ours_m * g[map[0]].position * scale;
             let mut s = MotionSample::rest();
             s.root_position = root;
             for i in 0..NSEG {

@@ -167,6 +167,8 @@ pub struct ImportReport {
     pub mapping: BTreeMap<String, String>,
     /// Metres per capture unit.
     pub scale: f64,
+    /// The file's up axis ("+y" or, for a z-up file, "+z").
+    pub up_axis: String,
     /// Frames used as keyframes.
     pub keyframe_frames: Vec<usize>,
     /// Worst rotation (degrees) between the capture and the keyframes' interpolation.
@@ -239,6 +241,7 @@ pub fn move_from_capture(
         frame_time: c.frame_time,
         mapping: (0..NSEG).map(|i| (crate::model::SEGMENT_NAMES[i].to_owned(), c.mapping[i].clone())).collect(),
         scale: c.scale,
+        up_axis: c.up_axis.clone(),
         keyframe_frames: frames.to_vec(),
         max_fit_error_deg: errors.iter().copied().fold(0.0, f64::max),
         ballistic_rms: rms,

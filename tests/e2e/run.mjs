@@ -84,6 +84,10 @@ async function runBrowser(label, flags, full) {
       const shot = await page.locator("#view").screenshot({ path: `${OUT}/${label}-canvas.png` });
       const n = athletePixels(shot);
       console.log(`     ${n} athlete pixels; first frame after ${Math.round(await page.evaluate(() => salto.firstFrameMs))} ms`);
+      const frames0 = await page.evaluate(() => salto.view3d.frames);
+      await page.waitForTimeout(2000);
+      const fps = ((await page.evaluate(() => salto.view3d.frames)) - frames0) / 2;
+      console.log(`     ${fps.toFixed(1)} frames per second drawn (headless, SwiftShader: a CPU rasteriser, no GPU)`);
       assert.ok(n > 300, `only ${n} athlete-coloured pixels`);
     });
     if (!full) return;
@@ -223,6 +227,7 @@ async function runBrowser(label, flags, full) {
       await flexion.dispatchEvent("change");
       await page.waitForFunction((o) => salto.before.report.objective !== o && !salto.editor.busy, original);
       assert.notEqual(await rootPlot(), plotBefore, "the root moment plot follows the edit");
+      console.log(`     edit to updated motion and plots: ${Math.round(await page.evaluate(() => salto.lastEditMs))} ms`);
       const edited = await page.evaluate(() => ({ o: salto.before.report.objective, knee: salto.spec.keyframes[2].joints.knee_r[0] }));
       assert.equal(edited.knee, 20);
       // Keyframe 3's time onto keyframe 2's: refused next to the control, the last valid design stays.
