@@ -118,7 +118,9 @@ async function applyDesign(spec) {
   app.spec = spec;
   app.state.optimized = false;
   try {
+    const started = performance.now();
     await evaluate({ keepView: true });
+    app.lastEditMs = performance.now() - started; // edit to new motion, numbers and plots on the page
     $("move").value = "";
     showTakeoff();
     save();

@@ -106,7 +106,7 @@ export class CapturePanel {
     const rep = this.result.report;
     $("capture-frames").value = rep.keyframe_frames.join(", ");
     const lines = [
-      `${this.fileName}: ${rep.frames} ${t("frames")}, ${(1 / rep.frame_time).toFixed(1)} fps, ${rep.scale.toPrecision(4)} m/${t("unit")}`,
+      `${this.fileName}: ${rep.frames} ${t("frames")}, ${(1 / rep.frame_time).toFixed(1)} fps, ${rep.scale.toPrecision(4)} m/${t("unit")}, ${t("up")} ${rep.up_axis}`,
       `${rep.keyframe_frames.length} ${t("keyframes")} · ${t("fit_error")} ${rep.max_fit_error_deg.toFixed(2)}° · ${t("ballistic_rms")} ${rep.ballistic_rms.toFixed(3)} m`,
       ...rep.warnings,
     ];

@@ -1,7 +1,7 @@
 // The page's words in English and Chinese. Elements carry data-i18n="key"; code asks t("key").
 const WORDS = {
   en: {
-    handle_help: "Drag: flexion left and right, abduction up and down",
+    handle_help: "Drag: flexion left and right, abduction up and down", up: "up",
     design_3d_help: "Click a segment of the athlete to pick its joint; drag the ring at the joint to rotate it; drag a keyframe's mark on the timeline to retime it.",
     tab_capture: "Capture & export", capture_beside: "Capture beside its move", import_bvh: "Import a motion capture (BVH)",
     import_help: "Drop a .bvh file on the page or pick one. Its skeleton is mapped by joint names (CMU, Mixamo, Salto's own); keyframes are suggested at the root's turning points and where the interpolation strays from the capture.",
@@ -46,7 +46,7 @@ const WORDS = {
     compare_none: "No body B: the plots show body A only.", compare_set: "Body B", mean_force: "mean force", mean_moment: "mean moment",
   },
   zh: {
-    handle_help: "拖动：左右为屈伸，上下为外展内收",
+    handle_help: "拖动：左右为屈伸，上下为外展内收", up: "向上轴",
     design_3d_help: "点击运动员的环节选择其关节；拖动关节处的圆环旋转它；在时间轴上拖动关键帧标记改变其时间。",
     tab_capture: "动作捕捉与导出", capture_beside: "捕捉数据与其动作并排", import_bvh: "导入动作捕捉（BVH）",
     import_help: "把 .bvh 文件拖到页面上或选择文件。骨架按关节名映射（CMU、Mixamo、Salto 自身）；关键帧建议取在根节点转动的极值处和插值偏离捕捉数据之处。",
