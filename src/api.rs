@@ -129,6 +129,14 @@ pub struct Prepared {
     pub request: Request,
 }
 
+/// A request's parameter set, checked; the default body when absent.
+fn params_or_default(v: &Option<serde_json::Value>) -> Result<ParameterSet, String> {
+    v.as_ref().map_or_else(
+        || Ok(ParameterSet::default()),
+        |v| ParameterSet::from_json(&v.to_string()).map_err(|e| e.to_string()),
+    )
+}
+
 /// Parses a request, naming what is wrong with it.
 pub fn prepare(request_json: &str) -> Result<Prepared, String> {
     let request: Request = serde_json::from_str(request_json).map_err(|e| format!("request: {e}"))?;
@@ -136,10 +144,7 @@ pub fn prepare(request_json: &str) -> Result<Prepared, String> {
         MoveRef::Id(id) => library_move(id)?,
         MoveRef::Spec(spec) => Move::from_spec((**spec).clone())?,
     };
-    let params = match &request.params {
-        None => ParameterSet::default(),
-        Some(v) => ParameterSet::from_json(&v.to_string()).map_err(|e| e.to_string())?,
-    };
+    let params = params_or_default(&request.params)?;
     let body = Body::new(&params).map_err(|e| e.to_string())?;
     let samples = request.samples.unwrap_or(DEFAULT_SAMPLES);
     if !(2..=MAX_SAMPLES).contains(&samples) {
@@ -264,10 +269,7 @@ pub fn import_bvh(text: &str, options: &ImportOptions) -> Result<ImportResponse,
         return Err(format!("the BVH file is {} MB; at most {} MB are read", text.len() >> 20, MAX_BVH_BYTES >> 20));
     }
     let bvh = parse_bvh(text).map_err(|e| e.to_string())?;
-    let params = match &options.params {
-        None => ParameterSet::default(),
-        Some(v) => ParameterSet::from_json(&v.to_string()).map_err(|e| e.to_string())?,
-    };
+    let params = params_or_default(&options.params)?;
     let body = Body::new(&params).map_err(|e| e.to_string())?;
     let capture = Capture::from_bvh(&bvh, &options.map, &body)?;
     let frames = match (&options.keyframes, options.range) {
