@@ -2,7 +2,8 @@
 # Runs every check: formatting, lints (native and wasm32), the Rust tests, the share-link codec's tests (node), the
 # wasm core's tests in headless Chromium, then builds the page and runs the end-to-end tests against it (WebGPU and
 # WebGL2). Installs what the checks need when missing (rustfmt, clippy, the wasm32 target, wasm-bindgen-cli, npm
-# packages, Debian's chromium and chromium-driver: scripts/lib/tools.sh). Screenshots land in artifacts/e2e/.
+# packages, Debian's chromium, chromium-driver and lavapipe: scripts/lib/tools.sh). Screenshots land in artifacts/e2e/,
+# a failing golden image's actual and difference pictures in artifacts/golden/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib/tools.sh
@@ -13,14 +14,15 @@ if command -v rustup >/dev/null; then
   ensure_wasm_target
 fi
 ensure_npm_packages
+ensure_chromium
 
 echo "== cargo fmt --check"
 cargo fmt --all -- --check
 echo "== cargo clippy --workspace --all-targets -- -D warnings (native, then wasm32)"
 cargo clippy --workspace --all-targets -- -D warnings
 cargo clippy --release --target wasm32-unknown-unknown -p salto --lib -p salto-render -- -D warnings
-echo "== cargo test --workspace"
-cargo test --workspace
+echo "== cargo test --workspace (the renderer's golden image on lavapipe included: no skipping here)"
+SALTO_REQUIRE_GPU_TEST=1 cargo test --workspace
 echo "== share-link codec (node --test)"
 node --test tests/js/
 echo "== the wasm core in headless Chromium"

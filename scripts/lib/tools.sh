@@ -23,8 +23,11 @@ ensure_npm_packages() {
   fi
 }
 
+# Mesa's lavapipe: a Vulkan driver on the CPU, for the renderer's native golden-image test (render/tests/golden.rs).
+have_lavapipe() { compgen -G '/usr/share/vulkan/icd.d/lvp_icd*.json' >/dev/null; }
+
 ensure_chromium() {
-  if ! command -v chromium >/dev/null || ! command -v chromedriver >/dev/null; then
+  if ! command -v chromium >/dev/null || ! command -v chromedriver >/dev/null || ! have_lavapipe; then
     export DEBIAN_FRONTEND=noninteractive
     apt-get update -qq && apt-get install -y -qq chromium chromium-driver mesa-vulkan-drivers libvulkan1
   fi
