@@ -1,17 +1,18 @@
-//! Exact local derivatives by forward-mode dual numbers, one direction at a time.
+//! Exact local derivatives by forward-mode dual numbers.
 //!
 //! The motion at an instant inside keyframe interval k depends only on the four control points of every curve that
 //! act on that piece, on the centre-of-mass path, and on the keyframe times within three intervals (through the knots
-//! and the instant's own place): at most `MAX_LOCAL` variables. Each is seeded in turn as the one direction of a
-//! scalar dual number (cheap: two f64 per value). A control point of one joint moves only that joint's curve, so the
-//! other 13 curves enter as constants evaluated once in f64; times move every curve. The B-spline window of the
-//! piece (4 control points, 8 knots) gives exactly the curve's values there.
+//! and the instant's own place): at most `MAX_LOCAL` variables. A control point of one joint moves only that joint's
+//! curve, so the other 13 curves enter as constants evaluated once in f64; times move every curve. The B-spline
+//! window of the piece (4 control points, 8 knots) gives exactly the curve's values there.
 //!
-//! Two uses: [`tangent`] gives how one variable moves the joints' states (the paper model chains it with the
-//! reverse-mode gradient of the root wrench, `dynamics::adjoint`); [`dual_sample`] gives the whole motion sample
-//! carrying the direction (keyframe constraints, and the classic model's joint moments).
+//! Uses: [`tangents`] gives how every variable moves the joints' states (the paper model chains them with the
+//! reverse-mode gradient of the root wrench, `dynamics::adjoint`), carrying several directions per evaluation in
+//! vector duals: a joint's 12 control directions together, the keyframe times together (M7's linearisation: tangents
+//! 58 -> 27 ms). [`tangent`] is its one-direction reference. [`dual_sample`] gives the whole motion sample carrying
+//! one direction of a scalar dual (keyframe constraints, and the classic model's joint moments).
 
-use num_dual::Dual64;
+use num_dual::{Dual64, DualSVec64};
 
 use super::state::{Layout, MotionState};
 use crate::curve::knots::{knot, Knots};
@@ -160,6 +161,86 @@ pub fn tangent(state: &MotionState, p: &Point, var: Var, parts: usize) -> Tangen
     Tangent { joints, path_acceleration: ds.path.acceleration.map(|x| x.eps), weight: ds.weight.eps }
 }
 
+/// Directions carried together by [`tangents`]: one joint's window (4 control points x 3 axes), or the keyframe
+/// times that reach an instant (at most 6).
+const WINDOW_DIRECTIONS: usize = 12;
+const TIME_DIRECTIONS: usize = 6;
+
+/// The instant's time and quadrature weight (1 at keyframes) as functions of the keyframe times.
+fn instant<T: Real>(times: &[T], at: At, parts: usize) -> (T, T) {
+    match at {
+        At::Node(ix) => quadrature_node(times, parts, ix),
+        At::Keyframe(k) => (times[k], T::one()),
+    }
+}
+
+/// Direction `d` of a joint state carried by vector duals, as a [`Tangent`]'s joint entry.
+fn joint_direction<const N: usize>(js: &JointState<DualSVec64<N>>, d: usize) -> [Vec3<f64>; 3] {
+    let eps = |x: &DualSVec64<N>| x.eps.0.as_ref().map_or(0.0, |m| m[d]);
+    let (re, dq) = (Quat::from(js.q.coords.map(|x| x.re)), Quat::from(js.q.coords.map(|x| eps(&x))));
+    [(re.conjugate() * dq).imag() * 2.0, js.omega.map(|x| eps(&x)), js.omega_dot.map(|x| eps(&x))]
+}
+
+/// The tangents of all the point's variables, in `p.vars` order: equal to [`tangent`] of each, computed with one
+/// evaluation per joint for its 12 control directions and one of all curves for the keyframe times (vector duals).
+pub fn tangents(state: &MotionState, p: &Point, parts: usize) -> Vec<Tangent> {
+    let span = p.span;
+    // Keyframe times: each seeded as its own direction.
+    let time_dirs: Vec<usize> =
+        p.vars.iter().filter_map(|&(_, v)| if let Var::Time(k) = v { Some(k) } else { None }).collect();
+    assert!(time_dirs.len() <= TIME_DIRECTIONS, "an instant depends on at most {TIME_DIRECTIONS} keyframe times");
+    let seeded: Vec<DualSVec64<TIME_DIRECTIONS>> = state
+        .times
+        .iter()
+        .enumerate()
+        .map(|(k, &t)| {
+            let x = DualSVec64::<TIME_DIRECTIONS>::from_re(t);
+            time_dirs.iter().position(|&tk| tk == k).map_or(x, |d| x.derivative(d))
+        })
+        .collect();
+    let (time, weight) = instant(&seeded, p.at, parts);
+    let basis = window_knots(&seeded, span).cumulative(time);
+    let by_time: Vec<JointState<DualSVec64<TIME_DIRECTIONS>>> =
+        (0..NSEG).map(|j| window_curve(state, j, span, |_| Vec3::zeros()).eval(&basis)).collect();
+    // Control points: the instant and the knots are constants; each joint's window carries its 12 directions.
+    let constant: Vec<DualSVec64<WINDOW_DIRECTIONS>> = state.times.iter().map(|&t| DualSVec64::from_re(t)).collect();
+    let (time, _) = instant(&constant, p.at, parts);
+    let basis = window_knots(&constant, span).cumulative(time);
+    let mut by_control: [Option<JointState<DualSVec64<WINDOW_DIRECTIONS>>>; NSEG] = [None; NSEG];
+    p.vars
+        .iter()
+        .map(|&(_, var)| match var {
+            Var::Time(k) => {
+                let d = time_dirs.iter().position(|&tk| tk == k).expect("seeded above");
+                Tangent {
+                    joints: (0..NSEG).map(|j| (j, joint_direction(&by_time[j], d))).collect(),
+                    path_acceleration: Vec3::zeros(),
+                    weight: weight.eps.0.as_ref().map_or(0.0, |m| m[d]),
+                }
+            }
+            Var::Control { joint, control, axis } => {
+                let js = by_control[joint].get_or_insert_with(|| {
+                    window_curve(state, joint, span, |i| {
+                        Vec3::from_fn(|a, _| DualSVec64::from_re(0.0).derivative(3 * (i + 3 - span) + a))
+                    })
+                    .eval(&basis)
+                });
+                Tangent {
+                    joints: vec![(joint, joint_direction(js, 3 * (control + 3 - span) + axis))],
+                    path_acceleration: Vec3::zeros(),
+                    weight: 0.0,
+                }
+            }
+            // The root wrench sees the path only through its acceleration.
+            Var::Path(k) => Tangent {
+                joints: vec![],
+                path_acceleration: Vec3::from_fn(|i, _| if k == 6 + i { 1.0 } else { 0.0 }),
+                weight: 0.0,
+            },
+        })
+        .collect()
+}
+
 fn constant_state(s: &JointState<f64>) -> JointState<Dual> {
     JointState { q: to_quat(&s.q), omega: s.omega.map(Dual::from), omega_dot: s.omega_dot.map(Dual::from) }
 }
@@ -168,10 +249,7 @@ fn constant_state(s: &JointState<f64>) -> JointState<Dual> {
 pub fn dual_sample(state: &MotionState, p: &Point, var: Var, parts: usize) -> DualSample {
     let seeded = |x: f64, on: bool| if on { Dual::new(x, 1.0) } else { Dual::from(x) };
     let times: Vec<Dual> = state.times.iter().enumerate().map(|(k, &t)| seeded(t, var == Var::Time(k))).collect();
-    let (time, weight) = match p.at {
-        At::Node(ix) => quadrature_node(&times, parts, ix),
-        At::Keyframe(k) => (times[k], Dual::from(1.0)),
-    };
+    let (time, weight) = instant(&times, p.at, parts);
     let knots = window_knots(&times, p.span);
     let basis = knots.cumulative(time);
     let joints = std::array::from_fn(|j| match var {
@@ -193,4 +271,39 @@ pub fn dual_sample(state: &MotionState, p: &Point, var: Var, parts: usize) -> Du
         acceleration: Vec3::from_fn(|i, _| path_var(6 + i, state.path.acceleration[i])),
     };
     DualSample { joints, path, time, weight }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::ParameterSet;
+    use crate::motion::{library_move, Motion};
+    use crate::objective::node_indices;
+
+    /// The batched tangents equal the one-direction-at-a-time ones, for every kind of variable, at nodes of every
+    /// interval of a move with many keyframes and at its keyframes.
+    #[test]
+    fn batched_tangents_equal_single_ones() {
+        let body = Body::new(&ParameterSet::default()).unwrap();
+        let m = library_move("M7").unwrap();
+        let state = MotionState::from_motion(&Motion::interpolate(&m, &body).unwrap());
+        let layout = Layout { keyframes: m.keyframe_count(), free_times: true };
+        let parts = 2;
+        let mut ats: Vec<At> = node_indices(state.times.len(), parts).step_by(3).map(At::Node).collect();
+        ats.extend((0..state.times.len()).map(At::Keyframe));
+        let close = |a: &Vec3<f64>, b: &Vec3<f64>| (a - b).norm() <= 1e-10 * (1.0 + b.norm());
+        for at in ats {
+            let p = point(&layout, &state, at, parts);
+            for (&(_, var), batched) in p.vars.iter().zip(tangents(&state, &p, parts)) {
+                let single = tangent(&state, &p, var, parts);
+                assert!((batched.weight - single.weight).abs() <= 1e-12, "{var:?} weight");
+                assert!(close(&batched.path_acceleration, &single.path_acceleration), "{var:?} path");
+                assert_eq!(batched.joints.len(), single.joints.len(), "{var:?} joints moved");
+                for ((jb, b), (js, s)) in batched.joints.iter().zip(&single.joints) {
+                    assert_eq!(jb, js);
+                    assert!((0..3).all(|k| close(&b[k], &s[k])), "{var:?} at {at:?}: joint {jb} {b:?} vs {s:?}");
+                }
+            }
+        }
+    }
 }

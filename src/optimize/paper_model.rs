@@ -10,7 +10,7 @@
 //! which we impose as a second-order cone on the rotation vector log(Q^-1 q): smooth, sign-free and exact.
 //! B_ik is the root translation of the keyframe interpolation at keyframe k, eps1 = 0.25 m.
 
-use super::local::{dual_sample, point, tangent, At, Dual, Point};
+use super::local::{dual_sample, point, tangents, At, Dual, Point};
 use super::sqp::{tightened, ConeRow, LinearRow, Model, Subproblem};
 use super::state::{Layout, MotionState};
 use crate::dynamics::adjoint::root_wrench_gradients;
@@ -269,19 +269,26 @@ impl Model for PaperModel {
         let mut h = DMatrix::zeros(n, n);
         let mut g = DVector::zeros(n);
         let mut ws = Workspace::<Dual>::default();
+        // Rows of one keyframe interval's nodes (which share their variables), added to H and g together.
+        let mut block: Vec<(f64, Vec<(usize, f64)>)> = vec![];
+        let mut interval = 0;
         for ix in node_indices(s.times.len(), SUBINTERVALS) {
             if interrupt() {
                 return None;
             }
-            // Reverse mode for the wrench's dependence on the joints' states, forward mode (one curve at a time)
-            // for the states' dependence on the variables, chained here: r_k = sqrt(w) F_k.
+            if ix.interval != interval {
+                accumulate(&mut h, &mut g, &block);
+                block.clear();
+                interval = ix.interval;
+            }
+            // Reverse mode for the wrench's dependence on the joints' states, forward mode (vector duals, one
+            // evaluation per curve) for the states' dependence on the variables, chained here: r_k = sqrt(w) F_k.
             let p = point(&self.layout, s, At::Node(ix), SUBINTERVALS);
             let (wrench, grads) = root_wrench_gradients(&self.body, &p.base, &s.path.acceleration);
             let weight = quadrature_node(&s.times, SUBINTERVALS, ix).1;
             let sw = weight.sqrt();
             let mut rows: Vec<(f64, Vec<(usize, f64)>)> = wrench.iter().map(|f| (f * sw, vec![])).collect();
-            for &(var, kind) in &p.vars {
-                let tan = tangent(s, &p, kind, SUBINTERVALS);
+            for (&(var, _), tan) in p.vars.iter().zip(tangents(s, &p, SUBINTERVALS)) {
                 for (k, row) in rows.iter_mut().enumerate() {
                     let gk = &grads[k];
                     let mut d = gk.path_acceleration.dot(&tan.path_acceleration);
@@ -295,8 +302,9 @@ impl Model for PaperModel {
                     }
                 }
             }
-            accumulate(&mut h, &mut g, &rows);
+            block.extend(rows);
         }
+        accumulate(&mut h, &mut g, &block);
         let mut cones = vec![];
         let mut linear = vec![];
         self.targets.linearize(&self.layout, s, &self.body_dual, &mut ws, &mut cones, &mut linear);

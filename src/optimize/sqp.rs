@@ -56,8 +56,9 @@ pub const MU_MAX: f64 = 1e12;
 const START_RADIUS: f64 = 0.1;
 const MAX_RADIUS: f64 = 10.0;
 pub const MIN_RADIUS: f64 = 1e-9;
-/// Accuracy of the subproblem solutions.
-const QP_TOL: f64 = 1e-7;
+/// Accuracy of the subproblem solutions: a step need not be exact (the outer iteration corrects it), and a looser
+/// tolerance saves interior-point iterations (Table 1 measured 1e-7, 1e-6, 1e-5: 1e-6 fastest, same objectives).
+const QP_TOL: f64 = 1e-6;
 /// Fractions of a rejected step tried before a new subproblem.
 const LINE_SEARCH: [f64; 3] = [1.0, 0.5, 0.25];
 
@@ -375,13 +376,15 @@ fn solve_subproblem(sub: &Subproblem, scale: &[f64], radius: f64, mu: f64, stop:
     }
     let a =
         CscMatrix::new(m, n, a_colptr, triplets.iter().map(|t| t.0).collect(), triplets.iter().map(|t| t.2).collect());
-    // The step need not be exact (the outer iteration corrects it): 1e-7 gap and feasibility, not clarabel's 1e-8.
+    // QP_TOL gap and feasibility, not clarabel's 1e-8; no iterative refinement of the KKT solves (its extra matrix
+    // products and triangular solves took about 10 % of M7's time; the objectives reached were the same).
     let settings = DefaultSettingsBuilder::default()
         .verbose(false)
         .max_iter(200)
         .tol_gap_abs(QP_TOL)
         .tol_gap_rel(QP_TOL)
         .tol_feas(QP_TOL)
+        .iterative_refinement_enable(false)
         .build()
         .ok()?;
     let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).ok()?;
