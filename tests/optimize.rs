@@ -266,6 +266,19 @@ fn the_classic_model_keeps_times_and_either_meets_its_bound_or_says_it_did_not()
     }
 }
 
+/// The paper found epsilon about 10 workable for M1 with the classic model; on a perturbed body (the robustness
+/// run's second trial) its infeasible start needs subproblems solved accurately (a regression once made it fail).
+#[test]
+fn the_classic_model_meets_epsilon_10_on_a_perturbed_m1() {
+    use salto::optimize::robustness::{perturb_body, perturb_times, Rng};
+    use salto::optimize::run::{optimize_move, ModelChoice};
+    let mut rng = Rng::new(2008 ^ 1);
+    let b = Body::new(&perturb_body(&ParameterSet::default(), &mut rng)).unwrap();
+    let m = perturb_times(&library_move("M1").unwrap(), &mut rng).unwrap();
+    let r = optimize_move(&m, &b, ModelChoice::Classic { epsilon: 10.0 }, &options(60), &mut |_| {}).unwrap().report;
+    assert!(r.converged && r.max_violation <= sqp::VIOLATION_TOL, "{}: violation {}", r.status, r.max_violation);
+}
+
 #[test]
 fn the_dive_optimises_its_keyframe_times_within_its_constraints() {
     let b = body();

@@ -376,26 +376,32 @@ fn solve_subproblem(sub: &Subproblem, scale: &[f64], radius: f64, mu: f64, stop:
     }
     let a =
         CscMatrix::new(m, n, a_colptr, triplets.iter().map(|t| t.0).collect(), triplets.iter().map(|t| t.2).collect());
-    // QP_TOL gap and feasibility, not clarabel's 1e-8; no iterative refinement of the KKT solves (its extra matrix
-    // products and triangular solves took about 10 % of M7's time; the objectives reached were the same).
-    let settings = DefaultSettingsBuilder::default()
-        .verbose(false)
-        .max_iter(200)
-        .tol_gap_abs(QP_TOL)
-        .tol_gap_rel(QP_TOL)
-        .tol_feas(QP_TOL)
-        .iterative_refinement_enable(false)
-        .build()
-        .ok()?;
-    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).ok()?;
-    // Once per interior-point iteration: how cancel and the time budget reach a long subproblem.
-    solver.set_termination_callback(move |_| stop());
-    solver.solve();
-    match solver.solution.status {
-        SolverStatus::Solved | SolverStatus::AlmostSolved => {
-            let d = DVector::from_vec(solver.solution.x.clone());
-            d.iter().all(|x| x.is_finite()).then_some(d)
+    // QP_TOL gap and feasibility, not clarabel's 1e-8. First without iterative refinement of the KKT solves (its
+    // extra matrix products and triangular solves took about 10 % of M7's time, for the same objectives), again with
+    // it when the interior point stalls on the less accurate solves (seen on the classic model's infeasible starts).
+    for refine in [false, true] {
+        let settings = DefaultSettingsBuilder::default()
+            .verbose(false)
+            .max_iter(200)
+            .tol_gap_abs(QP_TOL)
+            .tol_gap_rel(QP_TOL)
+            .tol_feas(QP_TOL)
+            .iterative_refinement_enable(refine)
+            .build()
+            .ok()?;
+        let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).ok()?;
+        // Once per interior-point iteration: how cancel and the time budget reach a long subproblem.
+        let stop = stop.clone();
+        solver.set_termination_callback(move |_| stop());
+        solver.solve();
+        match solver.solution.status {
+            SolverStatus::Solved | SolverStatus::AlmostSolved => {
+                let d = DVector::from_vec(solver.solution.x.clone());
+                return d.iter().all(|x| x.is_finite()).then_some(d);
+            }
+            SolverStatus::InsufficientProgress | SolverStatus::NumericalError | SolverStatus::MaxIterations => {}
+            _ => return None,
         }
-        _ => None,
     }
+    None
 }
