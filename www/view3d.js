@@ -71,6 +71,7 @@ export class View3D {
     this.distance = 9;
     this.target = [0, 2.5, 0];
     this.frames = 0;
+    this.drawMs = 0;
     this.listen();
     new ResizeObserver(() => this.fit()).observe(canvas);
     this.fit();
@@ -174,6 +175,7 @@ export class View3D {
   // main: the view shown; other: a second motion drawn beside it (or null); f: fractional sample index.
   draw(main, other, f, ghosts = true) {
     if (!main) return;
+    const start = performance.now();
     const a = poseAt(main, f);
     if (other) {
       // Apart across the line of sight, whatever the view.
@@ -196,5 +198,7 @@ export class View3D {
     this.r.set_camera(this.yaw, this.pitch, this.distance, tx, ty, tz);
     this.r.render();
     this.frames++;
+    // Main-thread time spent drawing (poses, uploads, command encoding; the GPU's own work runs elsewhere).
+    this.drawMs += performance.now() - start;
   }
 }

@@ -84,10 +84,14 @@ async function runBrowser(label, flags, full) {
       const shot = await page.locator("#view").screenshot({ path: `${OUT}/${label}-canvas.png` });
       const n = athletePixels(shot);
       console.log(`     ${n} athlete pixels; first frame after ${Math.round(await page.evaluate(() => salto.firstFrameMs))} ms`);
-      const frames0 = await page.evaluate(() => salto.view3d.frames);
+      const count = () => page.evaluate(() => [salto.view3d.frames, salto.view3d.drawMs]);
+      const [frames0, ms0] = await count();
       await page.waitForTimeout(2000);
-      const fps = ((await page.evaluate(() => salto.view3d.frames)) - frames0) / 2;
+      const [frames1, ms1] = await count();
+      const fps = (frames1 - frames0) / 2;
       console.log(`     ${fps.toFixed(1)} frames per second drawn (headless, SwiftShader: a CPU rasteriser, no GPU)`);
+      // What a frame costs the page's main thread, whatever rasterises it: the part a GPU cannot speed up.
+      console.log(`     main thread per frame drawn: ${((ms1 - ms0) / Math.max(1, frames1 - frames0)).toFixed(2)} ms (60 Hz allows 16.7)`);
       assert.ok(n > 300, `only ${n} athlete-coloured pixels`);
     });
     if (!full) return;
