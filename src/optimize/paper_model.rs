@@ -208,8 +208,11 @@ pub fn accumulate(h: &mut DMatrix<f64>, g: &mut DVector<f64>, rows: &[(f64, Vec<
             block[(i, col)] += d;
         }
     }
-    let jtj = block.tr_mul(&block);
-    let jtr = block.tr_mul(&r);
+    // Through the transpose so the product runs as a blocked matrix multiplication (`tr_mul` takes a dot product
+    // per entry).
+    let bt = block.transpose();
+    let jtj = &bt * &block;
+    let jtr = &bt * &r;
     for (a, &va) in vars.iter().enumerate() {
         g[va] += jtr[a];
         for (b, &vb) in vars.iter().enumerate() {
