@@ -3,7 +3,7 @@
 //! renderer's frame-time benchmark; the page's limits are requested so the same limits are tested.
 
 use crate::camera::Orbit;
-use crate::painter::{depth_view, Painter};
+use crate::painter::{depth_view, target_texture, Painter};
 use crate::scene::Scene;
 
 const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
@@ -44,16 +44,8 @@ impl Offscreen {
             ..Default::default()
         }))
         .map_err(|e| format!("cannot open the graphics device: {e}"))?;
-        let colour = device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("colour"),
-            size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: FORMAT,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-            view_formats: &[],
-        });
+        let usage = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC;
+        let colour = target_texture(&device, "colour", (width, height), FORMAT, usage);
         let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
         let padded_row = (width * 4).div_ceil(align) * align;
         let readback = device.create_buffer(&wgpu::BufferDescriptor {

@@ -13,7 +13,7 @@ use glam::Vec3;
 use salto_render::camera::Orbit;
 use salto_render::offscreen::Offscreen;
 use salto_render::painter::CLEAR;
-use salto_render::scene::{Athlete, Scene, INSTANCE_FLOATS};
+use salto_render::scene::{Athlete, Scene, INSTANCE_FLOATS, POSE_FLOATS, SHAPE_FLOATS};
 
 const WIDTH: u32 = 320;
 const HEIGHT: u32 = 240;
@@ -43,7 +43,7 @@ fn open() -> Option<Offscreen> {
 /// M3 (tuck back somersault) half way through its flight, keyframe ghosts and centre-of-mass path, side view.
 fn m3_scene() -> (Scene, Orbit) {
     let v = salto::api::evaluate_request(r#"{"move":"M3","samples":41}"#).expect("M3 evaluates").view;
-    let stride = v.shapes.len() / 6 * 7;
+    let stride = v.shapes.len() / SHAPE_FLOATS * POSE_FLOATS;
     let mid = v.poses.len() / stride / 2;
     let athlete = Athlete::new(&v.shapes, &v.poses[mid * stride..(mid + 1) * stride]).expect("valid athlete");
     let scene = Scene { athletes: [Some(athlete), None], ghosts: v.keyframe_poses, path: v.com, ..Scene::default() };

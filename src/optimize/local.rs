@@ -174,9 +174,14 @@ fn instant<T: Real>(times: &[T], at: At, parts: usize) -> (T, T) {
     }
 }
 
+/// Derivative part `d` of a vector dual (none stored: a constant).
+fn eps_of<const N: usize>(x: &DualSVec64<N>, d: usize) -> f64 {
+    x.eps.0.as_ref().map_or(0.0, |m| m[d])
+}
+
 /// Direction `d` of a joint state carried by vector duals, as a [`Tangent`]'s joint entry.
 fn joint_direction<const N: usize>(js: &JointState<DualSVec64<N>>, d: usize) -> [Vec3<f64>; 3] {
-    let eps = |x: &DualSVec64<N>| x.eps.0.as_ref().map_or(0.0, |m| m[d]);
+    let eps = |x: &DualSVec64<N>| eps_of(x, d);
     let (re, dq) = (Quat::from(js.q.coords.map(|x| x.re)), Quat::from(js.q.coords.map(|x| eps(&x))));
     [(re.conjugate() * dq).imag() * 2.0, js.omega.map(|x| eps(&x)), js.omega_dot.map(|x| eps(&x))]
 }
@@ -215,7 +220,7 @@ pub fn tangents(state: &MotionState, p: &Point, parts: usize) -> Vec<Tangent> {
                 Tangent {
                     joints: (0..NSEG).map(|j| (j, joint_direction(&by_time[j], d))).collect(),
                     path_acceleration: Vec3::zeros(),
-                    weight: weight.eps.0.as_ref().map_or(0.0, |m| m[d]),
+                    weight: eps_of(&weight, d),
                 }
             }
             Var::Control { joint, control, axis } => {
