@@ -1,7 +1,8 @@
 // A plain static file server for dist/ (no special headers: the page needs no SharedArrayBuffer). Used by
 // scripts/serve.sh and by the end-to-end tests.
-import { createServer } from "node:http";
+
 import { readFile, stat } from "node:fs/promises";
+import { createServer } from "node:http";
 import { extname, join, normalize, resolve } from "node:path";
 
 const TYPES = {
@@ -24,7 +25,10 @@ export function serve(root, port = 8000, host = "127.0.0.1") {
       if (!file.startsWith(base)) throw new Error("outside the root");
       if ((await stat(file)).isDirectory()) file = join(file, "index.html");
       const body = await readFile(file);
-      res.writeHead(200, { "content-type": TYPES[extname(file)] ?? "application/octet-stream", "cache-control": "no-cache" });
+      res.writeHead(200, {
+        "content-type": TYPES[extname(file)] ?? "application/octet-stream",
+        "cache-control": "no-cache",
+      });
       res.end(body);
     } catch {
       res.writeHead(404, { "content-type": "text/plain" });

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs every check: formatting, lints (native and wasm32), the Rust tests, the share-link codec's tests (node), the
+# Runs every check: formatting, lints (native and wasm32; the page's JS with Biome), the Rust tests, the share-link codec's tests (node), the
 # wasm core's tests in headless Chromium, then builds the page and runs the end-to-end tests against it (WebGPU and
 # WebGL2). Installs what the checks need when missing (rustfmt, clippy, the wasm32 target, wasm-bindgen-cli, npm
 # packages, Debian's chromium, chromium-driver and lavapipe: scripts/lib/tools.sh). Screenshots land in artifacts/e2e/,
@@ -18,6 +18,8 @@ ensure_chromium
 
 echo "== cargo fmt --check"
 cargo fmt --all -- --check
+echo "== biome check (the page's JS: format and lints)"
+node_modules/.bin/biome check
 echo "== cargo clippy --workspace --all-targets -- -D warnings (native, then wasm32)"
 cargo clippy --workspace --all-targets -- -D warnings
 cargo clippy --release --target wasm32-unknown-unknown -p salto --lib -p salto-render -- -D warnings

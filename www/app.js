@@ -1,12 +1,13 @@
 // Salto's page: wires the core worker, the 3-D view, the plots, the editors and the share link together.
 // All physics runs in the worker (www/worker.js); this thread only draws and edits.
-import { Core } from "./core.js";
-import { View3D } from "./view3d.js";
-import { Plot, download } from "./plots.js";
-import { t, setLanguage, language } from "./i18n.js";
-import { checkState, decodeState, defaultState, encodeState } from "./share.js";
-import { Editor } from "./editor.js";
+
 import { CapturePanel } from "./capture.js";
+import { Core } from "./core.js";
+import { Editor } from "./editor.js";
+import { language, setLanguage, t } from "./i18n.js";
+import { download, Plot } from "./plots.js";
+import { checkState, decodeState, defaultState, encodeState } from "./share.js";
+import { View3D } from "./view3d.js";
 
 const $ = (id) => document.getElementById(id);
 const STORAGE_KEY = "salto.state.v1";
@@ -208,7 +209,8 @@ async function optimise() {
     });
     if (app.state.compare) {
       app.compare.after = await core.call("optimize", { ...request(extra), params: app.state.compare }, (p) => {
-        $("progress-line").textContent = `${t("compare_set")}: ${t("iteration")} ${p.iteration} · ${t("objective")} ${p.objective.toExponential(3)}`;
+        $("progress-line").textContent =
+          `${t("compare_set")}: ${t("iteration")} ${p.iteration} · ${t("objective")} ${p.objective.toExponential(3)}`;
       });
     }
     app.after = r;
@@ -243,7 +245,28 @@ async function optimise() {
 function setButtons() {
   $("optimize").disabled = app.running;
   $("cancel").disabled = !app.running;
-  for (const id of ["move", "model", "epsilon", "preset-paper", "preset-thigh", "scale", "takeoff-apply", "compare-thigh", "compare-copy", "compare-clear", "kf-add", "kf-dup", "kf-del", "kf-time", "design-load", "bvh-file", "capture-apply", "capture-suggest", "export-bvh"]) $(id).disabled = app.running;
+  for (const id of [
+    "move",
+    "model",
+    "epsilon",
+    "preset-paper",
+    "preset-thigh",
+    "scale",
+    "takeoff-apply",
+    "compare-thigh",
+    "compare-copy",
+    "compare-clear",
+    "kf-add",
+    "kf-dup",
+    "kf-del",
+    "kf-time",
+    "design-load",
+    "bvh-file",
+    "capture-apply",
+    "capture-suggest",
+    "export-bvh",
+  ])
+    $(id).disabled = app.running;
   if (!app.running) app.editor?.refresh();
 }
 
@@ -260,7 +283,12 @@ function setShow(which) {
 }
 
 // ---------- numbers and plots ----------
-const fmt = (x, d = 3) => (x === undefined || x === null ? "–" : Math.abs(x) >= 1e4 || (Math.abs(x) < 1e-2 && x !== 0) ? x.toExponential(d) : x.toFixed(d));
+const fmt = (x, d = 3) =>
+  x === undefined || x === null
+    ? "–"
+    : Math.abs(x) >= 1e4 || (Math.abs(x) < 1e-2 && x !== 0)
+      ? x.toExponential(d)
+      : x.toFixed(d);
 
 function showReport() {
   const b = app.before?.report;
@@ -326,7 +354,12 @@ function showMarks() {
 const plots = {};
 app.plots = plots;
 function makePlots() {
-  plots.objective = new Plot($("plot-objective"), { xLabel: t("iteration"), yLabel: t("objective"), log: true, points: true });
+  plots.objective = new Plot($("plot-objective"), {
+    xLabel: t("iteration"),
+    yLabel: t("objective"),
+    log: true,
+    points: true,
+  });
   plots.times = new Plot($("plot-times"), { xLabel: t("keyframe"), yLabel: t("time_s"), points: true });
   plots.rootForce = new Plot($("plot-root-force"), { xLabel: t("time_s"), yLabel: t("force_n") });
   plots.rootMoment = new Plot($("plot-root-moment"), { xLabel: t("time_s"), yLabel: t("moment_nm") });
@@ -353,17 +386,32 @@ function plotAll() {
   const x = app.before.trajectory.samples.map((s) => s.t);
   const runs = [[app.before, t("before")]];
   if (app.after) runs.push([app.after, t("after")]);
-  plots.rootForce.set(x, runs.map(([r, n]) => series(r, (s) => norm3(s.root_wrench, 0), n)));
-  plots.rootMoment.set(x, runs.map(([r, n]) => series(r, (s) => norm3(s.root_wrench, 3), n)));
+  plots.rootForce.set(
+    x,
+    runs.map(([r, n]) => series(r, (s) => norm3(s.root_wrench, 0), n)),
+  );
+  plots.rootMoment.set(
+    x,
+    runs.map(([r, n]) => series(r, (s) => norm3(s.root_wrench, 3), n)),
+  );
   const j = Number($("joint").value || 1);
   const jointRuns = app.compare.before ? jointPairs() : runs;
-  plots.jointForce.set(x, jointRuns.map(([r, n]) => series(r, (s) => norm3(s.joint_wrenches[j], 0), n)));
-  plots.jointMoment.set(x, jointRuns.map(([r, n]) => series(r, (s) => norm3(s.joint_wrenches[j], 3), n)));
+  plots.jointForce.set(
+    x,
+    jointRuns.map(([r, n]) => series(r, (s) => norm3(s.joint_wrenches[j], 0), n)),
+  );
+  plots.jointMoment.set(
+    x,
+    jointRuns.map(([r, n]) => series(r, (s) => norm3(s.joint_wrenches[j], 3), n)),
+  );
   showCompareSummary(j);
   const kb = app.before.view.keyframe_times;
   const times = [{ name: t("before"), values: kb }];
   if (app.after) times.push({ name: t("after"), values: app.after.view.keyframe_times });
-  plots.times.set(kb.map((_, i) => i + 1), times);
+  plots.times.set(
+    kb.map((_, i) => i + 1),
+    times,
+  );
   plotObjective();
   const joint = $("joint");
   if (!joint.options.length) {
@@ -377,8 +425,12 @@ function plotAll() {
 function jointPairs() {
   const a = t("body_a");
   const b = t("body_b_short");
-  const out = [[app.before, `${a} ${t("before")}`], [app.compare.before, `${b} ${t("before")}`]];
-  if (app.after && app.compare.after) out.push([app.after, `${a} ${t("after")}`], [app.compare.after, `${b} ${t("after")}`]);
+  const out = [
+    [app.before, `${a} ${t("before")}`],
+    [app.compare.before, `${b} ${t("before")}`],
+  ];
+  if (app.after && app.compare.after)
+    out.push([app.after, `${a} ${t("after")}`], [app.compare.after, `${b} ${t("after")}`]);
   return out;
 }
 
@@ -391,7 +443,8 @@ function showCompareSummary(j) {
   }
   const both = app.after && app.compare.after;
   const [ra, rb] = both ? [app.after, app.compare.after] : [app.before, app.compare.before];
-  const mean = (r, k) => r.trajectory.samples.reduce((acc, s) => acc + norm3(s.joint_wrenches[j], k), 0) / r.trajectory.samples.length;
+  const mean = (r, k) =>
+    r.trajectory.samples.reduce((acc, s) => acc + norm3(s.joint_wrenches[j], k), 0) / r.trajectory.samples.length;
   const [fa, fb, ma, mb] = [mean(ra, 0), mean(rb, 0), mean(ra, 3), mean(rb, 3)];
   el.textContent =
     `${both ? t("after") : t("before")}: ${t("mean_force")} ${fa.toFixed(1)} → ${fb.toFixed(1)} N (×${(fb / fa).toFixed(3)}), ` +
@@ -408,7 +461,7 @@ function exportCsv() {
     plots.times.csv("keyframe times (s)"),
     plots.objective.csv("objective per iteration"),
   ];
-  download(`salto-${app.spec?.id ?? "motion"}.csv`, parts.filter(Boolean).join("\n\n") + "\n");
+  download(`salto-${app.spec?.id ?? "motion"}.csv`, `${parts.filter(Boolean).join("\n\n")}\n`);
 }
 
 // ---------- body parameters ----------
@@ -460,7 +513,9 @@ async function setParams(checked) {
     if (input) {
       input.classList.add("invalid");
       input.title = pr.message;
-    } else if (row) row.querySelectorAll("input").forEach((i) => i.classList.add("invalid"));
+    } else if (row) {
+      for (const i of row.querySelectorAll("input")) i.classList.add("invalid");
+    }
     return; // the last valid body stays in use
   }
   app.params = checked.params;
@@ -474,7 +529,7 @@ async function setParams(checked) {
 async function editParams() {
   // NaN is not JSON: an empty or non-numeric field is sent as a string so the check names it.
   const p = paramsFromTable();
-  const text = JSON.stringify(p, (k, v) => (typeof v === "number" && !Number.isFinite(v) ? "not a number" : v));
+  const text = JSON.stringify(p, (_k, v) => (typeof v === "number" && !Number.isFinite(v) ? "not a number" : v));
   try {
     await setParams(await core.call("params", { params: JSON.parse(text) }));
   } catch (e) {
@@ -528,7 +583,9 @@ async function applyTakeoff() {
   }
   const spec = structuredClone(app.spec);
   const scale = T / spec.flight_time;
-  spec.keyframes.forEach((k, i) => (k.t = i === spec.keyframes.length - 1 ? T : k.t * scale));
+  spec.keyframes.forEach((k, i) => {
+    k.t = i === spec.keyframes.length - 1 ? T : k.t * scale;
+  });
   spec.flight_time = T;
   spec.takeoff = { com_position: p, com_velocity: v };
   const previous = { custom: app.state.custom, spec: app.spec };
@@ -603,7 +660,8 @@ function tick(now) {
       placeHandle();
       if (app.firstFrameMs === null) {
         app.firstFrameMs = performance.now();
-        $("timing").textContent = `${app.view3d.backend} (${app.view3d.adapter}) · ${t("first_frame")} ${Math.round(app.firstFrameMs)} ms`;
+        $("timing").textContent =
+          `${app.view3d.backend} (${app.view3d.adapter}) · ${t("first_frame")} ${Math.round(app.firstFrameMs)} ms`;
       }
     } catch (e) {
       message(`${t("renderer_failed")}: ${e.message || e}`);
@@ -698,7 +756,8 @@ function wire() {
     plotAll();
     app.editor?.refresh();
   });
-  for (const b of document.querySelectorAll("#views button")) b.addEventListener("click", () => app.view3d?.preset(b.dataset.view));
+  for (const b of document.querySelectorAll("#views button"))
+    b.addEventListener("click", () => app.view3d?.preset(b.dataset.view));
   for (const r of document.querySelectorAll("input[name=show]")) {
     r.addEventListener("change", () => {
       setShow(r.value);
@@ -725,7 +784,9 @@ function wire() {
     save();
   });
   $("preset-thigh").addEventListener("click", async () => setParams(await core.call("params", { preset: "thigh+50" })));
-  $("compare-thigh").addEventListener("click", async () => setCompare((await core.call("params", { preset: "thigh+50" })).params));
+  $("compare-thigh").addEventListener("click", async () =>
+    setCompare((await core.call("params", { preset: "thigh+50" })).params),
+  );
   $("compare-copy").addEventListener("click", () => setCompare(structuredClone(app.params)));
   $("compare-clear").addEventListener("click", () => setCompare(null));
   $("scale").addEventListener("click", async () => {

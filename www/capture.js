@@ -1,7 +1,8 @@
 // Motion capture in and motions out: a BVH file dropped on the page (or picked) becomes a move; its keyframes
 // are suggested or picked by hand from the capture's frames; any motion leaves as BVH, the move as JSON.
-import { download } from "./plots.js";
+
 import { t } from "./i18n.js";
+import { download } from "./plots.js";
 
 const $ = (id) => document.getElementById(id);
 // Larger files are refused before reading (the core refuses above 200 MB as well).
@@ -49,7 +50,7 @@ export class CapturePanel {
     $("export-bvh").addEventListener("click", () => this.exportBvh());
     $("export-move").addEventListener("click", () => {
       const spec = this.getSpec();
-      download(`${spec.id}.json`, JSON.stringify(spec, null, 2) + "\n", "application/json");
+      download(`${spec.id}.json`, `${JSON.stringify(spec, null, 2)}\n`, "application/json");
     });
   }
 
@@ -62,7 +63,10 @@ export class CapturePanel {
   }
 
   options(keyframes) {
-    const o = { id: this.fileName.replace(/\.[^.]*$/, "").replace(/[^\w-]/g, "_") || "capture", name: `${t("imported")}: ${this.fileName}` };
+    const o = {
+      id: this.fileName.replace(/\.[^.]*$/, "").replace(/[^\w-]/g, "_") || "capture",
+      name: `${t("imported")}: ${this.fileName}`,
+    };
     const map = $("capture-map").value.trim();
     if (map) o.map = JSON.parse(map);
     if (keyframes) o.keyframes = keyframes;
@@ -85,7 +89,7 @@ export class CapturePanel {
     } catch (e) {
       return this.problem(`${t("joint_map")}: ${e.message}`);
     }
-    if (keyframes && keyframes.some((f) => !Number.isInteger(f) || f < 0)) return this.problem(t("frames_whole"));
+    if (keyframes?.some((f) => !Number.isInteger(f) || f < 0)) return this.problem(t("frames_whole"));
     $("capture-status").textContent = t("importing");
     let r;
     try {

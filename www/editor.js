@@ -7,7 +7,11 @@ const $ = (id) => document.getElementById(id);
 const DESIGNS_KEY = "salto.designs.v1";
 const ROOT_LABELS = ["somersault", "tilt", "twist"];
 const JOINT_LABELS = ["flexion", "abduction", "rotation"];
-const ROOT_RANGE = [[-1440, 1440], [-90, 90], [-1440, 1440]];
+const ROOT_RANGE = [
+  [-1440, 1440],
+  [-90, 90],
+  [-1440, 1440],
+];
 const JOINT_RANGE = [-180, 180];
 
 const clone = (x) => structuredClone(x);
@@ -85,7 +89,9 @@ export class Editor {
     const spec = this.getSpec();
     const kf = $("kf");
     kf.innerHTML = "";
-    spec.keyframes.forEach((k, i) => kf.add(new Option(`${i + 1} · ${k.t.toFixed(3)} s`, String(i))));
+    spec.keyframes.forEach((k, i) => {
+      kf.add(new Option(`${i + 1} · ${k.t.toFixed(3)} s`, String(i)));
+    });
     this.k = Math.min(this.k, spec.keyframes.length - 1);
     kf.value = String(this.k);
     const key = spec.keyframes[this.k];

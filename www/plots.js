@@ -28,7 +28,10 @@ export class Plot {
       {
         ...this.size(),
         scales: { x: { time: false }, y: log ? { distr: 3 } : {} },
-        axes: [{ label: xLabel, stroke: "#aab" }, { label: yLabel, stroke: "#aab", size: 60 }],
+        axes: [
+          { label: xLabel, stroke: "#aab" },
+          { label: yLabel, stroke: "#aab", size: 60 },
+        ],
         series: [
           { label: xLabel },
           ...series.map((s, i) => ({
@@ -52,7 +55,7 @@ export class Plot {
   csv(title) {
     if (!this.data) return "";
     const head = [this.opts.xLabel, ...this.names].map((h) => JSON.stringify(h)).join(",");
-    const rows = this.data[0].map((_, i) => this.data.map((col) => (col[i] ?? "")).join(","));
+    const rows = this.data[0].map((_, i) => this.data.map((col) => col[i] ?? "").join(","));
     return [`# ${title}`, head, ...rows].join("\n");
   }
 }

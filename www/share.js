@@ -8,7 +8,14 @@ const PREFIX = `#s${LINK_VERSION}.`;
 export const MAX_STATE_BYTES = 1 << 20;
 
 export function defaultState() {
-  return { v: LINK_VERSION, move: "M1", custom: null, params: null, options: { model: "paper", epsilon: 100 }, optimized: false };
+  return {
+    v: LINK_VERSION,
+    move: "M1",
+    custom: null,
+    params: null,
+    options: { model: "paper", epsilon: 100 },
+    optimized: false,
+  };
 }
 
 function toBase64Url(bytes) {
@@ -57,12 +64,16 @@ export function checkState(s) {
   if (typeof s !== "object" || s === null || Array.isArray(s)) return "the link's state is not an object";
   if (s.v !== LINK_VERSION) return `the link has version ${s.v}; this page reads version ${LINK_VERSION}`;
   if (typeof s.move !== "string" || s.move.length === 0 || s.move.length > 64) return "the link names no move";
-  if (s.custom !== null && (typeof s.custom !== "object" || Array.isArray(s.custom))) return "the link's custom move is not an object";
-  if (s.params !== null && (typeof s.params !== "object" || Array.isArray(s.params))) return "the link's parameter set is not an object";
+  if (s.custom !== null && (typeof s.custom !== "object" || Array.isArray(s.custom)))
+    return "the link's custom move is not an object";
+  if (s.params !== null && (typeof s.params !== "object" || Array.isArray(s.params)))
+    return "the link's parameter set is not an object";
   const o = s.options;
   if (typeof o !== "object" || o === null) return "the link has no options";
-  if (o.model !== "paper" && o.model !== "classic") return `the link's model must be paper or classic, got ${JSON.stringify(o.model)}`;
-  if (typeof o.epsilon !== "number" || !(o.epsilon > 0) || !Number.isFinite(o.epsilon)) return "the link's epsilon must be a positive number";
+  if (o.model !== "paper" && o.model !== "classic")
+    return `the link's model must be paper or classic, got ${JSON.stringify(o.model)}`;
+  if (typeof o.epsilon !== "number" || !(o.epsilon > 0) || !Number.isFinite(o.epsilon))
+    return "the link's epsilon must be a positive number";
   if (typeof s.optimized !== "boolean") return "the link's optimised flag must be true or false";
   // Added within version 1 (older links lack it): a second body to compare.
   if (s.compare !== undefined && s.compare !== null && (typeof s.compare !== "object" || Array.isArray(s.compare))) {
@@ -77,12 +88,16 @@ export async function decodeState(hash) {
   const m = /^#s(\d+)\.(.*)$/s.exec(hash);
   if (!m) return { error: "this link is not a Salto share link (it should start with #s1.)" };
   if (Number(m[1]) > LINK_VERSION) {
-    return { error: `this link was made by a newer version of Salto (link version ${m[1]}; this page reads version ${LINK_VERSION})` };
+    return {
+      error: `this link was made by a newer version of Salto (link version ${m[1]}; this page reads version ${LINK_VERSION})`,
+    };
   }
   if (Number(m[1]) !== LINK_VERSION) return { error: `this link has an unknown version (${m[1]})` };
   let text;
   try {
-    text = new TextDecoder("utf-8", { fatal: true }).decode(await pipe(fromBase64Url(m[2]), new DecompressionStream("deflate-raw")));
+    text = new TextDecoder("utf-8", { fatal: true }).decode(
+      await pipe(fromBase64Url(m[2]), new DecompressionStream("deflate-raw")),
+    );
   } catch (e) {
     return { error: `this share link is damaged or truncated (${e.message || e})` };
   }

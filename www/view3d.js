@@ -42,7 +42,11 @@ function rotate(q, v) {
   const [a, b, c] = v;
   // v + 2 w (u x v) + 2 u x (u x v), u = (x, y, z)
   const t = [2 * (y * c - z * b), 2 * (z * a - x * c), 2 * (x * b - y * a)];
-  return [a + w * t[0] + (y * t[2] - z * t[1]), b + w * t[1] + (z * t[0] - x * t[2]), c + w * t[2] + (x * t[1] - y * t[0])];
+  return [
+    a + w * t[0] + (y * t[2] - z * t[1]),
+    b + w * t[1] + (z * t[0] - x * t[2]),
+    c + w * t[2] + (x * t[1] - y * t[0]),
+  ];
 }
 
 function shifted(poses, [dx, dz]) {
@@ -155,8 +159,8 @@ export class View3D {
 
   // Frames the whole centre-of-mass path.
   frame(view) {
-    let lo = [Infinity, Infinity, Infinity];
-    let hi = [-Infinity, -Infinity, -Infinity];
+    const lo = [Infinity, Infinity, Infinity];
+    const hi = [-Infinity, -Infinity, -Infinity];
     for (let i = 0; i < view.com.length; i += 3) {
       for (let k = 0; k < 3; k++) {
         lo[k] = Math.min(lo[k], view.com[i + k]);
@@ -182,7 +186,10 @@ export class View3D {
       const h = SIDE_BY_SIDE / 2;
       const right = [-Math.sin(this.yaw) * h, Math.cos(this.yaw) * h];
       const fb = f * ((other.times.length - 1) / (main.times.length - 1));
-      const shown = shifted(a, right.map((v) => -v));
+      const shown = shifted(
+        a,
+        right.map((v) => -v),
+      );
       this.drawn = { poses: shown, shapes: main.shapes };
       this.r.set_athlete(0, main.shapes, shown);
       this.r.set_athlete(1, other.shapes, shifted(poseAt(other, fb), right));

@@ -55,13 +55,13 @@ function run(op, request, id) {
   }
 }
 
-onmessage = async (e) => {
+self.onmessage = async (e) => {
   const { id, op, request } = e.data;
   try {
     await ready;
     const [result, transfer] = run(op, request, id);
     postMessage({ id, ok: true, result }, transfer);
   } catch (err) {
-    postMessage({ id, ok: false, error: String(err && err.message ? err.message : err) });
+    postMessage({ id, ok: false, error: String(err?.message ? err.message : err) });
   }
 };

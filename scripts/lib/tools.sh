@@ -16,8 +16,9 @@ ensure_wasm_bindgen() {
 
 ensure_npm_packages() {
   command -v npm >/dev/null || { echo "npm not found: install Node.js 18 or newer first" >&2; exit 1; }
-  # package-lock.json pins uPlot, binaryen (wasm-opt) and playwright-core.
+  # package-lock.json pins uPlot, binaryen (wasm-opt), playwright-core and Biome (the JS formatter and linter).
   if [ ! -d node_modules/uplot ] || [ ! -d node_modules/binaryen ] || [ ! -d node_modules/playwright-core ] \
+    || [ ! -x node_modules/.bin/biome ] \
     || [ package-lock.json -nt node_modules/.package-lock.json ]; then
     npm ci --no-audit --no-fund
   fi

@@ -5,7 +5,9 @@ export function decodePng(buf) {
   const sig = [137, 80, 78, 71, 13, 10, 26, 10];
   if (!sig.every((b, i) => buf[i] === b)) throw new Error("not a PNG");
   let at = 8;
-  let width = 0, height = 0, channels = 0;
+  let width = 0,
+    height = 0,
+    channels = 0;
   const idat = [];
   while (at < buf.length) {
     const len = buf.readUInt32BE(at);
@@ -37,7 +39,9 @@ export function decodePng(buf) {
       else if (filter === 2) p = b;
       else if (filter === 3) p = (a + b) >> 1;
       else if (filter === 4) {
-        const pa = Math.abs(b - c), pb = Math.abs(a - c), pc = Math.abs(a + b - 2 * c);
+        const pa = Math.abs(b - c),
+          pb = Math.abs(a - c),
+          pc = Math.abs(a + b - 2 * c);
         p = pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
       }
       line[x] = (line[x] + p) & 255;

@@ -1,8 +1,9 @@
 // End-to-end tests of the served page in Debian's Chromium (playwright-core, no downloaded browser), once with
 // WebGPU (SwiftShader) and once without its flags (WebGL2). Screenshots go to artifacts/e2e/.
 // Run: node tests/e2e/run.mjs (after scripts/build-web.sh). CHROMIUM=/path overrides the browser.
-import { mkdirSync, readFileSync, writeFileSync } from "node:fs";
+
 import assert from "node:assert/strict";
+import { mkdirSync, readFileSync } from "node:fs";
 import { chromium } from "playwright-core";
 import { serve } from "../../scripts/serve.mjs";
 import { decodePng } from "./png.mjs";
@@ -11,7 +12,12 @@ const OUT = "artifacts/e2e";
 // A free port unless E2E_PORT names one (two runs on one machine must not collide).
 const server = await serve("dist", Number(process.env.E2E_PORT ?? 0));
 const BASE = `http://127.0.0.1:${server.address().port}/`;
-const WEBGPU_FLAGS = ["--enable-unsafe-webgpu", "--enable-features=Vulkan", "--use-vulkan=swiftshader", "--use-angle=swiftshader"];
+const WEBGPU_FLAGS = [
+  "--enable-unsafe-webgpu",
+  "--enable-features=Vulkan",
+  "--use-vulkan=swiftshader",
+  "--use-angle=swiftshader",
+];
 const OPTIMISE_TIMEOUT = 240_000;
 mkdirSync(OUT, { recursive: true });
 
@@ -41,9 +47,17 @@ function athletePixels(png) {
 
 async function ready(page, status = ["ready", "converged"]) {
   try {
-    await page.waitForFunction((s) => window.salto && s.includes(window.salto.status) && window.salto.firstFrameMs !== null, status, { timeout: 60_000 });
-  } catch (e) {
-    const seen = await page.evaluate(() => ({ status: window.salto?.status, firstFrameMs: window.salto?.firstFrameMs, message: document.getElementById("message").textContent }));
+    await page.waitForFunction(
+      (s) => window.salto && s.includes(window.salto.status) && window.salto.firstFrameMs !== null,
+      status,
+      { timeout: 60_000 },
+    );
+  } catch (_e) {
+    const seen = await page.evaluate(() => ({
+      status: window.salto?.status,
+      firstFrameMs: window.salto?.firstFrameMs,
+      message: document.getElementById("message").textContent,
+    }));
     throw new Error(`the page did not get ready: ${JSON.stringify(seen)}`);
   }
 }
@@ -83,7 +97,9 @@ async function runBrowser(label, flags, full) {
       await page.waitForTimeout(300);
       const shot = await page.locator("#view").screenshot({ path: `${OUT}/${label}-canvas.png` });
       const n = athletePixels(shot);
-      console.log(`     ${n} athlete pixels; first frame after ${Math.round(await page.evaluate(() => salto.firstFrameMs))} ms`);
+      console.log(
+        `     ${n} athlete pixels; first frame after ${Math.round(await page.evaluate(() => salto.firstFrameMs))} ms`,
+      );
       const count = () => page.evaluate(() => [salto.view3d.frames, salto.view3d.drawMs]);
       const [frames0, ms0] = await count();
       await page.waitForTimeout(2000);
@@ -91,43 +107,56 @@ async function runBrowser(label, flags, full) {
       const fps = (frames1 - frames0) / 2;
       console.log(`     ${fps.toFixed(1)} frames per second drawn (headless, SwiftShader: a CPU rasteriser, no GPU)`);
       // What a frame costs the page's main thread, whatever rasterises it: the part a GPU cannot speed up.
-      console.log(`     main thread per frame drawn: ${((ms1 - ms0) / Math.max(1, frames1 - frames0)).toFixed(2)} ms (60 Hz allows 16.7)`);
+      console.log(
+        `     main thread per frame drawn: ${((ms1 - ms0) / Math.max(1, frames1 - frames0)).toFixed(2)} ms (60 Hz allows 16.7)`,
+      );
       assert.ok(n > 300, `only ${n} athlete-coloured pixels`);
     });
     if (!full) return;
 
-    await check(`${label}: M3 optimises to the end with progress, plots and a share link that reproduces it`, async () => {
-      await page.selectOption("#move", "M3");
-      await page.waitForFunction(() => salto.before?.report.move === "M3" && salto.state.move === "M3");
-      await page.click("#optimize");
-      await page.waitForFunction(() => salto.history.length > 0 && document.querySelector("#progress-line").textContent.length > 0);
-      await page.waitForFunction(() => !salto.running && salto.after, null, { timeout: OPTIMISE_TIMEOUT });
-      const s = await page.evaluate(() => ({
-        status: salto.status,
-        iterations: salto.history.length,
-        snapshots: salto.history.filter((p) => p.view).length,
-        objective: salto.after.report.objective_after,
-        before: salto.after.report.objective_before,
-        plotted: Object.values(salto.plots).map((p) => p.points()),
-      }));
-      console.log(`     ${JSON.stringify(s)}`);
-      assert.equal(s.status, "converged");
-      assert.ok(s.snapshots > 0, "no motion snapshot during the run");
-      assert.ok(s.objective < s.before);
-      assert.ok(s.plotted.every((n) => n > 0), `a plot is empty: ${s.plotted}`);
-      assert.equal(await reportValue(page, "objective"), Number(s.objective.toFixed(3)) || (await reportValue(page, "objective")));
-      await page.locator("#canvas-box").screenshot({ path: `${OUT}/${label}-m3-optimised.png` });
-      const link = await shareLink(page);
-      assert.match(link, /#s1\./);
-      const other = await openPage(browser, link);
-      try {
-        await ready(other, ["converged"]);
-        const again = await other.evaluate(() => salto.after.report.objective_after);
-        assert.ok(Math.abs(again - s.objective) <= 1e-9 * Math.abs(s.objective), `${again} vs ${s.objective}`);
-      } finally {
-        await other.close();
-      }
-    });
+    await check(
+      `${label}: M3 optimises to the end with progress, plots and a share link that reproduces it`,
+      async () => {
+        await page.selectOption("#move", "M3");
+        await page.waitForFunction(() => salto.before?.report.move === "M3" && salto.state.move === "M3");
+        await page.click("#optimize");
+        await page.waitForFunction(
+          () => salto.history.length > 0 && document.querySelector("#progress-line").textContent.length > 0,
+        );
+        await page.waitForFunction(() => !salto.running && salto.after, null, { timeout: OPTIMISE_TIMEOUT });
+        const s = await page.evaluate(() => ({
+          status: salto.status,
+          iterations: salto.history.length,
+          snapshots: salto.history.filter((p) => p.view).length,
+          objective: salto.after.report.objective_after,
+          before: salto.after.report.objective_before,
+          plotted: Object.values(salto.plots).map((p) => p.points()),
+        }));
+        console.log(`     ${JSON.stringify(s)}`);
+        assert.equal(s.status, "converged");
+        assert.ok(s.snapshots > 0, "no motion snapshot during the run");
+        assert.ok(s.objective < s.before);
+        assert.ok(
+          s.plotted.every((n) => n > 0),
+          `a plot is empty: ${s.plotted}`,
+        );
+        assert.equal(
+          await reportValue(page, "objective"),
+          Number(s.objective.toFixed(3)) || (await reportValue(page, "objective")),
+        );
+        await page.locator("#canvas-box").screenshot({ path: `${OUT}/${label}-m3-optimised.png` });
+        const link = await shareLink(page);
+        assert.match(link, /#s1\./);
+        const other = await openPage(browser, link);
+        try {
+          await ready(other, ["converged"]);
+          const again = await other.evaluate(() => salto.after.report.objective_after);
+          assert.ok(Math.abs(again - s.objective) <= 1e-9 * Math.abs(s.objective), `${again} vs ${s.objective}`);
+        } finally {
+          await other.close();
+        }
+      },
+    );
 
     await check(`${label}: a malformed link shows a message and the default state`, async () => {
       // One extra page at a time: SwiftShader's WebGPU stalls with many open devices.
@@ -201,9 +230,15 @@ async function runBrowser(label, flags, full) {
       await page.waitForFunction(() => salto.compare.before && salto.show === "compare");
       await page.click('#tabs button[data-tab="forces"]');
       const ratios = {};
-      for (const [name, index] of [["hip_r", "5"], ["shoulder_r", "12"]]) {
+      for (const [name, index] of [
+        ["hip_r", "5"],
+        ["shoulder_r", "12"],
+      ]) {
         await page.selectOption("#joint", index);
-        ratios[name] = await page.evaluate(() => ({ ...salto.compareRatios, series: salto.plots.jointForce.names.length }));
+        ratios[name] = await page.evaluate(() => ({
+          ...salto.compareRatios,
+          series: salto.plots.jointForce.names.length,
+        }));
       }
       console.log(`     B/A mean joint loads: ${JSON.stringify(ratios)}`);
       assert.equal(ratios.hip_r.series, 2);
@@ -217,141 +252,192 @@ async function runBrowser(label, flags, full) {
       await page.waitForFunction(() => !salto.compare.before && salto.show !== "compare");
     });
 
-    await check(`${label}: the keyframe editor changes the motion, refuses bad times, undoes and saves designs`, async () => {
-      await page.selectOption("#move", "M2");
-      await page.waitForFunction(() => salto.before?.report.move === "M2" && !salto.state.custom);
-      await page.click('#tabs button[data-tab="design"]');
-      const original = await page.evaluate(() => salto.before.report.objective);
-      await page.selectOption("#kf", "2");
-      await page.selectOption("#joint-edit", "knee_r");
-      const flexion = page.locator("#angles .angle").first().locator('input[type="number"]');
-      const rootPlot = () => page.evaluate(() => JSON.stringify(salto.plots.rootMoment.data));
-      const plotBefore = await rootPlot();
-      await flexion.fill("20");
-      await flexion.dispatchEvent("change");
-      await page.waitForFunction((o) => salto.before.report.objective !== o && !salto.editor.busy, original);
-      assert.notEqual(await rootPlot(), plotBefore, "the root moment plot follows the edit");
-      console.log(`     edit to updated motion and plots: ${Math.round(await page.evaluate(() => salto.lastEditMs))} ms`);
-      const edited = await page.evaluate(() => ({ o: salto.before.report.objective, knee: salto.spec.keyframes[2].joints.knee_r[0] }));
-      assert.equal(edited.knee, 20);
-      // Keyframe 3's time onto keyframe 2's: refused next to the control, the last valid design stays.
-      const t1 = await page.evaluate(() => salto.spec.keyframes[1].t);
-      await page.fill("#kf-time", String(t1));
-      await page.dispatchEvent("#kf-time", "change");
-      await page.waitForFunction(() => !document.getElementById("kf-problem").hidden);
-      assert.match(await page.$eval("#kf-problem", (el) => el.textContent), /increas|time/i);
-      const after = await page.evaluate(() => ({ o: salto.before.report.objective, move: salto.before.report.move, spec: salto.spec.id, state: salto.state.move, custom: !!salto.state.custom, msg: document.getElementById("kf-problem").textContent }));
-      assert.equal(after.o, edited.o, JSON.stringify(after));
-      await page.click("#kf-add");
-      await page.waitForFunction(() => salto.before.report.keyframes === 8);
-      await page.click("#undo");
-      await page.waitForFunction(() => salto.before.report.keyframes === 7);
-      await page.click("#undo");
-      await page.waitForFunction((o) => salto.before.report.objective === o, original);
-      await page.click("#redo");
-      await page.waitForFunction((o) => salto.before.report.objective === o, edited.o);
-      await page.fill("#design-name", "knee test");
-      await page.click("#design-save");
-      assert.ok(await page.evaluate(() => JSON.parse(localStorage.getItem("salto.designs.v1"))["knee test"].keyframes.length === 7));
-      // A reload brings the design back (localStorage), and the share link carries the custom keyframes.
-      const link = await shareLink(page);
-      await page.goto(BASE);
-      await ready(page);
-      assert.equal(await page.evaluate(() => salto.before.report.objective), edited.o, "the reload kept the design");
-      const other = await openPage(browser, link);
-      try {
-        await ready(other);
-        assert.equal(await other.evaluate(() => salto.before.report.objective), edited.o);
-      } finally {
-        await other.close();
-      }
-      // Dragging keyframe 4's mark along the timeline retimes it; undo puts it back.
-      await page.click('#tabs button[data-tab="design"]');
-      await page.check('input[name="show"][value="before"]');
-      const t3 = await page.evaluate(() => salto.spec.keyframes[3].t);
-      const mark = await page.locator("#marks span").nth(3).boundingBox();
-      const bar = await page.locator("#marks").boundingBox();
-      const flight = await page.evaluate(() => salto.before.report.flight_time);
-      await page.mouse.move(mark.x + mark.width / 2, mark.y + mark.height / 2);
-      await page.mouse.down();
-      await page.mouse.move(mark.x + mark.width / 2 + 0.04 * bar.width, mark.y + mark.height / 2, { steps: 5 });
-      await page.mouse.up();
-      await page.waitForFunction((t) => salto.spec.keyframes[3].t !== t && !salto.editor.busy, t3);
-      const moved = await page.evaluate(() => salto.spec.keyframes[3].t);
-      assert.ok(Math.abs(moved - t3 - 0.04 * flight) < 0.02 * flight, `dragged from ${t3} to ${moved}`);
-      await page.click("#undo");
-      await page.waitForFunction((t) => salto.spec.keyframes[3].t === t, t3);
-      // Front view: a click on the right thigh picks the right hip; dragging the ring 40 px right flexes it 20 degrees.
-      await page.click('#views button[data-view="front"]');
-      await page.evaluate(() => (salto.playing = false));
-      await page.waitForTimeout(200);
-      const thigh = await page.evaluate(() => {
-        const v = salto.view3d;
-        const c = v.screenOf(v.segmentPoints(5).centre);
-        const b = v.canvas.getBoundingClientRect();
-        return { x: b.left + c.x, y: b.top + c.y };
-      });
-      await page.mouse.click(thigh.x, thigh.y);
-      await page.waitForFunction(() => salto.editor.joint === "hip_r" && !document.getElementById("joint-handle").hidden);
-      const hip = () => page.evaluate(() => salto.spec.keyframes[salto.editor.k].joints.hip_r?.[0] ?? 0);
-      const hip0 = await hip();
-      // The ring moves to the picked joint on the next frames.
-      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-      const ring = await page.locator("#joint-handle").boundingBox();
-      await page.mouse.move(ring.x + ring.width / 2, ring.y + ring.height / 2);
-      await page.mouse.down();
-      await page.mouse.move(ring.x + ring.width / 2 + 40, ring.y + ring.height / 2, { steps: 4 });
-      await page.mouse.up();
-      await page.waitForFunction((h) => Math.abs((salto.spec.keyframes[salto.editor.k].joints.hip_r?.[0] ?? 0) - h - 20) <= 1 && !salto.editor.busy, hip0);
-      await page.click("#undo");
-      await page.waitForFunction((h) => (salto.spec.keyframes[salto.editor.k].joints.hip_r?.[0] ?? 0) === h, hip0);
-      await page.click('#views button[data-view="side"]');
-    });
+    await check(
+      `${label}: the keyframe editor changes the motion, refuses bad times, undoes and saves designs`,
+      async () => {
+        await page.selectOption("#move", "M2");
+        await page.waitForFunction(() => salto.before?.report.move === "M2" && !salto.state.custom);
+        await page.click('#tabs button[data-tab="design"]');
+        const original = await page.evaluate(() => salto.before.report.objective);
+        await page.selectOption("#kf", "2");
+        await page.selectOption("#joint-edit", "knee_r");
+        const flexion = page.locator("#angles .angle").first().locator('input[type="number"]');
+        const rootPlot = () => page.evaluate(() => JSON.stringify(salto.plots.rootMoment.data));
+        const plotBefore = await rootPlot();
+        await flexion.fill("20");
+        await flexion.dispatchEvent("change");
+        await page.waitForFunction((o) => salto.before.report.objective !== o && !salto.editor.busy, original);
+        assert.notEqual(await rootPlot(), plotBefore, "the root moment plot follows the edit");
+        console.log(
+          `     edit to updated motion and plots: ${Math.round(await page.evaluate(() => salto.lastEditMs))} ms`,
+        );
+        const edited = await page.evaluate(() => ({
+          o: salto.before.report.objective,
+          knee: salto.spec.keyframes[2].joints.knee_r[0],
+        }));
+        assert.equal(edited.knee, 20);
+        // Keyframe 3's time onto keyframe 2's: refused next to the control, the last valid design stays.
+        const t1 = await page.evaluate(() => salto.spec.keyframes[1].t);
+        await page.fill("#kf-time", String(t1));
+        await page.dispatchEvent("#kf-time", "change");
+        await page.waitForFunction(() => !document.getElementById("kf-problem").hidden);
+        assert.match(await page.$eval("#kf-problem", (el) => el.textContent), /increas|time/i);
+        const after = await page.evaluate(() => ({
+          o: salto.before.report.objective,
+          move: salto.before.report.move,
+          spec: salto.spec.id,
+          state: salto.state.move,
+          custom: !!salto.state.custom,
+          msg: document.getElementById("kf-problem").textContent,
+        }));
+        assert.equal(after.o, edited.o, JSON.stringify(after));
+        await page.click("#kf-add");
+        await page.waitForFunction(() => salto.before.report.keyframes === 8);
+        await page.click("#undo");
+        await page.waitForFunction(() => salto.before.report.keyframes === 7);
+        await page.click("#undo");
+        await page.waitForFunction((o) => salto.before.report.objective === o, original);
+        await page.click("#redo");
+        await page.waitForFunction((o) => salto.before.report.objective === o, edited.o);
+        await page.fill("#design-name", "knee test");
+        await page.click("#design-save");
+        assert.ok(
+          await page.evaluate(
+            () => JSON.parse(localStorage.getItem("salto.designs.v1"))["knee test"].keyframes.length === 7,
+          ),
+        );
+        // A reload brings the design back (localStorage), and the share link carries the custom keyframes.
+        const link = await shareLink(page);
+        await page.goto(BASE);
+        await ready(page);
+        assert.equal(await page.evaluate(() => salto.before.report.objective), edited.o, "the reload kept the design");
+        const other = await openPage(browser, link);
+        try {
+          await ready(other);
+          assert.equal(await other.evaluate(() => salto.before.report.objective), edited.o);
+        } finally {
+          await other.close();
+        }
+        // Dragging keyframe 4's mark along the timeline retimes it; undo puts it back.
+        await page.click('#tabs button[data-tab="design"]');
+        await page.check('input[name="show"][value="before"]');
+        const t3 = await page.evaluate(() => salto.spec.keyframes[3].t);
+        const mark = await page.locator("#marks span").nth(3).boundingBox();
+        const bar = await page.locator("#marks").boundingBox();
+        const flight = await page.evaluate(() => salto.before.report.flight_time);
+        await page.mouse.move(mark.x + mark.width / 2, mark.y + mark.height / 2);
+        await page.mouse.down();
+        await page.mouse.move(mark.x + mark.width / 2 + 0.04 * bar.width, mark.y + mark.height / 2, { steps: 5 });
+        await page.mouse.up();
+        await page.waitForFunction((t) => salto.spec.keyframes[3].t !== t && !salto.editor.busy, t3);
+        const moved = await page.evaluate(() => salto.spec.keyframes[3].t);
+        assert.ok(Math.abs(moved - t3 - 0.04 * flight) < 0.02 * flight, `dragged from ${t3} to ${moved}`);
+        await page.click("#undo");
+        await page.waitForFunction((t) => salto.spec.keyframes[3].t === t, t3);
+        // Front view: a click on the right thigh picks the right hip; dragging the ring 40 px right flexes it 20 degrees.
+        await page.click('#views button[data-view="front"]');
+        await page.evaluate(() => (salto.playing = false));
+        await page.waitForTimeout(200);
+        const thigh = await page.evaluate(() => {
+          const v = salto.view3d;
+          const c = v.screenOf(v.segmentPoints(5).centre);
+          const b = v.canvas.getBoundingClientRect();
+          return { x: b.left + c.x, y: b.top + c.y };
+        });
+        await page.mouse.click(thigh.x, thigh.y);
+        await page.waitForFunction(
+          () => salto.editor.joint === "hip_r" && !document.getElementById("joint-handle").hidden,
+        );
+        const hip = () => page.evaluate(() => salto.spec.keyframes[salto.editor.k].joints.hip_r?.[0] ?? 0);
+        const hip0 = await hip();
+        // The ring moves to the picked joint on the next frames.
+        await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+        const ring = await page.locator("#joint-handle").boundingBox();
+        await page.mouse.move(ring.x + ring.width / 2, ring.y + ring.height / 2);
+        await page.mouse.down();
+        await page.mouse.move(ring.x + ring.width / 2 + 40, ring.y + ring.height / 2, { steps: 4 });
+        await page.mouse.up();
+        await page.waitForFunction(
+          (h) =>
+            Math.abs((salto.spec.keyframes[salto.editor.k].joints.hip_r?.[0] ?? 0) - h - 20) <= 1 && !salto.editor.busy,
+          hip0,
+        );
+        await page.click("#undo");
+        await page.waitForFunction((h) => (salto.spec.keyframes[salto.editor.k].joints.hip_r?.[0] ?? 0) === h, hip0);
+        await page.click('#views button[data-view="side"]');
+      },
+    );
 
-    await check(`${label}: a motion leaves as BVH and comes back as a move; a bad file is refused by line`, async () => {
-      await page.selectOption("#move", "M1");
-      await page.waitForFunction(() => salto.before?.report.move === "M1" && !salto.state.custom);
-      await page.click('#tabs button[data-tab="capture"]');
-      await page.fill("#bvh-fps", "50");
-      const [download] = await Promise.all([page.waitForEvent("download"), page.click("#export-bvh")]);
-      const file = `${OUT}/exported-M1.bvh`;
-      await download.saveAs(file);
-      const text = readFileSync(file, "utf8");
-      const flight = await page.evaluate(() => salto.before.report.flight_time);
-      assert.match(text, /^HIERARCHY\nROOT abdomen/);
-      assert.equal(Number(/Frames: (\d+)/.exec(text)[1]), Math.round(flight * 50) + 1);
-      const original = await page.evaluate(() => salto.before.report);
-      await page.setInputFiles("#bvh-file", file);
-      await page.waitForFunction(() => salto.capture && salto.show === "capture" && salto.state.custom);
-      const got = await page.evaluate(() => ({ report: salto.before.report, capture: salto.capturePanel.result.report, id: salto.spec.id }));
-      console.log(`     ${got.capture.keyframe_frames.length} keyframes, fit ${got.capture.max_fit_error_deg.toFixed(2)} degrees, objective ${got.report.objective.toFixed(1)} (M1: ${original.objective.toFixed(1)})`);
-      assert.equal(got.id, "exported-M1");
-      assert.ok(Math.abs(got.report.flight_time - flight) < 1e-9);
-      assert.ok(got.capture.max_fit_error_deg <= 10);
-      assert.ok(got.capture.ballistic_rms < 1e-6, `the exported centre of mass is ballistic: ${got.capture.ballistic_rms}`);
-      await page.waitForTimeout(200);
-      const n = athletePixels(await page.locator("#view").screenshot({ path: `${OUT}/${label}-capture.png` }));
-      assert.ok(n > 300, `capture view: only ${n} athlete pixels`);
-      // Keyframes picked by hand: drop one from the field, put it back with the playhead, make the move.
-      const frames = got.capture.keyframe_frames;
-      await page.fill("#capture-frames", frames.filter((_, i) => i !== 1).join(", "));
-      await page.evaluate(([f, dt]) => { salto.playing = false; salto.time = f * dt; }, [frames[1], got.capture.frame_time]);
-      await page.click("#capture-here");
-      assert.equal(await page.inputValue("#capture-frames"), frames.join(", "));
-      await page.fill("#capture-frames", frames.filter((_, i) => i !== 1).join(", "));
-      await page.click("#capture-apply");
-      await page.waitForFunction((n) => salto.before.report.keyframes === n, frames.length - 1);
-      // Only the ends: the somersault turns too far in one step; refused, the last good design stays.
-      await page.fill("#capture-frames", `0, ${frames.at(-1)}`);
-      await page.click("#capture-apply");
-      await page.waitForFunction(() => !document.getElementById("capture-problem").hidden);
-      assert.match(await page.$eval("#capture-problem", (el) => el.textContent), /keyframe|degrees/);
-      assert.equal(await page.evaluate(() => salto.before.report.keyframes), frames.length - 1);
-      await page.setInputFiles("#bvh-file", { name: "bad.bvh", mimeType: "text/plain", buffer: Buffer.from("HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 zero\n") });
-      await page.waitForFunction(() => !document.getElementById("capture-problem").hidden);
-      assert.match(await page.$eval("#capture-problem", (el) => el.textContent), /bad\.bvh.*line 4/);
-      assert.equal(await page.evaluate(() => salto.before.report.keyframes), frames.length - 1, "the last good design stays");
-    });
+    await check(
+      `${label}: a motion leaves as BVH and comes back as a move; a bad file is refused by line`,
+      async () => {
+        await page.selectOption("#move", "M1");
+        await page.waitForFunction(() => salto.before?.report.move === "M1" && !salto.state.custom);
+        await page.click('#tabs button[data-tab="capture"]');
+        await page.fill("#bvh-fps", "50");
+        const [download] = await Promise.all([page.waitForEvent("download"), page.click("#export-bvh")]);
+        const file = `${OUT}/exported-M1.bvh`;
+        await download.saveAs(file);
+        const text = readFileSync(file, "utf8");
+        const flight = await page.evaluate(() => salto.before.report.flight_time);
+        assert.match(text, /^HIERARCHY\nROOT abdomen/);
+        assert.equal(Number(/Frames: (\d+)/.exec(text)[1]), Math.round(flight * 50) + 1);
+        const original = await page.evaluate(() => salto.before.report);
+        await page.setInputFiles("#bvh-file", file);
+        await page.waitForFunction(() => salto.capture && salto.show === "capture" && salto.state.custom);
+        const got = await page.evaluate(() => ({
+          report: salto.before.report,
+          capture: salto.capturePanel.result.report,
+          id: salto.spec.id,
+        }));
+        console.log(
+          `     ${got.capture.keyframe_frames.length} keyframes, fit ${got.capture.max_fit_error_deg.toFixed(2)} degrees, objective ${got.report.objective.toFixed(1)} (M1: ${original.objective.toFixed(1)})`,
+        );
+        assert.equal(got.id, "exported-M1");
+        assert.ok(Math.abs(got.report.flight_time - flight) < 1e-9);
+        assert.ok(got.capture.max_fit_error_deg <= 10);
+        assert.ok(
+          got.capture.ballistic_rms < 1e-6,
+          `the exported centre of mass is ballistic: ${got.capture.ballistic_rms}`,
+        );
+        await page.waitForTimeout(200);
+        const n = athletePixels(await page.locator("#view").screenshot({ path: `${OUT}/${label}-capture.png` }));
+        assert.ok(n > 300, `capture view: only ${n} athlete pixels`);
+        // Keyframes picked by hand: drop one from the field, put it back with the playhead, make the move.
+        const frames = got.capture.keyframe_frames;
+        await page.fill("#capture-frames", frames.filter((_, i) => i !== 1).join(", "));
+        await page.evaluate(
+          ([f, dt]) => {
+            salto.playing = false;
+            salto.time = f * dt;
+          },
+          [frames[1], got.capture.frame_time],
+        );
+        await page.click("#capture-here");
+        assert.equal(await page.inputValue("#capture-frames"), frames.join(", "));
+        await page.fill("#capture-frames", frames.filter((_, i) => i !== 1).join(", "));
+        await page.click("#capture-apply");
+        await page.waitForFunction((n) => salto.before.report.keyframes === n, frames.length - 1);
+        // Only the ends: the somersault turns too far in one step; refused, the last good design stays.
+        await page.fill("#capture-frames", `0, ${frames.at(-1)}`);
+        await page.click("#capture-apply");
+        await page.waitForFunction(() => !document.getElementById("capture-problem").hidden);
+        assert.match(await page.$eval("#capture-problem", (el) => el.textContent), /keyframe|degrees/);
+        assert.equal(await page.evaluate(() => salto.before.report.keyframes), frames.length - 1);
+        await page.setInputFiles("#bvh-file", {
+          name: "bad.bvh",
+          mimeType: "text/plain",
+          buffer: Buffer.from("HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 zero\n"),
+        });
+        await page.waitForFunction(() => !document.getElementById("capture-problem").hidden);
+        assert.match(await page.$eval("#capture-problem", (el) => el.textContent), /bad\.bvh.*line 4/);
+        assert.equal(
+          await page.evaluate(() => salto.before.report.keyframes),
+          frames.length - 1,
+          "the last good design stays",
+        );
+      },
+    );
 
     await check(`${label}: keyboard and phone width`, async () => {
       await page.click("#stage", { position: { x: 5, y: 5 } });

@@ -1,10 +1,17 @@
 // The share-link codec: round trips, and random or damaged input gives an error message, never a throw.
-import { test } from "node:test";
+
 import assert from "node:assert/strict";
-import { decodeState, encodeState, defaultState, LINK_VERSION } from "../../www/share.js";
+import { test } from "node:test";
+import { decodeState, defaultState, encodeState, LINK_VERSION } from "../../www/share.js";
 
 test("a state survives the round trip", async () => {
-  const s = { ...defaultState(), move: "M7", optimized: true, options: { model: "classic", epsilon: 250 }, params: { a: [1.5, 2] } };
+  const s = {
+    ...defaultState(),
+    move: "M7",
+    optimized: true,
+    options: { model: "classic", epsilon: 250 },
+    params: { a: [1.5, 2] },
+  };
   const hash = await encodeState(s);
   assert.match(hash, /^#s1\.[A-Za-z0-9_-]+$/);
   assert.deepEqual((await decodeState(hash)).state, s);
@@ -27,14 +34,17 @@ test("a well-formed link with a wrong state is refused by field", async () => {
 
 test("random input never throws", async () => {
   let seed = 2008;
-  const rand = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+  const rand = () => {
+    seed = (seed * 1103515245 + 12345) % 2147483648;
+    return seed / 2147483648;
+  };
   const alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_.#s1=%";
   const good = await encodeState(defaultState());
   for (let i = 0; i < 400; i++) {
     let text;
     if (i % 2 === 0) {
       const n = Math.floor(rand() * 120);
-      text = "#s1." + Array.from({ length: n }, () => alphabet[Math.floor(rand() * alphabet.length)]).join("");
+      text = `#s1.${Array.from({ length: n }, () => alphabet[Math.floor(rand() * alphabet.length)]).join("")}`;
     } else {
       const chars = good.split("");
       const k = 4 + Math.floor(rand() * (chars.length - 4));
