@@ -164,9 +164,12 @@ pub fn evaluate_request(request_json: &str) -> Result<EvalResponse, String> {
     })
 }
 
+/// The models a request may name; the first is the default.
+pub const MODEL_NAMES: [&str; 2] = ["paper", "classic"];
+
 /// The model a request asks for.
 pub fn model_choice(model: Option<&str>, epsilon: Option<f64>) -> Result<ModelChoice, String> {
-    match (model.unwrap_or("paper"), epsilon) {
+    match (model.unwrap_or(MODEL_NAMES[0]), epsilon) {
         ("paper", None) => Ok(ModelChoice::Paper),
         ("paper", Some(_)) => Err("epsilon applies to the classic model only".into()),
         ("classic", e) => {
@@ -177,7 +180,7 @@ pub fn model_choice(model: Option<&str>, epsilon: Option<f64>) -> Result<ModelCh
                 Err(format!("epsilon must be a positive number, got {epsilon}"))
             }
         }
-        (other, _) => Err(format!("model must be paper or classic, got '{other}'")),
+        (other, _) => Err(format!("model must be one of {}, got '{other}'", MODEL_NAMES.join(", "))),
     }
 }
 
@@ -365,9 +368,8 @@ pub fn params_request(request_json: &str) -> Result<ParamsResponse, String> {
     let r: ParamsRequest = serde_json::from_str(request_json).map_err(|e| format!("request: {e}"))?;
     let base = match (r.preset.as_deref(), &r.params) {
         (Some(_), Some(_)) => return Err("give a preset or params, not both".into()),
-        (Some("paper"), None) | (None, None) => Ok(ParameterSet::default()),
-        (Some("thigh+50"), None) => ParameterSet::default().with_thighs_scaled(1.5),
-        (Some(other), None) => return Err(format!("preset must be paper or thigh+50, got '{other}'")),
+        (None, None) => Ok(ParameterSet::default()),
+        (Some(name), None) => Ok(ParameterSet::preset(name)?),
         (None, Some(v)) => ParameterSet::from_json(&v.to_string()),
     };
     let scaled = match (r.height, r.mass) {

@@ -138,7 +138,7 @@ fn bad_input_gives_one_clear_line_and_a_failure_code() {
     assert!(one_line_error(&["eval", "M9", "--json"]).contains("unknown move 'M9'"));
     assert!(one_line_error(&["export", "M1", "--samples", "many", "--json"]).contains("--samples"));
     assert!(one_line_error(&["eval", "M1", "--params", "/nonexistent/p.json"]).contains("cannot read"));
-    assert!(one_line_error(&["frobnicate"]).contains("unknown command"));
+    assert!(one_line_error(&["frobnicate"]).contains("unrecognized subcommand 'frobnicate'"));
     let dir = std::env::temp_dir().join(format!("salto-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let bad = dir.join("negative-mass.json");
@@ -281,4 +281,72 @@ fn bvh_mistakes_are_one_line_errors() {
     std::fs::write(&bad, "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 zero\n").unwrap();
     assert!(one_line_error(&["import-bvh", bad.to_str().unwrap()]).contains("line 4"));
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Every command the README's table lists: its `--help` runs, exits 0 and names its usage.
+const COMMANDS: [&str; 10] =
+    ["moves", "eval", "export", "import-bvh", "optimize", "table1", "robustness", "compare", "params", "bench"];
+
+#[test]
+fn every_command_has_its_own_help() {
+    for c in COMMANDS {
+        for args in [vec![c, "--help"], vec!["help", c]] {
+            let out = salto(&args);
+            assert!(out.status.success(), "{args:?}");
+            let text = String::from_utf8(out.stdout).unwrap();
+            assert!(text.contains(&format!("Usage: salto {c}")), "{args:?}: {text}");
+        }
+    }
+}
+
+/// Exit status and the one line on stderr.
+fn failure(args: &[&str]) -> (i32, String) {
+    let out = salto(args);
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: one line: {err}");
+    (out.status.code().expect("exited"), err)
+}
+
+#[test]
+fn usage_mistakes_exit_2_and_bad_input_exits_1() {
+    for (args, names) in [
+        (&["eval", "M1", "--frobnicate"][..], "--frobnicate"),
+        (&["eval"], "<MOVE>"),
+        (&["eval", "M1", "--params", "a.json", "--params", "b.json"], "--params"),
+        (&["export", "M1", "--samples", "1"], "--samples"),
+        (&["export", "M1", "--fps", "30"], "--bvh"),
+        (&["optimize", "M1", "--model", "magic"], "magic"),
+        (&["optimize", "M1", "--max-iter", "-1"], "--max-iter"),
+        (&["params", "--preset", "giant"], "giant"),
+        (&["params", "--json"], "--json"),
+        (&["robustness", "--trials", "1001"], "--trials"),
+        (&["import-bvh", "x.bvh", "--range", "7"], "--range"),
+    ] {
+        let (code, err) = failure(args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.starts_with("salto: error: ") && err.contains(names), "{args:?}: {err}");
+    }
+    for (args, names) in [
+        (&["eval", "M9"][..], "unknown move 'M9'"),
+        (&["eval", "M1", "--params", "/nonexistent/p.json"], "cannot read"),
+        (&["eval", "/nonexistent/move.json"], "cannot read"),
+        (&["import-bvh", "/nonexistent.bvh"], "cannot read"),
+    ] {
+        let (code, err) = failure(args);
+        assert_eq!(code, 1, "{args:?}: {err}");
+        assert!(err.contains(names), "{args:?}: {err}");
+    }
+    let out = salto(&[]);
+    assert_eq!(out.status.code(), Some(2), "no command: usage on stderr");
+    assert!(String::from_utf8_lossy(&out.stderr).contains("Usage: salto <COMMAND>"));
+}
+
+#[test]
+fn params_prints_each_preset_as_a_valid_set() {
+    for name in salto::model::PRESETS {
+        let v = json(&["params", "--preset", name]);
+        let text = serde_json::to_string(&v).unwrap();
+        let parsed = salto::model::ParameterSet::from_json(&text).expect("a valid parameter set");
+        assert_eq!(parsed, salto::model::ParameterSet::preset(name).unwrap(), "{name}");
+    }
 }

@@ -6,5 +6,5 @@ pub mod params;
 pub mod segments;
 
 pub use body::Body;
-pub use params::{ParamError, ParameterSet, SegmentParams};
+pub use params::{ParamError, ParameterSet, SegmentParams, PRESETS};
 pub use segments::{joint_index, segment_index, JOINT_NAMES, NSEG, PARENT, ROOT, SEGMENT_NAMES};

@@ -9,6 +9,9 @@ use super::segments::{seg, segment_index, NSEG, SEGMENT_NAMES};
 /// Format tag of parameter files.
 pub const PARAMS_FORMAT: &str = "salto-params/1";
 
+/// The names [`ParameterSet::preset`] knows, shared by the command line and the page.
+pub const PRESETS: [&str; 2] = ["paper", "thigh+50"];
+
 /// Mass, principal moments of inertia about the centre of mass (segment axes x, y, z) and length of one segment.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -163,6 +166,15 @@ impl ParameterSet {
         let l = |i: usize| self.segments[i].length;
         anthro::FOOT_SOLE_BELOW_ANKLE * l(seg::FOOT_L)
             + [seg::SHANK_L, seg::THIGH_L, seg::PELVIS, seg::ABDOMEN, seg::THORAX, seg::HEAD].map(l).iter().sum::<f64>()
+    }
+
+    /// A named set of [`PRESETS`]: `paper` (the default body), `thigh+50` (the paper's second body).
+    pub fn preset(name: &str) -> Result<Self, String> {
+        match name {
+            "paper" => Ok(Self::default()),
+            "thigh+50" => Self::default().with_thighs_scaled(1.5).map_err(|e| e.to_string()),
+            other => Err(format!("preset must be one of {}, got '{other}'", PRESETS.join(", "))),
+        }
     }
 
     /// The paper's second body (section 6.1): both thighs' mass and inertia times `factor` (1.5: "thigh +50%").

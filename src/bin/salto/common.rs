@@ -1,0 +1,127 @@
+//! What the commands share: failures and their exit codes, loading moves and bodies, solver options, output.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::Instant;
+
+use salto::model::{Body, ParameterSet};
+use salto::motion::{library_move, Motion, Move};
+use salto::optimize::run::{DEFAULT_MAX_ITERATIONS, DEFAULT_TIME_BUDGET};
+use salto::optimize::sqp::{Options, Progress};
+use salto::optimize::MotionState;
+use serde::Serialize;
+
+/// A command's failure: bad input (exit 1) or bad usage (exit 2, like the argument parser's own errors).
+pub struct Failure {
+    pub message: String,
+    pub usage: bool,
+}
+
+pub fn fail<T>(message: impl Into<String>) -> Result<T, Failure> {
+    Err(Failure { message: message.into(), usage: false })
+}
+
+pub fn usage<T>(message: impl Into<String>) -> Result<T, Failure> {
+    Err(Failure { message: message.into(), usage: true })
+}
+
+/// `--params FILE`, for the commands that take a body.
+#[derive(clap::Args)]
+pub struct ParamsArg {
+    /// Body parameter set (salto-params/1; `salto params` prints the default to start from)
+    #[arg(long, value_name = "FILE")]
+    pub params: Option<PathBuf>,
+}
+
+impl ParamsArg {
+    pub fn load(&self) -> Result<ParameterSet, Failure> {
+        self.params.as_deref().map_or_else(|| Ok(ParameterSet::default()), read_params)
+    }
+}
+
+/// Most iterations a command line run may ask for (each costs at most a fraction of a second to a few seconds).
+const MAX_ITERATIONS: usize = 100_000;
+
+/// `--max-iter N`, for the commands that optimise.
+#[derive(clap::Args)]
+pub struct IterArg {
+    /// Most solver iterations
+    #[arg(
+        long = "max-iter",
+        value_name = "N",
+        default_value_t = DEFAULT_MAX_ITERATIONS,
+        value_parser = whole_number(1, MAX_ITERATIONS),
+        allow_hyphen_values = true
+    )]
+    pub max_iterations: usize,
+}
+
+impl IterArg {
+    /// Solver options with the wall clock and no cancel (the command line stops on Ctrl-C).
+    pub fn options(&self) -> Options {
+        options_with(self.max_iterations)
+    }
+}
+
+pub fn options_with(max_iterations: usize) -> Options {
+    let start = Instant::now();
+    Options {
+        max_iterations,
+        time_budget: DEFAULT_TIME_BUDGET,
+        clock: Arc::new(move || start.elapsed().as_secs_f64()),
+        cancel: Arc::new(|| false),
+    }
+}
+
+/// A parser of whole numbers in `lo..=hi`, for clap's `value_parser`.
+pub fn whole_number(lo: usize, hi: usize) -> impl Fn(&str) -> Result<usize, String> + Clone + Send + Sync {
+    move |v| match v.parse::<usize>() {
+        Ok(n) if (lo..=hi).contains(&n) => Ok(n),
+        _ => Err(format!("a whole number from {lo} to {hi}")),
+    }
+}
+
+pub fn read_text(path: &Path) -> Result<String, Failure> {
+    std::fs::read_to_string(path).or_else(|e| fail(format!("cannot read '{}': {e}", path.display())))
+}
+
+pub fn read_params(path: &Path) -> Result<ParameterSet, Failure> {
+    ParameterSet::from_json(&read_text(path)?).or_else(|e| fail(format!("parameter file '{}': {e}", path.display())))
+}
+
+pub fn make_body(params: &ParameterSet) -> Result<Body, Failure> {
+    Body::new(params).or_else(|e| fail(e.to_string()))
+}
+
+/// A library move by id, or a move file by path.
+pub fn load_move(name: &str) -> Result<Move, Failure> {
+    if name.ends_with(".json") || name.contains('/') {
+        let text = read_text(Path::new(name))?;
+        Move::from_json(&text).or_else(|e| fail(format!("'{name}': {e}")))
+    } else {
+        library_move(name).or_else(fail)
+    }
+}
+
+/// Body and keyframe-interpolated motion for a move.
+pub fn setup(params: &ParamsArg, move_name: &str) -> Result<(Move, Body, Motion<f64>), Failure> {
+    let body = make_body(&params.load()?)?;
+    let m = load_move(move_name)?;
+    let motion = Motion::interpolate(&m, &body).or_else(fail)?;
+    Ok((m, body, motion))
+}
+
+pub fn print_json<T: Serialize>(value: &T) {
+    println!("{}", serde_json::to_string_pretty(value).expect("outputs always serialise"));
+}
+
+/// One progress line per iteration, on stderr.
+pub fn print_progress(p: &Progress<MotionState>) {
+    eprintln!(
+        "iter {:>3}  objective {:.6e}  max violation {:.2e}  damping {:.1e}  {:.2} s",
+        p.iteration, p.objective, p.max_violation, p.mu, p.elapsed
+    );
+}
+
+/// The help text of a MOVE argument.
+pub const MOVE_HELP: &str = "A move id (M1..M7, dive5m) or the path of a move file (salto-move/1)";

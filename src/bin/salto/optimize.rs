@@ -1,0 +1,50 @@
+//! `salto optimize`: one move optimised under the paper's or the classic model; progress lines on stderr.
+
+use salto::optimize::run::optimize_move;
+
+use crate::common::{
+    fail, load_move, make_body, print_json, print_progress, usage, Failure, IterArg, ParamsArg, MOVE_HELP,
+};
+
+#[derive(clap::Args)]
+pub struct Args {
+    #[arg(value_name = "MOVE", help = MOVE_HELP)]
+    move_name: String,
+    /// paper: Newton's law as the objective, keyframe times free; classic: |root wrench| <= E, times fixed
+    #[arg(long, value_name = "MODEL", value_parser = salto::api::MODEL_NAMES)]
+    model: Option<String>,
+    /// The classic model's bound on the root wrench
+    #[arg(long, value_name = "E", allow_hyphen_values = true)]
+    epsilon: Option<f64>,
+    #[command(flatten)]
+    iterations: IterArg,
+    #[command(flatten)]
+    params: ParamsArg,
+    /// Print JSON instead of text
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn run(a: &Args) -> Result<(), Failure> {
+    let choice = salto::api::model_choice(a.model.as_deref(), a.epsilon)
+        .or_else(|e| usage(format!("--model/--epsilon: {e}")))?;
+    let body = make_body(&a.params.load()?)?;
+    let m = load_move(&a.move_name)?;
+    let r = optimize_move(&m, &body, choice, &a.iterations.options(), &mut print_progress).or_else(fail)?.report;
+    if a.json {
+        print_json(&r);
+        return Ok(());
+    }
+    println!("{} ({}), {} model: {}", m.spec.name, r.move_id, r.model, r.status);
+    println!(
+        "  iterations {}, {:.2} s, variables {}, constraints {}",
+        r.iterations, r.seconds, r.variables, r.constraints
+    );
+    println!("  objective        {:.4e} -> {:.4e}", r.objective_before, r.objective_after);
+    println!("  mean root wrench {:.3} -> {:.3}", r.mean_root_wrench_before, r.mean_root_wrench_after);
+    println!("  max violation    {:.2e}", r.max_violation);
+    let times = |t: &[f64]| t.iter().map(|x| format!("{x:.3}")).collect::<Vec<_>>().join(" ");
+    println!("  keyframe times   {} s", times(&r.keyframe_times_before));
+    println!("              ->   {} s", times(&r.keyframe_times_after));
+    Ok(())
+}

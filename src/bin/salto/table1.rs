@@ -1,0 +1,80 @@
+//! `salto table1`: the seven moves optimised under the paper's model, beside the paper's Table 1.
+
+use salto::model::ParameterSet;
+use salto::motion::{library_move, PAPER_MOVES};
+use salto::optimize::paper_table::{paper_row, PaperRow};
+use salto::optimize::run::{optimize_paper, OptimizeReport};
+use serde::Serialize;
+
+use crate::common::{fail, make_body, print_json, print_progress, Failure, IterArg};
+
+#[derive(clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    iterations: IterArg,
+    /// Print JSON instead of a Markdown table
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Serialize)]
+struct Row {
+    #[serde(flatten)]
+    ours: OptimizeReport,
+    paper: Option<PaperRow>,
+}
+
+#[derive(Serialize)]
+struct Table1 {
+    moves: Vec<Row>,
+}
+
+pub fn run(a: &Args) -> Result<(), Failure> {
+    let body = make_body(&ParameterSet::default())?;
+    let mut rows = vec![];
+    for id in PAPER_MOVES {
+        let m = library_move(id).or_else(fail)?;
+        eprintln!("{id}: {}", m.spec.name);
+        let r = optimize_paper(&m, &body, &a.iterations.options(), &mut print_progress).or_else(fail)?.report;
+        rows.push(Row { paper: paper_row(id), ours: r });
+    }
+    if a.json {
+        print_json(&Table1 { moves: rows });
+        return Ok(());
+    }
+    println!(
+        "Paper model on the seven moves (ours / the paper's Table 1). Mean root wrench: ours is the 6-D wrench, the"
+    );
+    println!("paper's column is its \"average force acting on the root\".");
+    println!(
+        "| move | keyframes | variables | constraints | objective before | objective after | mean root wrench before \
+         | mean root wrench after | iterations | seconds | max violation |"
+    );
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
+    for row in &rows {
+        let (o, p) = (&row.ours, row.paper);
+        let pick = |f: fn(&PaperRow) -> f64| p.map_or("-".to_string(), |p| format!("{:.3e}", f(&p)));
+        let pick_n = |f: fn(&PaperRow) -> usize| p.map_or("-".to_string(), |p| f(&p).to_string());
+        println!(
+            "| {} | {} | {} / {} | {} / {} | {:.3e} / {} | {:.3e} / {} | {:.3} / {} | {:.3} / {} | {} | {:.1} | {:.1e} |",
+            o.move_id,
+            o.keyframe_times_before.len(),
+            o.variables,
+            pick_n(|p| p.variables),
+            o.constraints,
+            pick_n(|p| p.constraints),
+            o.objective_before,
+            pick(|p| p.objective_before),
+            o.objective_after,
+            pick(|p| p.objective_after),
+            o.mean_root_wrench_before,
+            pick(|p| p.mean_root_force_before),
+            o.mean_root_wrench_after,
+            pick(|p| p.mean_root_force_after),
+            o.iterations,
+            o.seconds,
+            o.max_violation
+        );
+    }
+    Ok(())
+}
