@@ -1,7 +1,7 @@
 //! Every class of bad input gets an error that names the problem.
 
 use salto::model::{Body, ParameterSet, SEGMENT_NAMES};
-use salto::motion::{library_move, Move, MoveSpec};
+use salto::motion::{library_move, Move, MoveSpec, MIN_KEYFRAME_GAP};
 
 fn with_segment(name: &str, edit: impl FnOnce(&mut salto::model::SegmentParams)) -> ParameterSet {
     let mut p = ParameterSet::default();
@@ -118,6 +118,20 @@ fn move_files_with_bad_keyframes_are_refused() {
     let e = move_error(|s| s.takeoff.com_velocity[1] = f64::NAN);
     assert!(e.contains("take-off"), "{e}");
     assert!(Move::from_json("{\"format\": ").unwrap_err().contains("move file"));
+}
+
+#[test]
+fn keyframes_closer_than_the_format_allows_are_refused_when_the_move_loads() {
+    // M1 plus a keyframe 0.01 s after take-off: what the optimiser's timing constraint could never keep.
+    let e = move_error(|s| {
+        let mut k = s.keyframes[0].clone();
+        k.t = 0.01;
+        s.keyframes.insert(1, k);
+    });
+    assert!(e.contains("keyframes 1 and 2") && e.contains(&MIN_KEYFRAME_GAP.to_string()), "{e}");
+    let mut s = m1_spec();
+    s.keyframes[1].t = s.keyframes[0].t + MIN_KEYFRAME_GAP;
+    assert!(Move::from_spec(s).is_ok(), "exactly the minimum gap is allowed");
 }
 
 #[test]

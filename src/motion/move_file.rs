@@ -9,6 +9,9 @@ use crate::math::{exp_rv, log_rv, rotation_angle_between, Quat, Vec3};
 use crate::model::{joint_index, JOINT_NAMES, NSEG};
 
 pub const MOVE_FORMAT: &str = "salto-move/1";
+/// Smallest time between neighbouring keyframes (s): a rule of the format, which every loader and the optimiser's
+/// timing constraint keep (closer keyframes ask for joint speeds no curve through them can have smoothly).
+pub const MIN_KEYFRAME_GAP: f64 = 0.04;
 /// Keyframe times within this of the flight's ends count as on them (s).
 const TIME_SLACK: f64 = 1e-9;
 
@@ -152,6 +155,14 @@ impl Move {
         }
         let times: Vec<f64> = spec.keyframes.iter().map(|k| k.t).collect();
         check_times(&times).map_err(|e| ctx(e.to_string()))?;
+        if let Some(k) = times.windows(2).position(|w| w[1] - w[0] < MIN_KEYFRAME_GAP) {
+            return Err(ctx(format!(
+                "keyframes {} and {} are {:.4} s apart; keyframes must be at least {MIN_KEYFRAME_GAP} s apart",
+                k + 1,
+                k + 2,
+                times[k + 1] - times[k]
+            )));
+        }
         if times[0].abs() > TIME_SLACK {
             return Err(ctx(format!("the first keyframe must be at take-off (t = 0), got {} s", times[0])));
         }

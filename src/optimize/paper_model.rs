@@ -18,7 +18,7 @@ use crate::dynamics::MotionSample;
 use crate::dynamics::Workspace;
 use crate::math::{log_rv, Quat, Vec3};
 use crate::model::{Body, NSEG};
-use crate::motion::{Motion, Move};
+use crate::motion::{Motion, Move, MIN_KEYFRAME_GAP};
 use crate::objective::quadrature_node;
 use crate::objective::{evaluate, node_indices, SUBINTERVALS};
 use nalgebra::{DMatrix, DVector};
@@ -29,8 +29,6 @@ pub const EPS2: f64 = 0.05;
 /// The paper model is solved when the root wrench's RMS over the flight is this fraction of body weight or less
 /// (1e-3: a tenth of the 1 % stretch goal; the residual is then far below what mass-parameter errors cause).
 pub const TARGET_RMS_WRENCH: f64 = 1e-3;
-/// Smallest time between neighbouring keyframes (s).
-pub const MIN_KEYFRAME_GAP: f64 = 0.04;
 
 /// Largest rotation angle (rad) between a joint and its keyframe: the paper's eps2 in angle terms.
 pub fn max_keyframe_angle() -> f64 {
