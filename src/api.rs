@@ -5,12 +5,12 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
-use crate::io::bvh::parse as parse_bvh;
-use crate::io::bvh_motion::motion_to_bvh;
+use crate::bvh::parse as parse_bvh;
+use crate::capture::to_bvh::motion_to_bvh;
+use crate::capture::to_move::{move_from_capture, suggest_keyframes, ImportReport};
+use crate::capture::Capture;
 use crate::io::{export_trajectory, TrajectoryExport};
 use crate::model::{Body, ParameterSet};
-use crate::motion::capture::Capture;
-use crate::motion::from_capture::{move_from_capture, suggest_keyframes, ImportReport};
 use crate::motion::{library_move, move_ids, Motion, Move, MoveSpec};
 use crate::objective::evaluate;
 use crate::optimize::paper_model_size;

@@ -8,6 +8,8 @@
 
 pub mod analysis;
 pub mod api;
+pub mod bvh;
+pub mod capture;
 pub mod curve;
 pub mod dynamics;
 pub mod io;

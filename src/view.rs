@@ -4,10 +4,10 @@
 
 use serde::Serialize;
 
+use crate::capture::Capture;
 use crate::dynamics::kinematics::centre_of_mass;
 use crate::dynamics::{forward_pass, Gravity, Kinematics, MotionSample, Workspace};
 use crate::model::{Body, ParameterSet, NSEG, PARENT};
-use crate::motion::capture::Capture;
 use crate::motion::Motion;
 
 /// Floats per segment pose: world position of the segment frame's origin, world orientation `[w, x, y, z]`.

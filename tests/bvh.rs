@@ -3,12 +3,12 @@
 
 use std::collections::BTreeMap;
 
-use salto::io::bvh::{channel_rotation, parse};
-use salto::io::bvh_motion::{motion_to_bvh, BVH_UNITS_PER_METRE};
+use salto::bvh::{channel_rotation, parse};
+use salto::capture::to_bvh::{motion_to_bvh, BVH_UNITS_PER_METRE};
+use salto::capture::to_move::{move_from_capture, suggest_keyframes, FIT_TOLERANCE_DEG};
+use salto::capture::Capture;
 use salto::math::{rotation_angle_between, Vec3};
 use salto::model::{joint_index, Body, ParameterSet, NSEG};
-use salto::motion::capture::Capture;
-use salto::motion::from_capture::{move_from_capture, suggest_keyframes, FIT_TOLERANCE_DEG};
 use salto::motion::{library_move, Motion};
 
 fn m3() -> (ParameterSet, Body, salto::motion::Move, Motion<f64>) {

@@ -1,9 +1,7 @@
 //! Keyframes, moves and the assembled motion.
 
 pub mod angles;
-pub mod capture;
 pub mod com_path;
-pub mod from_capture;
 pub mod library;
 pub mod move_file;
 pub mod trajectory;

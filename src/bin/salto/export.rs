@@ -1,7 +1,7 @@
 //! `salto export`: the body and the sampled motion as JSON (salto-trajectory/1), or the motion as BVH.
 
 use salto::api::{DEFAULT_SAMPLES, MAX_SAMPLES};
-use salto::io::bvh_motion::{motion_to_bvh, DEFAULT_BVH_FPS};
+use salto::capture::to_bvh::{motion_to_bvh, DEFAULT_BVH_FPS};
 use salto::io::export_trajectory;
 use salto::optimize::run::optimize_paper;
 

@@ -7,11 +7,11 @@
 
 use std::collections::BTreeMap;
 
-use super::capture::Capture;
-use super::move_file::{KeyframeSpec, Move, MoveSpec, RootAngles, Takeoff, MIN_KEYFRAME_GAP, MOVE_FORMAT};
+use super::retarget::Capture;
 use crate::curve::{fit_curve, Knots};
 use crate::math::{rotation_angle_between, vec_to_array, Quat, Vec3};
 use crate::model::{JOINT_NAMES, NSEG};
+use crate::motion::move_file::{KeyframeSpec, Move, MoveSpec, RootAngles, Takeoff, MIN_KEYFRAME_GAP, MOVE_FORMAT};
 
 /// Largest rotation (degrees) of any joint between the capture and the suggested keyframes' interpolation.
 pub const FIT_TOLERANCE_DEG: f64 = 10.0;

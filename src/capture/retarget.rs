@@ -13,12 +13,12 @@
 
 use std::collections::BTreeMap;
 
-use super::angles::{joint_angles, root_angles};
+use crate::bvh::Bvh;
 use crate::dynamics::{centre_of_mass, forward_pass, Gravity, Kinematics, MotionSample};
-use crate::io::bvh::Bvh;
 use crate::math::{exp_rv, Quat, Vec3};
 use crate::model::segments::seg;
 use crate::model::{Body, NSEG, PARENT, SEGMENT_NAMES};
+use crate::motion::angles::{joint_angles, root_angles};
 
 /// Capture joint names each segment takes by default, in order of preference, normalised (see [`normalise`]):
 /// our own export's names, then the CMU database's (as converted to BVH), then Mixamo's, then common variants.

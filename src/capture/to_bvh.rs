@@ -2,7 +2,7 @@
 //! from the body's proportions, every joint rotating by "Xrotation Zrotation Yrotation" (the order of the move
 //! format's angles), the root also translating. Frames span take-off to landing, both included.
 
-use super::bvh::{write, Channel, Joint};
+use crate::bvh::{write, Channel, Joint};
 use crate::dynamics::Workspace;
 use crate::model::anthropometry::{FOOT_HEEL_BEHIND_ANKLE, FOOT_SOLE_BELOW_ANKLE};
 use crate::model::segments::seg;
