@@ -5,10 +5,10 @@
 //! keyframes (the curves are C2, the wrench depends on second derivatives), so the pieces follow the keyframes;
 //! the nodes move with the keyframe times, keeping the integral a smooth function of them.
 
+use crate::dynamics::root_wrench;
 use crate::dynamics::{Workspace, Wrench};
 use crate::math::{c, Real};
 use crate::model::Body;
-use crate::motion::trajectory::root_wrench;
 use crate::motion::Motion;
 
 /// Equal parts per keyframe interval.
@@ -69,7 +69,7 @@ pub struct Evaluation {
 
 /// Root wrench at time t of the motion.
 pub fn root_wrench_at<T: Real>(body: &Body<T>, motion: &Motion<T>, t: T, ws: &mut Workspace<T>) -> Wrench<T> {
-    root_wrench(body, motion.joint_states(t), &motion.com_path, ws)
+    root_wrench(body, motion.joint_states(t), motion.com_path.acceleration, ws)
 }
 
 /// Evaluates the objective with `parts` parts per keyframe interval.

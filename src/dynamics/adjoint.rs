@@ -1,4 +1,4 @@
-//! Reverse-mode derivatives of the root wrench (`motion::trajectory::root_wrench`) with respect to every joint's
+//! Reverse-mode derivatives of the root wrench ([`super::root_wrench()`]) with respect to every joint's
 //! state and the centre-of-mass path's acceleration: one forward pass, then one reverse sweep per wrench component.
 //!
 //! The forward computation (root at rest, see `root_wrench`): rotations R_i = R(q_i), world rotations W_i; spatial
@@ -244,10 +244,9 @@ fn reverse(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::dynamics::root_wrench;
     use crate::math::{exp_rv, Quat};
     use crate::model::ParameterSet;
-    use crate::motion::trajectory::root_wrench;
-    use crate::motion::ComPath;
     use num_dual::Dual64;
 
     fn state(seed: u64) -> ([JointState<f64>; NSEG], Vec3<f64>) {
@@ -287,8 +286,7 @@ mod tests {
                         1 => js[i].omega += e,
                         _ => js[i].omega_dot += e,
                     }
-                    let path = ComPath { s0: Vec3::zeros(), v0: Vec3::zeros(), acceleration: acc.map(Dual64::from) };
-                    let f = root_wrench(&bd, js, &path, &mut ws).to_array();
+                    let f = root_wrench(&bd, js, acc.map(Dual64::from), &mut ws).to_array();
                     for k in 0..6 {
                         assert!((f[k].re - value[k]).abs() < 1e-9 * (1.0 + value[k].abs()));
                         let g = match kind {
@@ -309,8 +307,7 @@ mod tests {
             let js: [JointState<Dual64>; NSEG] = std::array::from_fn(|k| lift(&joints[k]));
             let mut pa = acc.map(Dual64::from);
             pa[a] = Dual64::new(acc[a], 1.0);
-            let path = ComPath { s0: Vec3::zeros(), v0: Vec3::zeros(), acceleration: pa };
-            let f = root_wrench(&bd, js, &path, &mut ws).to_array();
+            let f = root_wrench(&bd, js, pa, &mut ws).to_array();
             for k in 0..6 {
                 assert!((grads[k].path_acceleration[a] - f[k].eps).abs() < 1e-8 * (1.0 + f[k].eps.abs()));
             }

@@ -4,8 +4,10 @@
 pub mod adjoint;
 pub mod kinematics;
 pub mod rnea;
+pub mod root_wrench;
 pub mod state;
 
 pub use kinematics::{centre_of_mass, forward_pass, Gravity, Kinematics};
 pub use rnea::{backward_pass, rnea, Workspace, Wrench};
+pub use root_wrench::{rest_pass, root_wrench};
 pub use state::{JointState, MotionSample};

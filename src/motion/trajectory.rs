@@ -6,9 +6,7 @@
 use super::com_path::ComPath;
 use super::move_file::Move;
 use crate::curve::{fit_curve, Knots, QuatCurve};
-use crate::dynamics::{
-    backward_pass, centre_of_mass, forward_pass, Gravity, JointState, MotionSample, Workspace, Wrench,
-};
+use crate::dynamics::{rest_pass, JointState, MotionSample, Workspace};
 use crate::math::{Quat, Real};
 use crate::model::{Body, JOINT_NAMES, NSEG};
 
@@ -40,20 +38,6 @@ pub fn curve_states<T: Real>(knots: &Knots<T>, curves: &[QuatCurve<T>; NSEG], t:
     std::array::from_fn(|j| curves[j].eval(&basis))
 }
 
-/// The joints' states with the root held at the origin, at rest, and the centre of mass's position, velocity and
-/// acceleration that the rotations alone produce; `ws.kin` holds that forward pass afterwards.
-fn rest_pass<T: Real>(
-    body: &Body<T>,
-    joints: [JointState<T>; NSEG],
-    ws: &mut Workspace<T>,
-) -> (MotionSample<T>, [crate::math::Vec3<T>; 3]) {
-    let mut s = MotionSample::rest();
-    s.joints = joints;
-    forward_pass(body, &s, Gravity::Excluded, &mut ws.kin);
-    let com = centre_of_mass(body, &ws.kin);
-    (s, com)
-}
-
 /// The full state at time t from the joints' states: adds the root translation that puts the centre of mass on
 /// `path`.
 pub fn complete_sample<T: Real>(
@@ -68,27 +52,6 @@ pub fn complete_sample<T: Real>(
     s.root_velocity = path.velocity(t) - cv;
     s.root_acceleration = path.acceleration - ca;
     s
-}
-
-/// The root residual wrench of the motion with these joint states and centre-of-mass path, in one forward pass.
-///
-/// Same result as `rnea` on the full sample: the wrench does not depend on the body's uniform velocity (Galilean
-/// invariance), so the root may be taken at rest; then the inverse-dynamics accelerations differ from those of the
-/// centre-of-mass pass only by the root's linear acceleration minus gravity, which reaches every segment as the
-/// same world vector (R_i^T (a_root - g)). The kinematics are computed once instead of twice.
-pub fn root_wrench<T: Real>(
-    body: &Body<T>,
-    joints: [JointState<T>; NSEG],
-    path: &ComPath<T>,
-    ws: &mut Workspace<T>,
-) -> Wrench<T> {
-    let (_, [_, _, ca]) = rest_pass(body, joints, ws);
-    let shift = path.acceleration - ca - body.gravity;
-    for i in 0..NSEG {
-        let local = ws.kin.rot_world[i].transpose() * shift;
-        ws.kin.a[i].lin += local;
-    }
-    backward_pass(body, ws)
 }
 
 impl<T: Real> Motion<T> {

@@ -11,9 +11,9 @@ use super::local::{dual_sample, point, At, Dual};
 use super::paper_model::{accumulate, KeyframeTargets};
 use super::sqp::{tightened, ConeRow, Model, Subproblem};
 use super::state::{Layout, MotionState};
+use crate::dynamics::root_wrench;
 use crate::dynamics::Workspace;
 use crate::model::{Body, NSEG};
-use crate::motion::trajectory::root_wrench;
 use crate::motion::{Motion, Move};
 use crate::objective::{node_indices, quadrature_node, SUBINTERVALS};
 use nalgebra::{DMatrix, DVector};
@@ -44,7 +44,7 @@ impl ClassicModel {
         let (mut effort, mut worst) = (0.0, 0.0f64);
         for ix in node_indices(motion.times.len(), SUBINTERVALS) {
             let (t, w) = quadrature_node(&motion.times, SUBINTERVALS, ix);
-            let f = root_wrench(&self.body, motion.joint_states(t), &motion.com_path, &mut ws);
+            let f = root_wrench(&self.body, motion.joint_states(t), motion.com_path.acceleration, &mut ws);
             effort += w * (1..NSEG).map(|i| ws.f[i].ang.norm_squared()).sum::<f64>();
             worst = worst.max((f.norm_squared().sqrt() - self.epsilon) / self.epsilon);
         }
@@ -81,7 +81,7 @@ impl Model for ClassicModel {
             let mut newton: Vec<(f64, Vec<(usize, f64)>)> = vec![(0.0, vec![]); 6];
             for &(var, kind) in &p.vars {
                 let ds = dual_sample(s, &p, kind, SUBINTERVALS);
-                let wrench = root_wrench(&self.body_dual, ds.joints, &ds.path, &mut ws).to_array();
+                let wrench = root_wrench(&self.body_dual, ds.joints, ds.path.acceleration, &mut ws).to_array();
                 let sw = nalgebra::ComplexField::sqrt(ds.weight);
                 let moments = (1..NSEG).flat_map(|i| (0..3).map(move |a| (i, a)));
                 for (row, (i, a)) in effort.iter_mut().zip(moments) {
