@@ -10,10 +10,7 @@ use crate::dynamics::{forward_pass, Gravity, Kinematics, MotionSample, Workspace
 use crate::model::{Body, ParameterSet, NSEG, PARENT};
 use crate::motion::Motion;
 
-/// Floats per segment pose: world position of the segment frame's origin, world orientation `[w, x, y, z]`.
-pub const POSE_FLOATS: usize = 7;
-/// Floats per segment solid: ellipsoid centre in the segment frame, then its three semi-axes (x, y, z).
-pub const SHAPE_FLOATS: usize = 6;
+pub use salto_layout::{POSE_FLOATS, SHAPE_FLOATS};
 /// A solid's semi-axis is never longer than this share of its segment's length (the inertia-equivalent
 /// ellipsoid of a long segment would poke through the neighbouring joints).
 const MAX_AXIS_OVER_LENGTH: f64 = 0.55;

@@ -1,8 +1,12 @@
 // The 3-D view: the renderer's wasm module (wgpu: WebGPU, or WebGL2), the orbit camera and the pose of the
 // current playback time, interpolated between the core's samples.
-import initRender, { Renderer } from "../pkg/salto_render.js";
+import initRender, { poseFloats, poseRotation, Renderer, shapeFloats } from "../pkg/salto_render.js";
 
-const POSE = 7; // floats per segment pose: origin (3), rotation [w, x, y, z] (4)
+// The view data's float layout, read from the renderer's module (one definition, in the layout crate): floats per
+// segment pose (origin, then rotation [w, x, y, z] from ROT) and per solid (centre, then semi-axes).
+let POSE = 0;
+let ROT = 0;
+let SHAPE = 0;
 const PRESETS = { side: [0, 0.12], front: [Math.PI / 2, 0.12], top: [0, 1.5] };
 const SIDE_BY_SIDE = 1.2; // m between the two athletes shown side by side
 const CLICK_SLOP = 4; // px a press may move and still count as a click
@@ -10,7 +14,7 @@ const PICK_RADIUS = 40; // px from a segment's centre within which a click picks
 
 // Pose of every segment at sample position `f` (fractional index): positions lerped, rotations nlerped.
 export function poseAt(view, f) {
-  const segments = view.shapes.length / 6;
+  const segments = view.shapes.length / SHAPE;
   const stride = segments * POSE;
   const n = view.poses.length / stride;
   const i = Math.max(0, Math.min(n - 1, Math.floor(f)));
@@ -20,18 +24,18 @@ export function poseAt(view, f) {
   for (let s = 0; s < segments; s++) {
     const p = i * stride + s * POSE;
     const q = j * stride + s * POSE;
-    for (let k = 0; k < 3; k++) out[s * POSE + k] = view.poses[p + k] * (1 - a) + view.poses[q + k] * a;
+    for (let k = 0; k < ROT; k++) out[s * POSE + k] = view.poses[p + k] * (1 - a) + view.poses[q + k] * a;
     let dot = 0;
-    for (let k = 3; k < 7; k++) dot += view.poses[p + k] * view.poses[q + k];
+    for (let k = ROT; k < ROT + 4; k++) dot += view.poses[p + k] * view.poses[q + k];
     const sign = dot < 0 ? -1 : 1;
     let norm = 0;
-    for (let k = 3; k < 7; k++) {
+    for (let k = ROT; k < ROT + 4; k++) {
       const v = view.poses[p + k] * (1 - a) + sign * view.poses[q + k] * a;
       out[s * POSE + k] = v;
       norm += v * v;
     }
     norm = Math.sqrt(norm) || 1;
-    for (let k = 3; k < 7; k++) out[s * POSE + k] /= norm;
+    for (let k = ROT; k < ROT + 4; k++) out[s * POSE + k] /= norm;
   }
   return out;
 }
@@ -61,6 +65,7 @@ function shifted(poses, [dx, dz]) {
 export class View3D {
   static async open(canvas) {
     await initRender();
+    [POSE, ROT, SHAPE] = [poseFloats(), poseRotation(), shapeFloats()];
     const renderer = await Renderer.create(canvas);
     return new View3D(canvas, renderer);
   }
@@ -134,8 +139,8 @@ export class View3D {
     const d = this.drawn;
     if (!d) return null;
     const p = d.poses.subarray(segment * POSE, segment * POSE + POSE);
-    const c = d.shapes.subarray(segment * 6, segment * 6 + 3);
-    return { joint: [p[0], p[1], p[2]], centre: rotate(p.subarray(3, 7), c).map((v, k) => v + p[k]) };
+    const c = d.shapes.subarray(segment * SHAPE, segment * SHAPE + 3);
+    return { joint: [p[0], p[1], p[2]], centre: rotate(p.subarray(ROT, ROT + 4), c).map((v, k) => v + p[k]) };
   }
 
   // The main athlete's segment whose solid's centre is nearest the canvas point (within PICK_RADIUS), or -1.
@@ -145,7 +150,7 @@ export class View3D {
     const [x, y] = [clientX - box.left, clientY - box.top];
     let best = -1;
     let bestDistance = PICK_RADIUS;
-    for (let s = 0; s < this.drawn.shapes.length / 6; s++) {
+    for (let s = 0; s < this.drawn.shapes.length / SHAPE; s++) {
       const q = this.screenOf(this.segmentPoints(s).centre);
       const d = Math.hypot(q.x - x, q.y - y);
       if (q.depth > 0 && q.depth < 1 && d < bestDistance) [best, bestDistance] = [s, d];

@@ -5,10 +5,8 @@ use glam::{Quat, Vec3};
 
 /// Floats per instance: position (3), rotation `[w, x, y, z]` (4), scale (3), colour RGBA (4).
 pub const INSTANCE_FLOATS: usize = 14;
-/// Floats per segment pose from the core: origin (3), rotation `[w, x, y, z]` (4).
-pub const POSE_FLOATS: usize = 7;
-/// Floats per segment solid from the core: centre in the segment frame (3), semi-axes (3).
-pub const SHAPE_FLOATS: usize = 6;
+pub use salto_layout::{POSE_FLOATS, SHAPE_FLOATS};
+use salto_layout::{POSE_ORIGIN as O, POSE_ROTATION as R, SHAPE_AXES as A};
 
 /// FIG trampoline: bed 4.28 m x 2.14 m, 1.155 m above the floor; the bed is the world's y = 0 (the athlete's
 /// centre of mass starts about 1 m above it), its long side along the direction of travel (z).
@@ -102,9 +100,9 @@ fn clothed(segment: usize) -> bool {
 /// Ellipsoid instances of one body in the given poses.
 fn push_body(out: &mut Vec<f32>, shapes: &[f32], poses: &[f32], colour: impl Fn(usize) -> [f32; 4]) {
     for (i, (shape, pose)) in shapes.chunks_exact(SHAPE_FLOATS).zip(poses.chunks_exact(POSE_FLOATS)).enumerate() {
-        let rotation = Quat::from_xyzw(pose[4], pose[5], pose[6], pose[3]).normalize();
-        let centre = Vec3::new(pose[0], pose[1], pose[2]) + rotation * Vec3::new(shape[0], shape[1], shape[2]);
-        push(out, centre, rotation, Vec3::new(shape[3], shape[4], shape[5]), colour(i));
+        let rotation = Quat::from_xyzw(pose[R + 1], pose[R + 2], pose[R + 3], pose[R]).normalize();
+        let centre = Vec3::from_slice(&pose[O..O + 3]) + rotation * Vec3::from_slice(&shape[..3]);
+        push(out, centre, rotation, Vec3::from_slice(&shape[A..A + 3]), colour(i));
     }
 }
 

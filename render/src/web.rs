@@ -8,6 +8,24 @@ use crate::camera::Orbit;
 use crate::gpu::Gpu;
 use crate::scene::{Athlete, Environment, Scene};
 
+/// Floats per segment pose in the view data (the page reads the layout from here, not from a copy).
+#[wasm_bindgen(js_name = poseFloats)]
+pub fn pose_floats() -> usize {
+    salto_layout::POSE_FLOATS
+}
+
+/// Where a pose's orientation quaternion `[w, x, y, z]` starts (its origin is at 0).
+#[wasm_bindgen(js_name = poseRotation)]
+pub fn pose_rotation() -> usize {
+    salto_layout::POSE_ROTATION
+}
+
+/// Floats per segment solid in the view data.
+#[wasm_bindgen(js_name = shapeFloats)]
+pub fn shape_floats() -> usize {
+    salto_layout::SHAPE_FLOATS
+}
+
 #[wasm_bindgen]
 pub struct Renderer {
     gpu: Gpu,
