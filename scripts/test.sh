@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs every check: formatting, lints (native and wasm32; the page's JS with Biome), the Rust tests, the share-link codec's tests (node), the
+# Runs every check: formatting, lints (native and wasm32; the page's JS with Biome), the Rust tests, the page's JS unit tests (node), the
 # wasm core's tests in headless Chromium, then builds the page and runs the end-to-end tests against it (WebGPU and
 # WebGL2). Installs what the checks need when missing (rustfmt, clippy, the wasm32 target, wasm-bindgen-cli, npm
 # packages, Debian's chromium, chromium-driver and lavapipe: scripts/lib/tools.sh). Screenshots land in artifacts/e2e/,
@@ -25,8 +25,8 @@ cargo clippy --workspace --all-targets -- -D warnings
 cargo clippy --release --target wasm32-unknown-unknown -p salto --lib -p salto-render -- -D warnings
 echo "== cargo test --workspace (the renderer's golden image on lavapipe included: no skipping here)"
 SALTO_REQUIRE_GPU_TEST=1 cargo test --workspace
-echo "== share-link codec (node --test)"
-node --test tests/js/
+echo "== the page's JS unit tests: share links, the state store, the panels' logic (node --test)"
+node --import ./tests/js/support/register.mjs --test tests/js/
 echo "== the wasm core in headless Chromium"
 bash scripts/test-wasm.sh
 echo "== build the page"

@@ -1,28 +1,34 @@
 // Motion capture in and motions out: a BVH file dropped on the page (or picked) becomes a move; its keyframes
 // are suggested or picked by hand from the capture's frames; any motion leaves as BVH, the move as JSON.
 
+import { $, problem, setDisabled } from "./dom.js";
 import { t } from "./i18n.js";
 import { download } from "./plots.js";
 
-const $ = (id) => document.getElementById(id);
+// Controls that wait while an optimisation runs.
+const CONTROLS = ["bvh-file", "capture-apply", "capture-suggest", "export-bvh"];
 // Larger files are refused before reading (the core refuses above 200 MB as well).
 const MAX_FILE_BYTES = 200 * 1024 * 1024;
 
 export class CapturePanel {
   // core: the worker client; adopt(spec): makes a move the current design (returns a problem or null);
-  // getTime(): the playback time; exportRequest(): {request, optimized} of the motion on show; getSpec(): the move.
-  constructor({ core, adopt, getTime, exportRequest, getSpec, onImported }) {
-    Object.assign(this, { core, adopt, getTime, exportRequest, getSpec, onImported });
+  // getTime(): the playback time; exportRequest(): {request, optimized} of the motion on show;
+  // onImported(result): a capture became the design on show.
+  constructor({ store, core, adopt, getTime, exportRequest, onImported }) {
+    Object.assign(this, { store, core, adopt, getTime, exportRequest, onImported });
     this.text = null; // the BVH text
     this.fileName = "";
     this.result = null; // {move, report, capture_view}
     this.wire();
+    store.subscribe(["running"], (s) => setDisabled(CONTROLS, s.running));
+  }
+
+  getSpec() {
+    return this.store.get("spec");
   }
 
   problem(text) {
-    const el = $("capture-problem");
-    el.hidden = !text;
-    el.textContent = text || "";
+    problem("capture-problem", text);
   }
 
   wire() {

@@ -1,9 +1,9 @@
 // The keyframe editor: pick a keyframe and a joint, set its three angles (degrees, in the anatomical terms of the
 // move format), move, add, duplicate and delete keyframes, undo and redo, and keep named designs in localStorage.
 // Every edit goes to the worker; a design the core refuses shows its message here and the last valid one stays.
+import { $, problem, setDisabled } from "./dom.js";
 import { t } from "./i18n.js";
 
-const $ = (id) => document.getElementById(id);
 const DESIGNS_KEY = "salto.designs.v1";
 const ROOT_LABELS = ["somersault", "tilt", "twist"];
 const JOINT_LABELS = ["flexion", "abduction", "rotation"];
@@ -17,12 +17,15 @@ const JOINT_RANGE = [-180, 180];
 const clone = (x) => structuredClone(x);
 
 const DEGREES_PER_PX = 0.5; // the 3-D drag handle's gain
+// Controls that wait while an optimisation runs.
+const CONTROLS = ["kf-add", "kf-dup", "kf-del", "kf-time", "design-load"];
 
 export class Editor {
-  // apply(spec): resolves to null when the core accepts the design, else to the core's message.
-  constructor({ joints, getSpec, apply, onSelect }) {
+  // apply(spec): resolves to null when the core accepts the design, else to the core's message;
+  // onSelect(time): a keyframe was picked, at this time.
+  constructor({ store, joints, apply, onSelect }) {
+    this.store = store;
     this.joints = joints;
-    this.getSpec = getSpec;
     this.apply = apply;
     this.onSelect = onSelect;
     this.k = 0;
@@ -33,6 +36,11 @@ export class Editor {
     this.busy = false;
     this.pending = null;
     this.build();
+    store.subscribe(["running", "language"], () => this.refresh());
+  }
+
+  getSpec() {
+    return this.store.get("spec");
   }
 
   build() {
@@ -72,9 +80,7 @@ export class Editor {
   }
 
   problem(text) {
-    const el = $("kf-problem");
-    el.hidden = !text;
-    el.textContent = text || "";
+    problem("kf-problem", text);
   }
 
   // Called when the page's move changes (a new spec, or a reload).
@@ -87,6 +93,9 @@ export class Editor {
 
   refresh() {
     const spec = this.getSpec();
+    if (!spec) return;
+    const running = this.store.get("running");
+    setDisabled(CONTROLS, running);
     const kf = $("kf");
     kf.innerHTML = "";
     spec.keyframes.forEach((k, i) => {
@@ -97,7 +106,7 @@ export class Editor {
     const key = spec.keyframes[this.k];
     $("kf-time").value = key.t;
     const ends = this.k === 0 || this.k === spec.keyframes.length - 1;
-    $("kf-time").disabled = ends;
+    $("kf-time").disabled = ends || running;
     $("kf-time").title = ends ? t("ends_fixed") : "";
     const angles = this.angles(key);
     const rows = $("angles").querySelectorAll(".angle");

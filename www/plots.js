@@ -14,6 +14,16 @@ export class Plot {
     new ResizeObserver(() => this.chart?.setSize(this.size())).observe(el);
   }
 
+  // New axis labels (the language changed): the same data drawn again, in the same chart's place.
+  relabel({ xLabel, yLabel }) {
+    Object.assign(this.opts, { xLabel, yLabel });
+    if (this.data)
+      this.set(
+        this.data[0],
+        this.names.map((name, i) => ({ name, values: this.data[i + 1] })),
+      );
+  }
+
   size() {
     return { width: Math.max(200, this.el.clientWidth), height: 180 };
   }

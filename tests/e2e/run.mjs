@@ -48,14 +48,14 @@ function athletePixels(png) {
 async function ready(page, status = ["ready", "converged"]) {
   try {
     await page.waitForFunction(
-      (s) => window.salto && s.includes(window.salto.status) && window.salto.firstFrameMs !== null,
+      (s) => window.salto && s.includes(window.salto.status()) && window.salto.firstFrameMs() !== null,
       status,
       { timeout: 60_000 },
     );
   } catch (_e) {
     const seen = await page.evaluate(() => ({
-      status: window.salto?.status,
-      firstFrameMs: window.salto?.firstFrameMs,
+      status: window.salto?.status(),
+      firstFrameMs: window.salto?.firstFrameMs(),
       message: document.getElementById("message").textContent,
     }));
     throw new Error(`the page did not get ready: ${JSON.stringify(seen)}`);
@@ -98,9 +98,9 @@ async function runBrowser(label, flags, full) {
       const shot = await page.locator("#view").screenshot({ path: `${OUT}/${label}-canvas.png` });
       const n = athletePixels(shot);
       console.log(
-        `     ${n} athlete pixels; first frame after ${Math.round(await page.evaluate(() => salto.firstFrameMs))} ms`,
+        `     ${n} athlete pixels; first frame after ${Math.round(await page.evaluate(() => salto.firstFrameMs()))} ms`,
       );
-      const count = () => page.evaluate(() => [salto.view3d.frames, salto.view3d.drawMs]);
+      const count = () => page.evaluate(() => salto.frames());
       const [frames0, ms0] = await count();
       await page.waitForTimeout(2000);
       const [frames1, ms1] = await count();
@@ -118,19 +118,21 @@ async function runBrowser(label, flags, full) {
       `${label}: M3 optimises to the end with progress, plots and a share link that reproduces it`,
       async () => {
         await page.selectOption("#move", "M3");
-        await page.waitForFunction(() => salto.before?.report.move === "M3" && salto.state.move === "M3");
+        await page.waitForFunction(() => salto.report("before")?.move === "M3" && salto.doc().move === "M3");
         await page.click("#optimize");
         await page.waitForFunction(
-          () => salto.history.length > 0 && document.querySelector("#progress-line").textContent.length > 0,
+          () => salto.history().iterations > 0 && document.querySelector("#progress-line").textContent.length > 0,
         );
-        await page.waitForFunction(() => !salto.running && salto.after, null, { timeout: OPTIMISE_TIMEOUT });
+        await page.waitForFunction(() => !salto.running() && salto.report("after"), null, {
+          timeout: OPTIMISE_TIMEOUT,
+        });
         const s = await page.evaluate(() => ({
-          status: salto.status,
-          iterations: salto.history.length,
-          snapshots: salto.history.filter((p) => p.view).length,
-          objective: salto.after.report.objective_after,
-          before: salto.after.report.objective_before,
-          plotted: Object.values(salto.plots).map((p) => p.points()),
+          status: salto.status(),
+          iterations: salto.history().iterations,
+          snapshots: salto.history().snapshots,
+          objective: salto.report("after").objective_after,
+          before: salto.report("after").objective_before,
+          plotted: Object.values(salto.plotted()).map((p) => p.points),
         }));
         console.log(`     ${JSON.stringify(s)}`);
         assert.equal(s.status, "converged");
@@ -150,7 +152,7 @@ async function runBrowser(label, flags, full) {
         const other = await openPage(browser, link);
         try {
           await ready(other, ["converged"]);
-          const again = await other.evaluate(() => salto.after.report.objective_after);
+          const again = await other.evaluate(() => salto.report("after").objective_after);
           assert.ok(Math.abs(again - s.objective) <= 1e-9 * Math.abs(s.objective), `${again} vs ${s.objective}`);
         } finally {
           await other.close();
@@ -180,54 +182,54 @@ async function runBrowser(label, flags, full) {
 
     await check(`${label}: Cancel stops a running optimisation and the page stays usable`, async () => {
       await page.selectOption("#move", "M7");
-      await page.waitForFunction(() => salto.before?.report.move === "M7");
+      await page.waitForFunction(() => salto.report("before")?.move === "M7");
       await page.click("#optimize");
-      await page.waitForFunction(() => salto.history.length >= 1, null, { timeout: 60_000 });
+      await page.waitForFunction(() => salto.history().iterations >= 1, null, { timeout: 60_000 });
       const latency = await page.evaluate(async () => {
         const t0 = performance.now();
         document.getElementById("cancel").click();
-        while (salto.running) await new Promise((r) => setTimeout(r, 5));
+        while (salto.running()) await new Promise((r) => setTimeout(r, 5));
         return performance.now() - t0;
       });
       console.log(`     cancel took ${latency.toFixed(0)} ms`);
-      assert.equal(await page.evaluate(() => salto.status), "cancelled");
-      const n = await page.evaluate(() => salto.history.length);
+      assert.equal(await page.evaluate(() => salto.status()), "cancelled");
+      const n = await page.evaluate(() => salto.history().iterations);
       await page.waitForTimeout(1500);
-      assert.equal(await page.evaluate(() => salto.history.length), n, "progress kept coming after Cancel");
+      assert.equal(await page.evaluate(() => salto.history().iterations), n, "progress kept coming after Cancel");
       await page.selectOption("#move", "M1");
-      await page.waitForFunction(() => salto.before?.report.move === "M1");
+      await page.waitForFunction(() => salto.report("before")?.move === "M1");
       await page.click("#optimize");
-      await page.waitForFunction(() => !salto.running && salto.status === "converged", null, { timeout: 60_000 });
+      await page.waitForFunction(() => !salto.running() && salto.status() === "converged", null, { timeout: 60_000 });
     });
 
     await check(`${label}: a worker that dies is reported and replaced`, async () => {
-      await page.evaluate(() => salto.core.restart("test: the worker was killed"));
+      await page.evaluate(() => salto.killWorker("test: the worker was killed"));
       assert.match(await page.$eval("#message", (el) => el.textContent), /restarted/);
       await page.selectOption("#move", "M2");
-      await page.waitForFunction(() => salto.before?.report.move === "M2", null, { timeout: 30_000 });
+      await page.waitForFunction(() => salto.report("before")?.move === "M2", null, { timeout: 30_000 });
     });
 
     await check(`${label}: an impossible mass is refused next to its field and the body stays valid`, async () => {
       await page.click('#tabs button[data-tab="body"]');
-      const objective = await page.evaluate(() => salto.before.report.objective);
+      const objective = await page.evaluate(() => salto.report("before").objective);
       const input = page.locator('#params tr[data-segment="thigh_r"] input[data-field="mass"]');
       await input.fill("-3");
       await input.press("Enter");
       await page.waitForFunction(() => !document.getElementById("params-problem").hidden);
       assert.match(await page.$eval("#params-problem", (el) => el.textContent), /thigh_r.*mass.*positive/);
       assert.ok(await input.evaluate((el) => el.classList.contains("invalid")));
-      assert.equal(await page.evaluate(() => salto.before.report.objective), objective);
+      assert.equal(await page.evaluate(() => salto.report("before").objective), objective);
       await page.click("#preset-thigh");
-      await page.waitForFunction((o) => salto.before.report.objective !== o, objective);
-      assert.ok((await page.evaluate(() => salto.before.report.total_mass)) > 80);
+      await page.waitForFunction((o) => salto.report("before").objective !== o, objective);
+      assert.ok((await page.evaluate(() => salto.report("before").total_mass)) > 80);
     });
 
     await check(`${label}: body B (thigh +50%) beside body A, with both bodies' joint loads`, async () => {
       await page.click('#tabs button[data-tab="body"]');
       await page.click("#preset-paper");
-      await page.waitForFunction(() => !salto.state.params);
+      await page.waitForFunction(() => !salto.doc().params);
       await page.click("#compare-thigh");
-      await page.waitForFunction(() => salto.compare.before && salto.show === "compare");
+      await page.waitForFunction(() => salto.compareReport("before") && salto.show() === "compare");
       await page.click('#tabs button[data-tab="forces"]');
       const ratios = {};
       for (const [name, index] of [
@@ -236,8 +238,8 @@ async function runBrowser(label, flags, full) {
       ]) {
         await page.selectOption("#joint", index);
         ratios[name] = await page.evaluate(() => ({
-          ...salto.compareRatios,
-          series: salto.plots.jointForce.names.length,
+          ...salto.compareRatios(),
+          series: salto.plotted().jointForce.series,
         }));
       }
       console.log(`     B/A mean joint loads: ${JSON.stringify(ratios)}`);
@@ -249,56 +251,56 @@ async function runBrowser(label, flags, full) {
       await page.locator("#canvas-box").screenshot({ path: `${OUT}/${label}-bodies-a-b.png` });
       await page.click('#tabs button[data-tab="body"]');
       await page.click("#compare-clear");
-      await page.waitForFunction(() => !salto.compare.before && salto.show !== "compare");
+      await page.waitForFunction(() => !salto.compareReport("before") && salto.show() !== "compare");
     });
 
     await check(
       `${label}: the keyframe editor changes the motion, refuses bad times, undoes and saves designs`,
       async () => {
         await page.selectOption("#move", "M2");
-        await page.waitForFunction(() => salto.before?.report.move === "M2" && !salto.state.custom);
+        await page.waitForFunction(() => salto.report("before")?.move === "M2" && !salto.doc().custom);
         await page.click('#tabs button[data-tab="design"]');
-        const original = await page.evaluate(() => salto.before.report.objective);
+        const original = await page.evaluate(() => salto.report("before").objective);
         await page.selectOption("#kf", "2");
         await page.selectOption("#joint-edit", "knee_r");
         const flexion = page.locator("#angles .angle").first().locator('input[type="number"]');
-        const rootPlot = () => page.evaluate(() => JSON.stringify(salto.plots.rootMoment.data));
+        const rootPlot = () => page.evaluate(() => JSON.stringify(salto.plotted().rootMoment.data));
         const plotBefore = await rootPlot();
         await flexion.fill("20");
         await flexion.dispatchEvent("change");
-        await page.waitForFunction((o) => salto.before.report.objective !== o && !salto.editor.busy, original);
+        await page.waitForFunction((o) => salto.report("before").objective !== o && !salto.editorBusy(), original);
         assert.notEqual(await rootPlot(), plotBefore, "the root moment plot follows the edit");
         console.log(
-          `     edit to updated motion and plots: ${Math.round(await page.evaluate(() => salto.lastEditMs))} ms`,
+          `     edit to updated motion and plots: ${Math.round(await page.evaluate(() => salto.lastEditMs()))} ms`,
         );
         const edited = await page.evaluate(() => ({
-          o: salto.before.report.objective,
-          knee: salto.spec.keyframes[2].joints.knee_r[0],
+          o: salto.report("before").objective,
+          knee: salto.spec().keyframes[2].joints.knee_r[0],
         }));
         assert.equal(edited.knee, 20);
         // Keyframe 3's time onto keyframe 2's: refused next to the control, the last valid design stays.
-        const t1 = await page.evaluate(() => salto.spec.keyframes[1].t);
+        const t1 = await page.evaluate(() => salto.spec().keyframes[1].t);
         await page.fill("#kf-time", String(t1));
         await page.dispatchEvent("#kf-time", "change");
         await page.waitForFunction(() => !document.getElementById("kf-problem").hidden);
         assert.match(await page.$eval("#kf-problem", (el) => el.textContent), /increas|time/i);
         const after = await page.evaluate(() => ({
-          o: salto.before.report.objective,
-          move: salto.before.report.move,
-          spec: salto.spec.id,
-          state: salto.state.move,
-          custom: !!salto.state.custom,
+          o: salto.report("before").objective,
+          move: salto.report("before").move,
+          spec: salto.spec().id,
+          state: salto.doc().move,
+          custom: !!salto.doc().custom,
           msg: document.getElementById("kf-problem").textContent,
         }));
         assert.equal(after.o, edited.o, JSON.stringify(after));
         await page.click("#kf-add");
-        await page.waitForFunction(() => salto.before.report.keyframes === 8);
+        await page.waitForFunction(() => salto.report("before").keyframes === 8);
         await page.click("#undo");
-        await page.waitForFunction(() => salto.before.report.keyframes === 7);
+        await page.waitForFunction(() => salto.report("before").keyframes === 7);
         await page.click("#undo");
-        await page.waitForFunction((o) => salto.before.report.objective === o, original);
+        await page.waitForFunction((o) => salto.report("before").objective === o, original);
         await page.click("#redo");
-        await page.waitForFunction((o) => salto.before.report.objective === o, edited.o);
+        await page.waitForFunction((o) => salto.report("before").objective === o, edited.o);
         await page.fill("#design-name", "knee test");
         await page.click("#design-save");
         assert.ok(
@@ -310,45 +312,44 @@ async function runBrowser(label, flags, full) {
         const link = await shareLink(page);
         await page.goto(BASE);
         await ready(page);
-        assert.equal(await page.evaluate(() => salto.before.report.objective), edited.o, "the reload kept the design");
+        assert.equal(
+          await page.evaluate(() => salto.report("before").objective),
+          edited.o,
+          "the reload kept the design",
+        );
         const other = await openPage(browser, link);
         try {
           await ready(other);
-          assert.equal(await other.evaluate(() => salto.before.report.objective), edited.o);
+          assert.equal(await other.evaluate(() => salto.report("before").objective), edited.o);
         } finally {
           await other.close();
         }
         // Dragging keyframe 4's mark along the timeline retimes it; undo puts it back.
         await page.click('#tabs button[data-tab="design"]');
         await page.check('input[name="show"][value="before"]');
-        const t3 = await page.evaluate(() => salto.spec.keyframes[3].t);
+        const t3 = await page.evaluate(() => salto.spec().keyframes[3].t);
         const mark = await page.locator("#marks span").nth(3).boundingBox();
         const bar = await page.locator("#marks").boundingBox();
-        const flight = await page.evaluate(() => salto.before.report.flight_time);
+        const flight = await page.evaluate(() => salto.report("before").flight_time);
         await page.mouse.move(mark.x + mark.width / 2, mark.y + mark.height / 2);
         await page.mouse.down();
         await page.mouse.move(mark.x + mark.width / 2 + 0.04 * bar.width, mark.y + mark.height / 2, { steps: 5 });
         await page.mouse.up();
-        await page.waitForFunction((t) => salto.spec.keyframes[3].t !== t && !salto.editor.busy, t3);
-        const moved = await page.evaluate(() => salto.spec.keyframes[3].t);
+        await page.waitForFunction((t) => salto.spec().keyframes[3].t !== t && !salto.editorBusy(), t3);
+        const moved = await page.evaluate(() => salto.spec().keyframes[3].t);
         assert.ok(Math.abs(moved - t3 - 0.04 * flight) < 0.02 * flight, `dragged from ${t3} to ${moved}`);
         await page.click("#undo");
-        await page.waitForFunction((t) => salto.spec.keyframes[3].t === t, t3);
+        await page.waitForFunction((t) => salto.spec().keyframes[3].t === t, t3);
         // Front view: a click on the right thigh picks the right hip; dragging the ring 40 px right flexes it 20 degrees.
         await page.click('#views button[data-view="front"]');
-        await page.evaluate(() => (salto.playing = false));
+        await page.evaluate(() => salto.pause());
         await page.waitForTimeout(200);
-        const thigh = await page.evaluate(() => {
-          const v = salto.view3d;
-          const c = v.screenOf(v.segmentPoints(5).centre);
-          const b = v.canvas.getBoundingClientRect();
-          return { x: b.left + c.x, y: b.top + c.y };
-        });
+        const thigh = await page.evaluate(() => salto.segmentOnPage(5));
         await page.mouse.click(thigh.x, thigh.y);
         await page.waitForFunction(
-          () => salto.editor.joint === "hip_r" && !document.getElementById("joint-handle").hidden,
+          () => salto.selected().joint === "hip_r" && !document.getElementById("joint-handle").hidden,
         );
-        const hip = () => page.evaluate(() => salto.spec.keyframes[salto.editor.k].joints.hip_r?.[0] ?? 0);
+        const hip = () => page.evaluate(() => salto.spec().keyframes[salto.selected().keyframe].joints.hip_r?.[0] ?? 0);
         const hip0 = await hip();
         // The ring moves to the picked joint on the next frames.
         await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
@@ -359,11 +360,15 @@ async function runBrowser(label, flags, full) {
         await page.mouse.up();
         await page.waitForFunction(
           (h) =>
-            Math.abs((salto.spec.keyframes[salto.editor.k].joints.hip_r?.[0] ?? 0) - h - 20) <= 1 && !salto.editor.busy,
+            Math.abs((salto.spec().keyframes[salto.selected().keyframe].joints.hip_r?.[0] ?? 0) - h - 20) <= 1 &&
+            !salto.editorBusy(),
           hip0,
         );
         await page.click("#undo");
-        await page.waitForFunction((h) => (salto.spec.keyframes[salto.editor.k].joints.hip_r?.[0] ?? 0) === h, hip0);
+        await page.waitForFunction(
+          (h) => (salto.spec().keyframes[salto.selected().keyframe].joints.hip_r?.[0] ?? 0) === h,
+          hip0,
+        );
         await page.click('#views button[data-view="side"]');
       },
     );
@@ -372,23 +377,23 @@ async function runBrowser(label, flags, full) {
       `${label}: a motion leaves as BVH and comes back as a move; a bad file is refused by line`,
       async () => {
         await page.selectOption("#move", "M1");
-        await page.waitForFunction(() => salto.before?.report.move === "M1" && !salto.state.custom);
+        await page.waitForFunction(() => salto.report("before")?.move === "M1" && !salto.doc().custom);
         await page.click('#tabs button[data-tab="capture"]');
         await page.fill("#bvh-fps", "50");
         const [download] = await Promise.all([page.waitForEvent("download"), page.click("#export-bvh")]);
         const file = `${OUT}/exported-M1.bvh`;
         await download.saveAs(file);
         const text = readFileSync(file, "utf8");
-        const flight = await page.evaluate(() => salto.before.report.flight_time);
+        const flight = await page.evaluate(() => salto.report("before").flight_time);
         assert.match(text, /^HIERARCHY\nROOT abdomen/);
         assert.equal(Number(/Frames: (\d+)/.exec(text)[1]), Math.round(flight * 50) + 1);
-        const original = await page.evaluate(() => salto.before.report);
+        const original = await page.evaluate(() => salto.report("before"));
         await page.setInputFiles("#bvh-file", file);
-        await page.waitForFunction(() => salto.capture && salto.show === "capture" && salto.state.custom);
+        await page.waitForFunction(() => salto.captureReport() && salto.show() === "capture" && salto.doc().custom);
         const got = await page.evaluate(() => ({
-          report: salto.before.report,
-          capture: salto.capturePanel.result.report,
-          id: salto.spec.id,
+          report: salto.report("before"),
+          capture: salto.captureReport(),
+          id: salto.spec().id,
         }));
         console.log(
           `     ${got.capture.keyframe_frames.length} keyframes, fit ${got.capture.max_fit_error_deg.toFixed(2)} degrees, objective ${got.report.objective.toFixed(1)} (M1: ${original.objective.toFixed(1)})`,
@@ -406,24 +411,18 @@ async function runBrowser(label, flags, full) {
         // Keyframes picked by hand: drop one from the field, put it back with the playhead, make the move.
         const frames = got.capture.keyframe_frames;
         await page.fill("#capture-frames", frames.filter((_, i) => i !== 1).join(", "));
-        await page.evaluate(
-          ([f, dt]) => {
-            salto.playing = false;
-            salto.time = f * dt;
-          },
-          [frames[1], got.capture.frame_time],
-        );
+        await page.evaluate(([f, dt]) => salto.seek(f * dt), [frames[1], got.capture.frame_time]);
         await page.click("#capture-here");
         assert.equal(await page.inputValue("#capture-frames"), frames.join(", "));
         await page.fill("#capture-frames", frames.filter((_, i) => i !== 1).join(", "));
         await page.click("#capture-apply");
-        await page.waitForFunction((n) => salto.before.report.keyframes === n, frames.length - 1);
+        await page.waitForFunction((n) => salto.report("before").keyframes === n, frames.length - 1);
         // Only the ends: the somersault turns too far in one step; refused, the last good design stays.
         await page.fill("#capture-frames", `0, ${frames.at(-1)}`);
         await page.click("#capture-apply");
         await page.waitForFunction(() => !document.getElementById("capture-problem").hidden);
         assert.match(await page.$eval("#capture-problem", (el) => el.textContent), /keyframe|degrees/);
-        assert.equal(await page.evaluate(() => salto.before.report.keyframes), frames.length - 1);
+        assert.equal(await page.evaluate(() => salto.report("before").keyframes), frames.length - 1);
         await page.setInputFiles("#bvh-file", {
           name: "bad.bvh",
           mimeType: "text/plain",
@@ -432,7 +431,7 @@ async function runBrowser(label, flags, full) {
         await page.waitForFunction(() => !document.getElementById("capture-problem").hidden);
         assert.match(await page.$eval("#capture-problem", (el) => el.textContent), /bad\.bvh.*line 4/);
         assert.equal(
-          await page.evaluate(() => salto.before.report.keyframes),
+          await page.evaluate(() => salto.report("before").keyframes),
           frames.length - 1,
           "the last good design stays",
         );
@@ -441,12 +440,12 @@ async function runBrowser(label, flags, full) {
 
     await check(`${label}: keyboard and phone width`, async () => {
       await page.click("#stage", { position: { x: 5, y: 5 } });
-      const playing = await page.evaluate(() => salto.playing);
+      const playing = await page.evaluate(() => salto.playing());
       await page.keyboard.press("Space");
-      assert.equal(await page.evaluate(() => salto.playing), !playing);
-      const t0 = await page.evaluate(() => salto.time);
+      assert.equal(await page.evaluate(() => salto.playing()), !playing);
+      const t0 = await page.evaluate(() => salto.time());
       await page.keyboard.press("ArrowRight");
-      assert.ok((await page.evaluate(() => salto.time)) !== t0);
+      assert.ok((await page.evaluate(() => salto.time())) !== t0);
       const phone = await openPage(browser, BASE, { width: 390, height: 844 });
       try {
         await ready(phone);

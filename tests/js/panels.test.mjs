@@ -1,0 +1,83 @@
+// The panels' logic that needs no page: report rows, mean joint loads, the body table's values, the take-off.
+import assert from "node:assert/strict";
+import { test } from "node:test";
+import { paramsWithValues } from "../../www/body.js";
+import { meanLoad } from "../../www/forces.js";
+import { reportRows } from "../../www/numbers.js";
+import { validShow } from "../../www/playback.js";
+import { initialSession } from "../../www/state.js";
+import { FLIGHT_RANGE, flightHeights, withTakeoff } from "../../www/takeoff.js";
+
+test("the report shows the solver's rows only after an optimisation, with its status", () => {
+  const before = {
+    keyframes: 5,
+    variables: 264,
+    constraints: 89,
+    flight_time: 2.04,
+    objective: 116.5,
+    mean_root_wrench: 6.6,
+  };
+  assert.equal(reportRows(before, null).length, 6);
+  const after = {
+    objective_after: 0.09,
+    mean_root_wrench_after: 0.16,
+    iterations: 3,
+    seconds: 0.1,
+    max_violation: 0,
+    status: "stalled",
+  };
+  const rows = reportRows(before, after);
+  assert.equal(rows.length, 10);
+  assert.deepEqual(rows.at(-1).slice(1), ["", "stalled"]);
+  assert.equal(rows.find((r) => r[3] === "objective")[2], "0.090");
+});
+
+test("a joint's mean load is the mean of its force or moment norm over the samples", () => {
+  const sample = (f, m) => ({ joint_wrenches: [null, [f, 0, 0, 0, m, 0]] });
+  const r = { trajectory: { samples: [sample(3, 4), sample(-5, 0), sample(0, -8)] } };
+  assert.equal(meanLoad(r, 1, 0), (3 + 5 + 0) / 3);
+  assert.equal(meanLoad(r, 1, 3), (4 + 0 + 8) / 3);
+});
+
+test("the body table's values: numbers as numbers, anything else named for the worker's check", () => {
+  const params = { segments: [{ name: "thigh_r", mass: 10, inertia: [1, 1, 0.1], length: 0.4 }] };
+  const p = paramsWithValues(params, [{ segment: "thigh_r", values: ["12.5", "", "abc", "1e400", "0.41"] }]);
+  assert.deepEqual(p.segments[0], {
+    name: "thigh_r",
+    mass: 12.5,
+    inertia: ["not a number", "not a number", "not a number"],
+    length: 0.41,
+  });
+  assert.equal(params.segments[0].mass, 10, "the set in use is not changed");
+  assert.doesNotThrow(() => JSON.stringify(p));
+});
+
+test("peak and landing heights follow the ballistic formulas", () => {
+  const g = 9.81;
+  const h = flightHeights(1, 10, 2.04, g);
+  assert.ok(Math.abs(h.peak - (1 + 100 / (2 * g))) < 1e-12);
+  assert.ok(Math.abs(h.landing - (1 + 10 * 2.04 - 0.5 * g * 2.04 ** 2)) < 1e-12);
+  assert.equal(flightHeights(1, -1, 0.5, g).peak, 1, "moving down: the take-off is the peak");
+});
+
+test("a new take-off rescales every keyframe time to the new flight; bad values are refused", () => {
+  const spec = { flight_time: 2, keyframes: [{ t: 0 }, { t: 0.5 }, { t: 2 }], takeoff: {} };
+  const r = withTakeoff(spec, [0, 1, 0], [0, 9, 0], 1.5);
+  assert.deepEqual(
+    r.spec.keyframes.map((k) => k.t),
+    [0, 0.375, 1.5],
+  );
+  assert.equal(r.spec.flight_time, 1.5);
+  assert.equal(spec.flight_time, 2, "the move in use is not changed");
+  assert.match(withTakeoff(spec, [0, Number.NaN, 0], [0, 9, 0], 1.5).problem, /number/);
+  for (const T of [FLIGHT_RANGE[0], FLIGHT_RANGE[1], 0, -1, Number.NaN])
+    assert.match(withTakeoff(spec, [0, 1, 0], [0, 9, 0], T).problem, /flight time/);
+});
+
+test("a show that is not available falls back to the interpolation", () => {
+  const s = initialSession();
+  assert.equal(validShow(s, "after"), "before");
+  s.after = { view: {} };
+  assert.equal(validShow(s, "after"), "after");
+  assert.equal(validShow(s, "compare"), "before");
+});

@@ -1,0 +1,81 @@
+// The Numbers panel: the report before and after optimising, the objective per iteration and the keyframe times
+// before and after.
+import { $, fmt } from "./dom.js";
+import { t } from "./i18n.js";
+import { Plot } from "./plots.js";
+
+// Rows of the report table: [label, before, after, key] (key names the row for tests and styling).
+export function reportRows(b, a) {
+  const rows = [
+    [t("keyframes"), b?.keyframes, null],
+    [t("variables"), b?.variables, null],
+    [t("constraints"), b?.constraints, null],
+    [t("flight"), b ? `${b.flight_time.toFixed(2)} s` : "–", null],
+    [t("objective"), fmt(b?.objective), a ? fmt(a.objective_after) : "–", "objective"],
+    [t("mean_wrench"), fmt(b?.mean_root_wrench), a ? fmt(a.mean_root_wrench_after) : "–", "wrench"],
+  ];
+  if (a) {
+    rows.push([t("iterations"), "", a.iterations], [t("seconds"), "", a.seconds.toFixed(2)]);
+    rows.push([t("max_violation"), "", fmt(a.max_violation)], [t("status"), "", a.status]);
+  }
+  return rows;
+}
+
+export class NumbersPanel {
+  constructor({ store }) {
+    this.store = store;
+    this.plots = {
+      objective: new Plot($("plot-objective"), { ...this.labels().objective, log: true, points: true }),
+      times: new Plot($("plot-times"), { ...this.labels().times, points: true }),
+    };
+    store.subscribe(["before", "after", "language"], () => this.showReport());
+    store.subscribe(["before", "after"], () => this.plotTimes());
+    store.subscribe(["history"], () => this.plotObjective());
+    store.subscribe(["language"], () => {
+      for (const [k, p] of Object.entries(this.plots)) p.relabel(this.labels()[k]);
+    });
+  }
+
+  labels() {
+    return {
+      objective: { xLabel: t("iteration"), yLabel: t("objective") },
+      times: { xLabel: t("keyframe"), yLabel: t("time_s") },
+    };
+  }
+
+  showReport() {
+    const body = $("report").tBodies[0];
+    body.innerHTML = `<tr><th></th><th>${t("before")}</th><th>${t("after")}</th></tr>`;
+    for (const [name, before, after, key] of reportRows(
+      this.store.get("before")?.report,
+      this.store.get("after")?.report,
+    )) {
+      const tr = body.insertRow();
+      if (key) tr.dataset.key = key;
+      tr.insertCell().textContent = name;
+      tr.insertCell().textContent = before ?? "–";
+      tr.insertCell().textContent = after ?? "";
+    }
+  }
+
+  plotObjective() {
+    const h = this.store.get("history");
+    if (!h.length) return;
+    this.plots.objective.set(
+      h.map((p) => p.iteration),
+      [{ name: t("objective"), values: h.map((p) => Math.max(p.objective, 1e-12)) }],
+    );
+  }
+
+  plotTimes() {
+    const [before, after] = [this.store.get("before"), this.store.get("after")];
+    if (!before) return;
+    const kb = before.view.keyframe_times;
+    const times = [{ name: t("before"), values: kb }];
+    if (after) times.push({ name: t("after"), values: after.view.keyframe_times });
+    this.plots.times.set(
+      kb.map((_, i) => i + 1),
+      times,
+    );
+  }
+}
