@@ -299,6 +299,21 @@ fn every_command_has_its_own_help() {
     }
 }
 
+#[test]
+fn the_readme_shows_the_command_table_the_parser_prints() {
+    let out = salto(&["--help"]);
+    assert!(out.status.success());
+    let help = String::from_utf8(out.stdout).unwrap();
+    for c in COMMANDS {
+        assert!(help.contains(&format!("\n  {c} ")), "salto --help lists {c}");
+    }
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    assert!(
+        readme.contains(&format!("```\n{}\n```", help.trim_end())),
+        "README.md's command block differs from `salto --help`; paste its output there:\n{help}"
+    );
+}
+
 /// Exit status and the one line on stderr.
 fn failure(args: &[&str]) -> (i32, String) {
     let out = salto(args);
