@@ -62,9 +62,22 @@ async function ready(page, status = ["ready", "converged"]) {
   }
 }
 
+// Content-Security-Policy violations reported by any page of a run (the server sends the policy on every file).
+const cspViolations = [];
+
 async function openPage(browser, url = BASE, viewport = { width: 1280, height: 900 }) {
   const page = await browser.newPage({ viewport });
   page.on("pageerror", (e) => console.log(`  page error: ${e.message}`));
+  page.on("console", (m) => {
+    if (/Content[ -]Security[ -]Policy/i.test(m.text())) cspViolations.push(m.text());
+  });
+  // The browser reports a blocked load or compile as a securitypolicyviolation event (not always on the console).
+  await page.addInitScript(() => {
+    window.__cspViolations = [];
+    document.addEventListener("securitypolicyviolation", (e) => {
+      window.__cspViolations.push(`${e.violatedDirective} ${e.blockedURI}`);
+    });
+  });
   await page.goto(url);
   return page;
 }
@@ -111,6 +124,12 @@ async function runBrowser(label, flags, full) {
         `     main thread per frame drawn: ${((ms1 - ms0) / Math.max(1, frames1 - frames0)).toFixed(2)} ms (60 Hz allows 16.7)`,
       );
       assert.ok(n > 300, `only ${n} athlete-coloured pixels`);
+    });
+    await check(`${label}: the page runs under its Content-Security-Policy`, async () => {
+      const policy = (await page.request.get(BASE)).headers()["content-security-policy"] ?? "";
+      assert.match(policy, /script-src 'self' 'wasm-unsafe-eval'/);
+      assert.deepEqual(await page.evaluate(() => window.__cspViolations), [], "no securitypolicyviolation event");
+      assert.deepEqual(cspViolations, [], "no violation reported on the console");
     });
     if (!full) return;
 
@@ -455,6 +474,10 @@ async function runBrowser(label, flags, full) {
       } finally {
         await phone.close();
       }
+    });
+    await check(`${label}: nothing the page did broke its Content-Security-Policy`, async () => {
+      assert.deepEqual(await page.evaluate(() => window.__cspViolations), []);
+      assert.deepEqual(cspViolations, []);
     });
   } finally {
     await browser.close();
