@@ -21,8 +21,7 @@ use crate::view::{capture_view, view_data, ViewData};
 
 /// Default number of trajectory samples in a response.
 pub const DEFAULT_SAMPLES: usize = 101;
-/// Largest sample count accepted (bounds the response size).
-pub const MAX_SAMPLES: usize = 100_000;
+pub use crate::limits::{MAX_BVH_BYTES, MAX_SAMPLES};
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct MoveEntry {
@@ -228,9 +227,6 @@ pub fn bvh_request(request_json: &str, fps: f64, motion: Option<&Motion<f64>>) -
     };
     motion_to_bvh(&p.params, &p.body, motion, fps)
 }
-
-/// Largest BVH text accepted (bytes); the parser bounds the rest.
-pub const MAX_BVH_BYTES: usize = 200 << 20;
 
 /// How to turn a capture into a move. Frames are counted from 0.
 #[derive(Clone, Debug, Default, Deserialize)]

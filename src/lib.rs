@@ -13,6 +13,7 @@ pub mod capture;
 pub mod curve;
 pub mod dynamics;
 pub mod io;
+pub mod limits;
 pub mod math;
 pub mod model;
 pub mod motion;

@@ -256,3 +256,14 @@ fn a_z_up_file_written_by_blender_imports_to_the_motion_it_came_from() {
     assert!((imported.takeoff_velocity() - m.takeoff_velocity()).norm() < 0.01);
     assert!((imported.flight_time() - m.flight_time()).abs() < 1e-3, "Blender rounds the frame time to 1e-6 s");
 }
+
+#[test]
+fn the_export_frame_count_is_bounded_before_anything_is_allocated() {
+    use salto::capture::to_bvh::frame_grid;
+    let (frames, dt) = frame_grid(10.0, 1000.0).unwrap();
+    assert_eq!(frames, 10_001);
+    assert!((dt - 1e-3).abs() < 1e-15);
+    let e = frame_grid(2000.0, 1000.0).unwrap_err();
+    assert!(e.contains("at most") && e.contains(&salto::bvh::MAX_FRAMES.to_string()), "{e}");
+    assert!(frame_grid(f64::INFINITY, 60.0).is_err());
+}

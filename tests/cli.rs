@@ -329,6 +329,7 @@ fn usage_mistakes_exit_2_and_bad_input_exits_1() {
         (&["eval"], "<MOVE>"),
         (&["eval", "M1", "--params", "a.json", "--params", "b.json"], "--params"),
         (&["export", "M1", "--samples", "1"], "--samples"),
+        (&["export", "M1", "--samples", "100001"], "--samples"),
         (&["export", "M1", "--fps", "30"], "--bvh"),
         (&["optimize", "M1", "--model", "magic"], "magic"),
         (&["optimize", "M1", "--max-iter", "-1"], "--max-iter"),
@@ -364,4 +365,36 @@ fn params_prints_each_preset_as_a_valid_set() {
         let parsed = salto::model::ParameterSet::from_json(&text).expect("a valid parameter set");
         assert_eq!(parsed, salto::model::ParameterSet::preset(name).unwrap(), "{name}");
     }
+}
+
+#[test]
+fn files_are_read_up_to_their_limit_whatever_they_claim() {
+    // /dev/zero reports no size and never ends: it used to be read until memory ran out.
+    for (args, what) in [
+        (&["eval", "/dev/zero"][..], "move file"),
+        (&["eval", "M1", "--params", "/dev/zero"], "parameter file"),
+        (&["import-bvh", "tests/fixtures/cmu_names.bvh", "--map", "/dev/zero"], "joint map"),
+    ] {
+        let (code, err) = failure(args);
+        assert_eq!(code, 1, "{args:?}: {err}");
+        assert!(err.contains(what) && err.contains("larger than"), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn a_long_flight_is_refused_before_its_export_is_sized() {
+    let dir = std::env::temp_dir().join(format!("salto-cli-long-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut spec = salto::motion::library_move("M1").unwrap().spec;
+    let scale = 1e9 / spec.flight_time;
+    for k in &mut spec.keyframes {
+        k.t *= scale;
+    }
+    spec.flight_time = 1e9;
+    let file = dir.join("long.json");
+    std::fs::write(&file, serde_json::to_string(&spec).unwrap()).unwrap();
+    let (code, err) = failure(&["export", file.to_str().unwrap(), "--bvh", "--fps", "1"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("flight_time") && err.contains("1000000000"), "{err}");
+    std::fs::remove_dir_all(&dir).ok();
 }

@@ -135,6 +135,46 @@ fn keyframes_closer_than_the_format_allows_are_refused_when_the_move_loads() {
 }
 
 #[test]
+fn flight_times_and_keyframe_counts_past_the_limits_are_refused() {
+    use salto::limits::{FLIGHT_TIME_RANGE, MAX_KEYFRAMES};
+    // The flight a move gives sizes every export: 1e9 s at one frame per second was a 24 GB allocation.
+    // Take-off pose held to the end: two keyframes, so only the flight time is in question.
+    let held = |t: f64| {
+        let mut s = m1_spec();
+        let mut last = s.keyframes[0].clone();
+        last.t = t;
+        s.keyframes = vec![s.keyframes[0].clone(), last];
+        s.flight_time = t;
+        s
+    };
+    for t in [FLIGHT_TIME_RANGE.0, FLIGHT_TIME_RANGE.1] {
+        assert!(Move::from_spec(held(t)).is_ok(), "{t} s is within the range");
+    }
+    for t in [1e9, FLIGHT_TIME_RANGE.1 * 1.0001, FLIGHT_TIME_RANGE.0 * 0.9999, 1e-9] {
+        let e = Move::from_spec(held(t)).unwrap_err();
+        assert!(e.contains("flight_time") && e.contains(&FLIGHT_TIME_RANGE.1.to_string()), "{t}: {e}");
+    }
+    // MAX_KEYFRAMES + 1 keyframes, evenly spread over a long flight so no other rule is broken first.
+    let many = |n: usize| {
+        let mut s = held(FLIGHT_TIME_RANGE.1);
+        let first = s.keyframes[0].clone();
+        s.keyframes = (0..n)
+            .map(|i| {
+                let mut k = first.clone();
+                k.t = FLIGHT_TIME_RANGE.1 * i as f64 / (n - 1) as f64;
+                k
+            })
+            .collect();
+        s
+    };
+    let e = Move::from_spec(many(MAX_KEYFRAMES + 1)).unwrap_err();
+    assert!(e.contains(&format!("at most {MAX_KEYFRAMES}")), "{e}");
+    assert!(Move::from_spec(many(MAX_KEYFRAMES)).is_ok(), "exactly the limit is allowed");
+    let big = " ".repeat(salto::limits::MAX_MOVE_FILE_BYTES + 1);
+    assert!(Move::from_json(&big).unwrap_err().contains("at most"));
+}
+
+#[test]
 fn keyframes_too_far_apart_name_the_joint() {
     // 210 degrees of somersault in one step would be read as 150 degrees the other way.
     let e = move_error(|s| s.keyframes[2].root.somersault = -300.0);

@@ -3,7 +3,8 @@
 import { $, problem } from "./dom.js";
 
 const FIELDS = ["p0", "p1", "p2", "v0", "v1", "v2", "flight"];
-// The flight times the panel accepts (s).
+// The flight times a move may have (s), both ends included: the core's FLIGHT_TIME_RANGE (src/limits.rs), which
+// checks again whatever the page sends.
 export const FLIGHT_RANGE = [0.1, 10];
 
 // Peak and landing heights of the centre of mass (m) for take-off height y0, vertical speed vy, flight T.
@@ -14,7 +15,7 @@ export function flightHeights(y0, vy, T, g) {
 // The move with a new take-off and flight time, its keyframe times scaled to the new flight; or {problem}.
 export function withTakeoff(spec, p, v, T) {
   if (![...p, ...v].every(Number.isFinite)) return { problem: "every take-off component must be a number" };
-  if (!(T > FLIGHT_RANGE[0] && T < FLIGHT_RANGE[1])) {
+  if (!(T >= FLIGHT_RANGE[0] && T <= FLIGHT_RANGE[1])) {
     return { problem: `the flight time must be between ${FLIGHT_RANGE[0]} and ${FLIGHT_RANGE[1]} s` };
   }
   const out = structuredClone(spec);

@@ -14,8 +14,7 @@ use crate::motion::Motion;
 pub const BVH_UNITS_PER_METRE: f64 = 100.0;
 /// Frame rate of an export unless asked otherwise (frames per second).
 pub const DEFAULT_BVH_FPS: f64 = 60.0;
-/// Frame rates accepted for export (frames per second).
-pub const FPS_RANGE: (f64, f64) = (1.0, 1000.0);
+pub use crate::limits::BVH_FPS_RANGE as FPS_RANGE;
 
 const ROTATIONS: [Channel; 3] = [Channel::Xrotation, Channel::Zrotation, Channel::Yrotation];
 
@@ -57,7 +56,14 @@ pub fn frame_grid(flight_time: f64, fps: f64) -> Result<(usize, f64), String> {
     if !(fps.is_finite() && (FPS_RANGE.0..=FPS_RANGE.1).contains(&fps)) {
         return Err(format!("frame rate must be from {} to {} frames per second, got {fps}", FPS_RANGE.0, FPS_RANGE.1));
     }
-    let steps = ((flight_time * fps).round() as usize).max(1);
+    let frames = (flight_time * fps).round() + 1.0;
+    if !(frames.is_finite() && frames <= crate::bvh::MAX_FRAMES as f64) {
+        return Err(format!(
+            "{flight_time} s at {fps} frames per second would be {frames} frames; a BVH file has at most {}",
+            crate::bvh::MAX_FRAMES
+        ));
+    }
+    let steps = (frames as usize - 1).max(1);
     Ok((steps + 1, flight_time / steps as f64))
 }
 

@@ -5,6 +5,7 @@ use std::collections::BTreeMap;
 
 use super::angles::{joint_quaternion, root_quaternion};
 use crate::curve::fit::check_times;
+use crate::limits::{FLIGHT_TIME_RANGE, MAX_KEYFRAMES, MAX_MOVE_FILE_BYTES};
 use crate::math::{exp_rv, log_rv, rotation_angle_between, Quat, Vec3};
 use crate::model::{joint_index, JOINT_NAMES, NSEG};
 
@@ -136,6 +137,9 @@ impl Move {
 
     /// Parses and checks a move file.
     pub fn from_json(text: &str) -> Result<Self, String> {
+        if text.len() > MAX_MOVE_FILE_BYTES {
+            return Err(format!("move file: {} bytes; at most {MAX_MOVE_FILE_BYTES} are read", text.len()));
+        }
         let spec: MoveSpec = serde_json::from_str(text).map_err(|e| format!("move file: {e}"))?;
         Self::from_spec(spec)
     }
@@ -146,8 +150,12 @@ impl Move {
         if spec.format != MOVE_FORMAT {
             return Err(ctx(format!("format must be \"{MOVE_FORMAT}\", got \"{}\"", spec.format)));
         }
-        if !(spec.flight_time.is_finite() && spec.flight_time > 0.0) {
-            return Err(ctx(format!("flight_time must be a positive number, got {}", spec.flight_time)));
+        let (lo, hi) = FLIGHT_TIME_RANGE;
+        if !(spec.flight_time.is_finite() && (lo..=hi).contains(&spec.flight_time)) {
+            return Err(ctx(format!("flight_time must be from {lo} to {hi} s, got {}", spec.flight_time)));
+        }
+        if spec.keyframes.len() > MAX_KEYFRAMES {
+            return Err(ctx(format!("{} keyframes; a move has at most {MAX_KEYFRAMES}", spec.keyframes.len())));
         }
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
         if !finite(&spec.takeoff.com_position) || !finite(&spec.takeoff.com_velocity) {

@@ -1,9 +1,11 @@
 //! What the commands share: failures and their exit codes, loading moves and bodies, solver options, output.
 
+use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Instant;
 
+use salto::limits::{MAX_MOVE_FILE_BYTES, MAX_PARAMS_FILE_BYTES};
 use salto::model::{Body, ParameterSet};
 use salto::motion::{library_move, Motion, Move};
 use salto::optimize::run::{DEFAULT_MAX_ITERATIONS, DEFAULT_TIME_BUDGET};
@@ -81,12 +83,23 @@ pub fn whole_number(lo: usize, hi: usize) -> impl Fn(&str) -> Result<usize, Stri
     }
 }
 
-pub fn read_text(path: &Path) -> Result<String, Failure> {
-    std::fs::read_to_string(path).or_else(|e| fail(format!("cannot read '{}': {e}", path.display())))
+/// The text of a file of at most `max` bytes, read without trusting the size the file reports (a device or a
+/// growing file reads as far as the limit and no further).
+pub fn read_text(path: &Path, max: usize, what: &str) -> Result<String, Failure> {
+    let cannot =
+        |e: std::io::Error| Failure { message: format!("cannot read '{}': {e}", path.display()), usage: false };
+    let file = std::fs::File::open(path).map_err(cannot)?;
+    let mut bytes = Vec::new();
+    file.take(max as u64 + 1).read_to_end(&mut bytes).map_err(cannot)?;
+    if bytes.len() > max {
+        return fail(format!("'{}' is larger than {max} bytes, the most a {what} may have", path.display()));
+    }
+    String::from_utf8(bytes).or_else(|_| fail(format!("'{}' is not UTF-8 text", path.display())))
 }
 
 pub fn read_params(path: &Path) -> Result<ParameterSet, Failure> {
-    ParameterSet::from_json(&read_text(path)?).or_else(|e| fail(format!("parameter file '{}': {e}", path.display())))
+    ParameterSet::from_json(&read_text(path, MAX_PARAMS_FILE_BYTES, "parameter file")?)
+        .or_else(|e| fail(format!("parameter file '{}': {e}", path.display())))
 }
 
 pub fn make_body(params: &ParameterSet) -> Result<Body, Failure> {
@@ -96,7 +109,7 @@ pub fn make_body(params: &ParameterSet) -> Result<Body, Failure> {
 /// A library move by id, or a move file by path.
 pub fn load_move(name: &str) -> Result<Move, Failure> {
     if name.ends_with(".json") || name.contains('/') {
-        let text = read_text(Path::new(name))?;
+        let text = read_text(Path::new(name), MAX_MOVE_FILE_BYTES, "move file")?;
         Move::from_json(&text).or_else(|e| fail(format!("'{name}': {e}")))
     } else {
         library_move(name).or_else(fail)

@@ -2,7 +2,8 @@
 
 use std::path::PathBuf;
 
-use salto::api::{import_bvh, ImportOptions, MAX_BVH_BYTES};
+use salto::api::{import_bvh, ImportOptions};
+use salto::limits::{MAX_BVH_BYTES, MAX_MAP_FILE_BYTES};
 
 use crate::common::{fail, print_json, read_text, Failure, ParamsArg};
 
@@ -40,14 +41,10 @@ fn frame_range(v: &str) -> Result<[usize; 2], String> {
 
 pub fn run(a: &Args) -> Result<(), Failure> {
     let path = a.file.display();
-    let size = std::fs::metadata(&a.file).or_else(|e| fail(format!("cannot read '{path}': {e}")))?.len();
-    if size > MAX_BVH_BYTES as u64 {
-        return fail(format!("'{path}' is {} MB; at most {} MB are read", size >> 20, MAX_BVH_BYTES >> 20));
-    }
-    let text = read_text(&a.file)?;
+    let text = read_text(&a.file, MAX_BVH_BYTES, "BVH file")?;
     let map = match &a.map {
         None => Default::default(),
-        Some(f) => serde_json::from_str(&read_text(f)?)
+        Some(f) => serde_json::from_str(&read_text(f, MAX_MAP_FILE_BYTES, "joint map")?)
             .or_else(|e| fail(format!("'{}': a joint map is {{\"segment\": \"joint\"}}: {e}", f.display())))?,
     };
     let stem = a.file.file_stem().and_then(|s| s.to_str()).unwrap_or("capture");
