@@ -259,10 +259,13 @@ fn the_classic_model_keeps_times_and_either_meets_its_bound_or_says_it_did_not()
         assert_eq!(r.keyframe_times_after, r.keyframe_times_before);
         assert!(r.objective_after.is_finite() && r.max_violation.is_finite());
         if must_converge {
-            assert!(r.converged && r.max_violation <= sqp::VIOLATION_TOL, "epsilon {epsilon}: {}", r.status);
+            assert!(r.solved && r.max_violation <= sqp::VIOLATION_TOL, "epsilon {epsilon}: {}", r.status);
             assert!(r.effort_after.unwrap() < r.effort_before.unwrap());
         } else {
-            assert!(!r.converged, "epsilon {epsilon} cannot be met");
+            assert!(!r.solved && !r.converged, "epsilon {epsilon} cannot be met: {}", r.status);
+            // No step can meet it, so the solver stops on that, well inside its iteration budget.
+            assert_eq!(r.status, "infeasible", "epsilon {epsilon}");
+            assert!(r.iterations < 40);
         }
     }
 }
@@ -277,7 +280,7 @@ fn the_classic_model_meets_epsilon_10_on_a_perturbed_m1() {
     let b = Body::new(&perturb_body(&ParameterSet::default(), &mut rng)).unwrap();
     let m = perturb_times(&library_move("M1").unwrap(), &mut rng).unwrap();
     let r = optimize_move(&m, &b, ModelChoice::Classic { epsilon: 10.0 }, &options(60), &mut |_| {}).unwrap().report;
-    assert!(r.converged && r.max_violation <= sqp::VIOLATION_TOL, "{}: violation {}", r.status, r.max_violation);
+    assert!(r.solved && r.max_violation <= sqp::VIOLATION_TOL, "{}: violation {}", r.status, r.max_violation);
 }
 
 #[test]
@@ -290,4 +293,33 @@ fn the_dive_optimises_its_keyframe_times_within_its_constraints() {
     let moved = r.keyframe_times_after.iter().zip(&r.keyframe_times_before).any(|(a, b)| (a - b).abs() > 1e-3);
     assert!(moved, "keyframe times change: {:?}", r.keyframe_times_after);
     assert_eq!((r.keyframe_times_after[0], r.keyframe_times_after[9]), (0.0, 1.5));
+}
+
+/// The status names the rule that stopped the solver, read back from the objective values it reported.
+#[test]
+fn a_run_that_stops_on_the_stall_rule_says_stalled_not_converged() {
+    let b = body();
+    let m = library_move("M2").unwrap();
+    let mut objectives = vec![];
+    let r = optimize_paper(&m, &b, &options(80), &mut |p| {
+        assert!(p.max_violation <= sqp::VIOLATION_TOL, "M2 starts feasible and stays so");
+        objectives.push(p.objective);
+    })
+    .unwrap()
+    .report;
+    assert_eq!(objectives.len(), r.iterations);
+    let n = objectives.len();
+    let last_decrease = (objectives[n - 2] - objectives[n - 1]) / objectives[n - 2];
+    let window = (objectives[n - 1 - sqp::STALL_WINDOW] - objectives[n - 1]) / objectives[n - 1 - sqp::STALL_WINDOW];
+    match r.status.as_str() {
+        "stalled" => {
+            assert!(window < sqp::STALL_TOL, "stalled: the window gained {window}");
+            assert!(last_decrease >= sqp::F_TOL, "a last step under F_TOL would have been convergence");
+            assert!(!r.converged && r.solved);
+        }
+        "converged" => assert!(last_decrease < sqp::F_TOL && r.converged && r.solved),
+        other => panic!("M2 ended {other}"),
+    }
+    // M2 stops on the stall rule (its iterates are deterministic): a change of the stopping rules shows here.
+    assert_eq!(r.status, "stalled");
 }

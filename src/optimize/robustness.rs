@@ -68,7 +68,7 @@ pub struct RobustnessRow {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub epsilon: Option<f64>,
     pub trials: usize,
-    /// Share of trials that converged with every constraint met.
+    /// Share of trials that ended solved (converged or stalled) with every constraint met.
     pub success_rate: f64,
     /// Median over trials of the final Newton objective (eq. 1) and of the time (s).
     pub median_objective: f64,
@@ -110,7 +110,7 @@ pub fn robustness(
             let (mut ok, mut objectives, mut seconds) = (0, vec![], vec![]);
             for (k, (body, pm)) in perturbed.iter().enumerate() {
                 let r = optimize_move(pm, body, choice, &options(), &mut |_| {})?.report;
-                let success = r.converged && r.max_violation <= VIOLATION_TOL;
+                let success = r.solved && r.max_violation <= VIOLATION_TOL;
                 ok += usize::from(success);
                 objectives.push(r.objective_after);
                 seconds.push(r.seconds);

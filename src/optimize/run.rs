@@ -21,8 +21,11 @@ pub struct OptimizeReport {
     #[serde(rename = "move")]
     pub move_id: String,
     pub model: String,
+    /// The stated tolerances were met (status `converged`).
     pub converged: bool,
-    /// converged, iteration_limit, time_limit, cancelled or invalid_start.
+    /// A usable result: every constraint met and the objective no longer worth lowering (`converged` or `stalled`).
+    pub solved: bool,
+    /// converged, stalled, infeasible, iteration_limit, time_limit or cancelled (see `sqp::Status`).
     pub status: String,
     pub iterations: usize,
     pub seconds: f64,
@@ -63,6 +66,8 @@ pub struct OptimizeResult {
 fn status_name(s: Status) -> &'static str {
     match s {
         Status::Converged => "converged",
+        Status::Stalled => "stalled",
+        Status::Infeasible => "infeasible",
         Status::IterationLimit => "iteration_limit",
         Status::TimeLimit => "time_limit",
         Status::Cancelled => "cancelled",
@@ -112,6 +117,7 @@ pub fn optimize_move(
         move_id: m.id().to_owned(),
         model: name.into(),
         converged: outcome.status == Status::Converged,
+        solved: outcome.status.is_solution(),
         status: status_name(outcome.status).into(),
         iterations: outcome.iterations,
         seconds: outcome.seconds,

@@ -11,12 +11,12 @@
 //! linearised constraints promise (feasibility first). A rejected step is tried at half and a quarter length before
 //! a new subproblem; mu shrinks and the box grows after good full steps, the reverse after poor or shortened ones.
 //!
-//! Stops (stated tolerances): converged when an accepted step lowers the objective by less than `F_TOL` relative,
-//! or the last `STALL_WINDOW` steps by less than `STALL_TOL` together, or it reaches the model's objective target,
-//! with all constraints met to `VIOLATION_TOL`, or when no damping or box
-//! lets a step lower the objective (box below `MIN_RADIUS` or mu above `MU_MAX`) and the constraints hold (a point
-//! left within the slack first gets a feasibility-restoration step); otherwise at the iteration or time budget, or
-//! on cancel. Never returns a state with a non-finite objective: the start is checked, and a trial that is not
+//! Stops, each with its own status: converged when an accepted step lowers the objective by less than `F_TOL`
+//! relative or it reaches the model's objective target, with all constraints met to `VIOLATION_TOL`, or when no
+//! damping or box lets a step lower the objective (box below `MIN_RADIUS` or mu above `MU_MAX`) and the
+//! constraints hold (a point left within the slack first gets a feasibility-restoration step); stalled when the last
+//! `STALL_WINDOW` steps lowered it by less than `STALL_TOL` together, constraints met; infeasible when no step helps
+//! and a constraint stays broken; otherwise at the iteration or time budget, or on cancel. Never returns a state with a non-finite objective: the start is checked, and a trial that is not
 //! finite is rejected.
 
 use clarabel::algebra::CscMatrix;
@@ -143,12 +143,26 @@ pub struct Progress<'a, S> {
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Status {
+    /// The stated tolerances were met: an accepted step lowered the objective by less than `F_TOL` relative, or the
+    /// objective reached the model's target, or no step lowers it any more; every constraint holds.
     Converged,
+    /// The last `STALL_WINDOW` steps together lowered the objective by less than `STALL_TOL` (every constraint
+    /// holds): it was still going down, too slowly to be worth the time.
+    Stalled,
+    /// No step lowers the objective or the violation, and a constraint is broken.
+    Infeasible,
     IterationLimit,
     TimeLimit,
     Cancelled,
     /// The starting point's objective or constraints are not finite numbers.
     InvalidStart,
+}
+
+impl Status {
+    /// A usable result: every constraint met and the objective no longer worth lowering (converged or stalled).
+    pub fn is_solution(self) -> bool {
+        matches!(self, Status::Converged | Status::Stalled)
+    }
 }
 
 #[derive(Clone, Debug)]
@@ -260,7 +274,7 @@ pub fn solve<M: Model>(
         };
         let Some((trial, f_new, viol_new)) = accepted else {
             // Stationary: no step lowers the objective.
-            let status = if viol <= VIOLATION_TOL { Status::Converged } else { Status::IterationLimit };
+            let status = if viol <= VIOLATION_TOL { Status::Converged } else { Status::Infeasible };
             return finish(state, status, iteration, f, viol, elapsed());
         };
         let decrease = if viol <= VIOLATION_SLACK { (f - f_new) / f.max(f64::MIN_POSITIVE) } else { f64::INFINITY };
@@ -285,8 +299,13 @@ pub fn solve<M: Model>(
             recent.clear();
         }
         let stalled = recent.len() == STALL_WINDOW + 1 && recent[0] - f < STALL_TOL * recent[0];
-        if (decrease < F_TOL || stalled || f <= model.objective_target()) && viol <= VIOLATION_TOL {
-            return finish(state, Status::Converged, iteration, f, viol, elapsed());
+        if viol <= VIOLATION_TOL {
+            if decrease < F_TOL || f <= model.objective_target() {
+                return finish(state, Status::Converged, iteration, f, viol, elapsed());
+            }
+            if stalled {
+                return finish(state, Status::Stalled, iteration, f, viol, elapsed());
+            }
         }
     }
 }

@@ -36,7 +36,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let iterations = a.iterations.max_iterations;
     let options = || options_with(iterations);
     let mut report = |id: &str, model: &str, k: usize, ok: bool| {
-        eprintln!("{id} {model:<7} trial {k}: {}", if ok { "converged" } else { "failed" });
+        eprintln!("{id} {model:<7} trial {k}: {}", if ok { "solved" } else { "failed" });
     };
     let rows = robustness(a.trials, a.seed, &options, &mut report).or_else(fail)?;
     if a.json {
@@ -47,7 +47,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         "Robustness: {} trials per move and model, seed {} (masses x U[0.7, 1.3] per segment, interior",
         a.trials, a.seed
     );
-    println!("keyframe times +-20% of the smaller gap). Success: converged with every constraint met.");
+    println!("keyframe times +-20% of the smaller gap). Success: converged or stalled with every constraint met.");
     println!("| move | model | epsilon | success | median objective after | median seconds |");
     println!("|---|---|---|---|---|---|");
     for r in &rows {

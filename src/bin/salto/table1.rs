@@ -48,15 +48,15 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     println!("paper's column is its \"average force acting on the root\".");
     println!(
         "| move | keyframes | variables | constraints | objective before | objective after | mean root wrench before \
-         | mean root wrench after | iterations | seconds | max violation |"
+         | mean root wrench after | status | iterations | seconds | max violation |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
     for row in &rows {
         let (o, p) = (&row.ours, row.paper);
         let pick = |f: fn(&PaperRow) -> f64| p.map_or("-".to_string(), |p| format!("{:.3e}", f(&p)));
         let pick_n = |f: fn(&PaperRow) -> usize| p.map_or("-".to_string(), |p| f(&p).to_string());
         println!(
-            "| {} | {} | {} / {} | {} / {} | {:.3e} / {} | {:.3e} / {} | {:.3} / {} | {:.3} / {} | {} | {:.1} | {:.1e} |",
+            "| {} | {} | {} / {} | {} / {} | {:.3e} / {} | {:.3e} / {} | {:.3} / {} | {:.3} / {} | {} | {} | {:.1} | {:.1e} |",
             o.move_id,
             o.keyframe_times_before.len(),
             o.variables,
@@ -71,6 +71,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
             pick(|p| p.mean_root_force_before),
             o.mean_root_wrench_after,
             pick(|p| p.mean_root_force_after),
+            o.status,
             o.iterations,
             o.seconds,
             o.max_violation
