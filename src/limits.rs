@@ -19,3 +19,18 @@ pub const FLIGHT_TIME_RANGE: (f64, f64) = (0.1, 10.0);
 pub const MAX_SAMPLES: usize = 100_000;
 /// Frame rates of a BVH export (frames per second), both ends included.
 pub const BVH_FPS_RANGE: (f64, f64) = (1.0, 1000.0);
+/// Largest mass of one segment (kg): several times a heavy athlete's trunk, far below where sums overflow.
+pub const MAX_SEGMENT_MASS: f64 = 200.0;
+/// Largest principal moment of one segment (kg m^2).
+pub const MAX_SEGMENT_INERTIA: f64 = 100.0;
+/// Largest segment length, hip width or shoulder width (m).
+pub const MAX_SEGMENT_LENGTH: f64 = 3.0;
+/// Largest magnitude of gravity (m/s^2): ten times the Earth's.
+pub const MAX_GRAVITY: f64 = 100.0;
+/// Largest magnitude of a keyframe's root angle (degrees): twenty turns.
+pub const MAX_ROOT_ANGLE_DEG: f64 = 7200.0;
+/// Largest magnitude of a keyframe's joint angle (degrees): two turns, beyond any joint's range.
+pub const MAX_JOINT_ANGLE_DEG: f64 = 720.0;
+/// Largest distance of the take-off centre of mass from the origin (m) and largest take-off speed (m/s).
+pub const MAX_TAKEOFF_POSITION: f64 = 100.0;
+pub const MAX_TAKEOFF_SPEED: f64 = 50.0;

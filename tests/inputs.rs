@@ -32,6 +32,48 @@ fn masses_must_be_positive_and_finite() {
 }
 
 #[test]
+fn sizes_past_any_body_are_refused_by_field_before_they_overflow_the_numbers() {
+    use salto::limits::{MAX_GRAVITY, MAX_SEGMENT_INERTIA, MAX_SEGMENT_LENGTH, MAX_SEGMENT_MASS};
+    // 1e308 used to pass and turn the objective into a JSON null.
+    for (field, edit) in [
+        ("mass", Box::new(|s: &mut salto::model::SegmentParams| s.mass = 1e308) as Box<dyn Fn(&mut _)>),
+        ("mass", Box::new(|s: &mut salto::model::SegmentParams| s.mass = MAX_SEGMENT_MASS * 1.001)),
+        ("length", Box::new(|s: &mut salto::model::SegmentParams| s.length = MAX_SEGMENT_LENGTH * 1.001)),
+        ("inertia[x]", Box::new(|s: &mut salto::model::SegmentParams| s.inertia = [1e308; 3])),
+        ("inertia[x]", Box::new(|s: &mut salto::model::SegmentParams| s.inertia = [MAX_SEGMENT_INERTIA * 1.001; 3])),
+    ] {
+        let e = error_of(&with_segment("thorax", |s| edit(s)));
+        assert!(e.contains("thorax") && e.contains(field) && e.contains("at most"), "{field}: {e}");
+    }
+    let p = ParameterSet { hip_width: 1e308, ..ParameterSet::default() };
+    assert!(error_of(&p).contains("hip_width"));
+    let p = ParameterSet { gravity: [0.0, -MAX_GRAVITY * 1.001, 0.0], ..ParameterSet::default() };
+    assert!(error_of(&p).contains("gravity"));
+    let mut p = ParameterSet::default();
+    for s in &mut p.segments {
+        s.mass = 1e155;
+    }
+    assert!(error_of(&p).contains("mass"));
+    // The limits themselves are allowed.
+    let mut p = with_segment("thorax", |s| s.mass = MAX_SEGMENT_MASS);
+    p.gravity = [0.0, -MAX_GRAVITY, 0.0];
+    p.validate().unwrap();
+}
+
+#[test]
+fn angles_and_take_offs_past_any_move_are_refused() {
+    use salto::limits::{MAX_JOINT_ANGLE_DEG, MAX_ROOT_ANGLE_DEG, MAX_TAKEOFF_SPEED};
+    let e = move_error(|s| {
+        s.keyframes[1].joints.insert("knee_r".into(), [1e200, 0.0, 0.0]);
+    });
+    assert!(e.contains("knee_r") && e.contains(&MAX_JOINT_ANGLE_DEG.to_string()), "{e}");
+    let e = move_error(|s| s.keyframes[1].root.twist = MAX_ROOT_ANGLE_DEG * 2.0);
+    assert!(e.contains("root angle") && e.contains(&MAX_ROOT_ANGLE_DEG.to_string()), "{e}");
+    let e = move_error(|s| s.takeoff.com_velocity = [0.0, MAX_TAKEOFF_SPEED * 1.01, 0.0]);
+    assert!(e.contains("take-off") && e.contains("m/s"), "{e}");
+}
+
+#[test]
 fn inertias_must_be_physically_possible() {
     let e = error_of(&with_segment("shank_l", |s| s.inertia = [0.05, 0.006, 0.039]));
     assert!(e.contains("shank_l") && e.contains("triangle inequality"), "{e}");

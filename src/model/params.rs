@@ -1,5 +1,6 @@
 //! The parameter set: everything about the body a user may change, in one validated, serialisable value.
 
+use crate::limits::{MAX_GRAVITY, MAX_SEGMENT_INERTIA, MAX_SEGMENT_LENGTH, MAX_SEGMENT_MASS};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -61,6 +62,15 @@ impl std::error::Error for ParamError {}
 
 fn err(segment: Option<&str>, field: &str, problem: String) -> ParamError {
     ParamError { segment: segment.map(str::to_owned), field: field.to_owned(), problem }
+}
+
+/// Positive, finite and at most `max` (a physically sensible size; `unit` for the message).
+fn sized(segment: Option<&str>, field: &str, x: f64, max: f64, unit: &str) -> Result<(), ParamError> {
+    positive(segment, field, x)?;
+    if x > max {
+        return Err(err(segment, field, format!("must be at most {max} {unit}, got {x}")));
+    }
+    Ok(())
 }
 
 fn positive(segment: Option<&str>, field: &str, x: f64) -> Result<(), ParamError> {
@@ -136,8 +146,12 @@ impl ParameterSet {
         if let Some(g) = self.gravity.iter().find(|g| !g.is_finite()) {
             return Err(err(None, "gravity", format!("must be finite, got {g}")));
         }
-        positive(None, "hip_width", self.hip_width)?;
-        positive(None, "shoulder_width", self.shoulder_width)?;
+        let g = self.gravity.iter().map(|g| g * g).sum::<f64>().sqrt();
+        if g > MAX_GRAVITY {
+            return Err(err(None, "gravity", format!("must be at most {MAX_GRAVITY} m/s^2 in magnitude, got {g}")));
+        }
+        sized(None, "hip_width", self.hip_width, MAX_SEGMENT_LENGTH, "m")?;
+        sized(None, "shoulder_width", self.shoulder_width, MAX_SEGMENT_LENGTH, "m")?;
         if self.segments.len() != NSEG {
             return Err(err(None, "segments", format!("expected {NSEG} segments, got {}", self.segments.len())));
         }
@@ -146,10 +160,10 @@ impl ParameterSet {
             if s.name != SEGMENT_NAMES[i] {
                 return Err(err(name, "name", format!("expected '{}' at position {i}", SEGMENT_NAMES[i])));
             }
-            positive(name, "mass", s.mass)?;
-            positive(name, "length", s.length)?;
+            sized(name, "mass", s.mass, MAX_SEGMENT_MASS, "kg")?;
+            sized(name, "length", s.length, MAX_SEGMENT_LENGTH, "m")?;
             for (axis, &moment) in ["inertia[x]", "inertia[y]", "inertia[z]"].iter().zip(&s.inertia) {
-                positive(name, axis, moment)?;
+                sized(name, axis, moment, MAX_SEGMENT_INERTIA, "kg m^2")?;
             }
             check_triangle_inequality(s)?;
         }

@@ -5,7 +5,10 @@ use std::collections::BTreeMap;
 
 use super::angles::{joint_quaternion, root_quaternion};
 use crate::curve::fit::check_times;
-use crate::limits::{FLIGHT_TIME_RANGE, MAX_KEYFRAMES, MAX_MOVE_FILE_BYTES};
+use crate::limits::{
+    FLIGHT_TIME_RANGE, MAX_JOINT_ANGLE_DEG, MAX_KEYFRAMES, MAX_MOVE_FILE_BYTES, MAX_ROOT_ANGLE_DEG,
+    MAX_TAKEOFF_POSITION, MAX_TAKEOFF_SPEED,
+};
 use crate::math::{exp_rv, log_rv, rotation_angle_between, Quat, Vec3};
 use crate::model::{joint_index, JOINT_NAMES, NSEG};
 
@@ -161,6 +164,14 @@ impl Move {
         if !finite(&spec.takeoff.com_position) || !finite(&spec.takeoff.com_velocity) {
             return Err(ctx("take-off position and velocity must be finite numbers".into()));
         }
+        let norm = |v: &[f64; 3]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let (p, v) = (norm(&spec.takeoff.com_position), norm(&spec.takeoff.com_velocity));
+        if p > MAX_TAKEOFF_POSITION || v > MAX_TAKEOFF_SPEED {
+            return Err(ctx(format!(
+                "take-off centre of mass {p} m from the origin at {v} m/s; at most {MAX_TAKEOFF_POSITION} m and \
+                 {MAX_TAKEOFF_SPEED} m/s"
+            )));
+        }
         let times: Vec<f64> = spec.keyframes.iter().map(|k| k.t).collect();
         check_times(&times).map_err(|e| ctx(e.to_string()))?;
         if let Some(k) = times.windows(2).position(|w| w[1] - w[0] < MIN_KEYFRAME_GAP) {
@@ -187,6 +198,9 @@ impl Move {
             if !finite(&[r.somersault, r.tilt, r.twist]) {
                 return Err(ctx(format!("keyframe {}: root angles must be finite", k + 1)));
             }
+            if let Some(a) = [r.somersault, r.tilt, r.twist].into_iter().find(|a| a.abs() > MAX_ROOT_ANGLE_DEG) {
+                return Err(ctx(format!("keyframe {}: root angle {a} degrees; at most {MAX_ROOT_ANGLE_DEG}", k + 1)));
+            }
             let mut q = [Quat::identity(); NSEG];
             q[0] = root_quaternion(r.somersault, r.tilt, r.twist);
             for (name, angles) in &kf.joints {
@@ -199,6 +213,12 @@ impl Move {
                 })?;
                 if !finite(angles) {
                     return Err(ctx(format!("keyframe {}: angles of '{name}' must be finite", k + 1)));
+                }
+                if let Some(a) = angles.iter().find(|a| a.abs() > MAX_JOINT_ANGLE_DEG) {
+                    return Err(ctx(format!(
+                        "keyframe {}: '{name}' angle {a} degrees; at most {MAX_JOINT_ANGLE_DEG}",
+                        k + 1
+                    )));
                 }
                 q[i] = joint_quaternion(i, *angles);
             }
