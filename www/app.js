@@ -11,7 +11,7 @@ import { language, setLanguage, t } from "./i18n.js";
 import { NumbersPanel } from "./numbers.js";
 import { Playback } from "./playback.js";
 import { decodeState, defaultState } from "./share.js";
-import { persist, Store, shownViews, startingDoc } from "./state.js";
+import { optimiseOnLoad, persist, Store, shownViews, startingDoc } from "./state.js";
 import { TakeoffPanel } from "./takeoff.js";
 import { View3D } from "./view3d.js";
 
@@ -82,7 +82,13 @@ async function load(doc) {
   await evaluate();
   page.panels.design?.reset();
   store.set({ doc });
-  if (doc.optimized) await optimise();
+  if (optimiseOnLoad(doc, spec)) await optimise();
+  else if (doc.optimized) {
+    store.editDoc((d) => {
+      d.optimized = false;
+    });
+    message(`${t("optimise_not_started")} (${spec.keyframes.length} ${t("keyframes")})`, "info");
+  }
 }
 
 async function loadOrDefault(doc) {

@@ -92,6 +92,15 @@ export async function startingDoc(hash, storage) {
   return { doc: defaultState() };
 }
 
+// Most keyframes of a move that a link or a reload may optimise on its own (the heaviest shipped move, M7, has 13;
+// each keyframe adds about 43 variables and the cost of an iteration grows faster than that).
+export const AUTO_OPTIMISE_MAX_KEYFRAMES = 16;
+
+// Whether loading this doc may start its optimisation without the user pressing Optimise.
+export function optimiseOnLoad(doc, spec) {
+  return doc.optimized === true && spec.keyframes.length <= AUTO_OPTIMISE_MAX_KEYFRAMES;
+}
+
 // Which motions the view may show, given what has been computed.
 export function allowedShows(s) {
   const haveAfter = !!(s.after || s.live);

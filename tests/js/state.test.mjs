@@ -2,7 +2,17 @@
 import assert from "node:assert/strict";
 import { test } from "node:test";
 import { defaultState, encodeState } from "../../www/share.js";
-import { allowedShows, initialSession, persist, STORAGE_KEY, Store, shownViews, startingDoc } from "../../www/state.js";
+import {
+  AUTO_OPTIMISE_MAX_KEYFRAMES,
+  allowedShows,
+  initialSession,
+  optimiseOnLoad,
+  persist,
+  STORAGE_KEY,
+  Store,
+  shownViews,
+  startingDoc,
+} from "../../www/state.js";
 
 class MemoryStorage {
   constructor() {
@@ -137,4 +147,13 @@ test("the motion on show and the one beside it", () => {
   s.capture = view("capture");
   s.show = "capture";
   assert.deepEqual(shownViews(s), [s.capture, s.before.view]);
+});
+
+test("a link optimises on load only a move within the budget; a larger one waits for Optimise", () => {
+  const spec = (n) => ({ keyframes: Array.from({ length: n }, (_, i) => ({ t: i })) });
+  const doc = { ...defaultState(), optimized: true };
+  assert.equal(optimiseOnLoad(doc, spec(13)), true, "M7's size");
+  assert.equal(optimiseOnLoad(doc, spec(AUTO_OPTIMISE_MAX_KEYFRAMES)), true);
+  assert.equal(optimiseOnLoad(doc, spec(AUTO_OPTIMISE_MAX_KEYFRAMES + 1)), false);
+  assert.equal(optimiseOnLoad({ ...doc, optimized: false }, spec(5)), false);
 });
