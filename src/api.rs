@@ -172,12 +172,7 @@ pub fn model_choice(model: Option<&str>, epsilon: Option<f64>) -> Result<ModelCh
         ("paper", None) => Ok(ModelChoice::Paper),
         ("paper", Some(_)) => Err("epsilon applies to the classic model only".into()),
         ("classic", e) => {
-            let epsilon = e.unwrap_or(DEFAULT_EPSILON);
-            if epsilon.is_finite() && epsilon > 0.0 {
-                Ok(ModelChoice::Classic { epsilon })
-            } else {
-                Err(format!("epsilon must be a positive number, got {epsilon}"))
-            }
+            Ok(ModelChoice::Classic { epsilon: crate::optimize::run::check_epsilon(e.unwrap_or(DEFAULT_EPSILON))? })
         }
         (other, _) => Err(format!("model must be one of {}, got '{other}'", MODEL_NAMES.join(", "))),
     }

@@ -10,7 +10,7 @@ import { ForcesPanel } from "./forces.js";
 import { language, setLanguage, t } from "./i18n.js";
 import { NumbersPanel } from "./numbers.js";
 import { Playback } from "./playback.js";
-import { decodeState, defaultState } from "./share.js";
+import { decodeState, defaultState, validEpsilon } from "./share.js";
 import { optimiseOnLoad, persist, Store, shownViews, startingDoc } from "./state.js";
 import { TakeoffPanel } from "./takeoff.js";
 import { View3D } from "./view3d.js";
@@ -229,7 +229,7 @@ function wireTopBar() {
   });
   $("epsilon").addEventListener("change", () => {
     const e = Number($("epsilon").value);
-    if (e > 0 && Number.isFinite(e)) {
+    if (validEpsilon(e)) {
       store.editDoc((d) => {
         d.options.epsilon = e;
       });

@@ -60,6 +60,11 @@ export async function encodeState(state) {
 }
 
 // Checks the shape of a decoded state; returns a message or null. The worker checks the contents (move, body).
+// The classic model's bound as the page accepts it (the core checks the same rule again: optimize::run::check_epsilon).
+export function validEpsilon(e) {
+  return typeof e === "number" && Number.isFinite(e) && e > 0;
+}
+
 export function checkState(s) {
   if (typeof s !== "object" || s === null || Array.isArray(s)) return "the link's state is not an object";
   if (s.v !== LINK_VERSION) return `the link has version ${s.v}; this page reads version ${LINK_VERSION}`;
@@ -72,8 +77,7 @@ export function checkState(s) {
   if (typeof o !== "object" || o === null) return "the link has no options";
   if (o.model !== "paper" && o.model !== "classic")
     return `the link's model must be paper or classic, got ${JSON.stringify(o.model)}`;
-  if (typeof o.epsilon !== "number" || !(o.epsilon > 0) || !Number.isFinite(o.epsilon))
-    return "the link's epsilon must be a positive number";
+  if (!validEpsilon(o.epsilon)) return "the link's epsilon must be a positive number";
   if (typeof s.optimized !== "boolean") return "the link's optimised flag must be true or false";
   // Added within version 1 (older links lack it): a second body to compare.
   if (s.compare !== undefined && s.compare !== null && (typeof s.compare !== "object" || Array.isArray(s.compare))) {

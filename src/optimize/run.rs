@@ -63,6 +63,15 @@ pub struct OptimizeResult {
     pub after: Motion<f64>,
 }
 
+/// The classic model's bound on the root wrench must be a positive finite number (the one place that says so).
+pub fn check_epsilon(epsilon: f64) -> Result<f64, String> {
+    if epsilon.is_finite() && epsilon > 0.0 {
+        Ok(epsilon)
+    } else {
+        Err(format!("epsilon must be a positive number, got {epsilon}"))
+    }
+}
+
 fn status_name(s: Status) -> &'static str {
     match s {
         Status::Converged => "converged",
@@ -93,9 +102,7 @@ pub fn optimize_move(
             (solve(&model, start, options, progress), size.variables, size.constraints, "paper", None, None)
         }
         ModelChoice::Classic { epsilon } => {
-            if !(epsilon.is_finite() && epsilon > 0.0) {
-                return Err(format!("epsilon must be a positive number, got {epsilon}"));
-            }
+            check_epsilon(epsilon)?;
             let model = ClassicModel::new(m, body, &before, epsilon);
             let n = m.keyframe_count();
             let constraints = (crate::model::NSEG + 3) * n + node_indices(n, SUBINTERVALS).count();
