@@ -21,7 +21,7 @@ use crate::view::{capture_view, view_data, ViewData};
 
 /// Default number of trajectory samples in a response.
 pub const DEFAULT_SAMPLES: usize = 101;
-pub use crate::limits::{MAX_BVH_BYTES, MAX_SAMPLES};
+use crate::limits::{MAX_BVH_BYTES, MAX_SAMPLES};
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct MoveEntry {

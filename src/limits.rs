@@ -17,6 +17,10 @@ pub const MAX_KEYFRAMES: usize = 100;
 pub const FLIGHT_TIME_RANGE: (f64, f64) = (0.1, 10.0);
 /// Most samples of a motion a request may ask for.
 pub const MAX_SAMPLES: usize = 100_000;
+/// Most solver iterations one command-line run may ask for (each costs a fraction of a second to a few seconds).
+pub const MAX_ITERATIONS: usize = 100_000;
+/// Most trials per move and model of the robustness study.
+pub const MAX_TRIALS: usize = 1000;
 /// Frame rates of a BVH export (frames per second), both ends included.
 pub const BVH_FPS_RANGE: (f64, f64) = (1.0, 1000.0);
 /// Largest mass of one segment (kg): several times a heavy athlete's trunk, far below where sums overflow.

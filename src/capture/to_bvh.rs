@@ -14,7 +14,7 @@ use crate::motion::Motion;
 pub const BVH_UNITS_PER_METRE: f64 = 100.0;
 /// Frame rate of an export unless asked otherwise (frames per second).
 pub const DEFAULT_BVH_FPS: f64 = 60.0;
-pub use crate::limits::BVH_FPS_RANGE as FPS_RANGE;
+use crate::limits::BVH_FPS_RANGE;
 
 const ROTATIONS: [Channel; 3] = [Channel::Xrotation, Channel::Zrotation, Channel::Yrotation];
 
@@ -53,8 +53,9 @@ pub fn skeleton(params: &ParameterSet, body: &Body) -> Vec<Joint> {
 
 /// Frame count and frame time for a flight at about `fps` frames per second, ending exactly at landing.
 pub fn frame_grid(flight_time: f64, fps: f64) -> Result<(usize, f64), String> {
-    if !(fps.is_finite() && (FPS_RANGE.0..=FPS_RANGE.1).contains(&fps)) {
-        return Err(format!("frame rate must be from {} to {} frames per second, got {fps}", FPS_RANGE.0, FPS_RANGE.1));
+    let (lo, hi) = BVH_FPS_RANGE;
+    if !(fps.is_finite() && (lo..=hi).contains(&fps)) {
+        return Err(format!("frame rate must be from {lo} to {hi} frames per second, got {fps}"));
     }
     let frames = (flight_time * fps).round() + 1.0;
     if !(frames.is_finite() && frames <= crate::bvh::MAX_FRAMES as f64) {

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Instant;
 
-use salto::limits::{MAX_MOVE_FILE_BYTES, MAX_PARAMS_FILE_BYTES};
+use salto::limits::{MAX_ITERATIONS, MAX_MOVE_FILE_BYTES, MAX_PARAMS_FILE_BYTES};
 use salto::model::{Body, ParameterSet};
 use salto::motion::{library_move, Motion, Move};
 use salto::optimize::run::{DEFAULT_MAX_ITERATIONS, DEFAULT_TIME_BUDGET};
@@ -40,9 +40,6 @@ impl ParamsArg {
         self.params.as_deref().map_or_else(|| Ok(ParameterSet::default()), read_params)
     }
 }
-
-/// Most iterations a command line run may ask for (each costs at most a fraction of a second to a few seconds).
-const MAX_ITERATIONS: usize = 100_000;
 
 /// `--max-iter N`, for the commands that optimise.
 #[derive(clap::Args)]
@@ -117,8 +114,8 @@ pub fn load_move(name: &str) -> Result<Move, Failure> {
 }
 
 /// Body and keyframe-interpolated motion for a move.
-pub fn setup(params: &ParamsArg, move_name: &str) -> Result<(Move, Body, Motion<f64>), Failure> {
-    let body = make_body(&params.load()?)?;
+pub fn setup(params: &ParameterSet, move_name: &str) -> Result<(Move, Body, Motion<f64>), Failure> {
+    let body = make_body(params)?;
     let m = load_move(move_name)?;
     let motion = Motion::interpolate(&m, &body).or_else(fail)?;
     Ok((m, body, motion))

@@ -3,7 +3,8 @@
 use std::path::PathBuf;
 
 use salto::analysis::{compare_loads, joint_by_name, joint_load, LoadSample, LoadSummary};
-use salto::api::{DEFAULT_SAMPLES, MAX_SAMPLES};
+use salto::api::DEFAULT_SAMPLES;
+use salto::limits::MAX_SAMPLES;
 use salto::model::SEGMENT_NAMES;
 use salto::motion::Motion;
 use salto::optimize::run::optimize_paper;

@@ -16,7 +16,7 @@ pub struct Args {
 }
 
 pub fn run(a: &Args) -> Result<(), Failure> {
-    let (m, body, motion) = setup(&a.params, &a.move_name)?;
+    let (m, body, motion) = setup(&a.params.load()?, &a.move_name)?;
     let r = eval_report(&m, &body, &motion);
     if a.json {
         print_json(&r);

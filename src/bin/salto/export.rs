@@ -1,8 +1,9 @@
 //! `salto export`: the body and the sampled motion as JSON (salto-trajectory/1), or the motion as BVH.
 
-use salto::api::{DEFAULT_SAMPLES, MAX_SAMPLES};
+use salto::api::DEFAULT_SAMPLES;
 use salto::capture::to_bvh::{motion_to_bvh, DEFAULT_BVH_FPS};
 use salto::io::export_trajectory;
+use salto::limits::MAX_SAMPLES;
 use salto::optimize::run::optimize_paper;
 
 use crate::common::{
@@ -35,13 +36,14 @@ pub struct Args {
 }
 
 pub fn run(a: &Args) -> Result<(), Failure> {
-    let (m, body, mut motion) = setup(&a.params, &a.move_name)?;
+    let params = a.params.load()?;
+    let (m, body, mut motion) = setup(&params, &a.move_name)?;
     if a.optimized {
         motion = optimize_paper(&m, &body, &a.iterations.options(), &mut print_progress).or_else(fail)?.after;
     }
     if a.bvh {
         let fps = a.fps.unwrap_or(DEFAULT_BVH_FPS);
-        print!("{}", motion_to_bvh(&a.params.load()?, &body, &motion, fps).or_else(usage)?);
+        print!("{}", motion_to_bvh(&params, &body, &motion, fps).or_else(usage)?);
     } else {
         print_json(&export_trajectory(&m.spec.id, &body, &motion, a.samples));
     }

@@ -50,7 +50,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let stem = a.file.file_stem().and_then(|s| s.to_str()).unwrap_or("capture");
     let params = match a.params.params {
         None => None,
-        Some(_) => Some(serde_json::from_str(&a.params.load()?.to_json()).or_else(|e| fail(e.to_string()))?),
+        Some(_) => Some(serde_json::to_value(a.params.load()?).or_else(|e| fail(e.to_string()))?),
     };
     let options = ImportOptions {
         map,

@@ -4,10 +4,10 @@ use salto::optimize::robustness::{robustness, RobustnessRow};
 use serde::Serialize;
 
 use crate::common::{fail, options_with, print_json, whole_number, Failure, IterArg};
+use salto::limits::MAX_TRIALS;
 
 /// Trials per move and model by default (7 moves x 3 models: a few minutes).
 const DEFAULT_TRIALS: usize = 2;
-const MAX_TRIALS: usize = 1000;
 const DEFAULT_SEED: u64 = 2008;
 
 #[derive(clap::Args)]
