@@ -1,17 +1,21 @@
-//! Reverse-mode derivatives of the root wrench ([`super::root_wrench()`]) with respect to every joint's
-//! state and the centre-of-mass path's acceleration: one forward pass, then one reverse sweep per wrench component.
+//! Reverse-mode derivatives of the root wrench ([`super::root_wrench()`]) with respect to every joint's state and
+//! the centre-of-mass path's acceleration: the primal fills a [`Workspace`] once, then one reverse sweep per wrench
+//! component reads it.
 //!
-//! The forward computation (root at rest, see `root_wrench`): rotations R_i = R(q_i), world rotations W_i; spatial
-//! velocities and the gravity-free accelerations from the root outwards; the centre of mass's acceleration c_a; the
-//! shift s = a_path - c_a - g added to every segment's linear acceleration as W_i^T s; the segments' net forces
-//! f_i = I_i a_i + v_i x* I_i v_i summed from the leaves; the output (W_0 F_0.lin, W_0 F_0.ang). Each reverse sweep
-//! retraces these steps backwards with the chain rule (one line per forward term, named after it). A joint's
+//! The sweep retraces `root_wrench` backwards, one block per primal function and one line per primal line, in the
+//! same spatial vocabulary: `backward_pass` (output, accumulation, net forces), `shift_accelerations`, the shift
+//! s = a_path - c_a - g, `centre_of_mass`, `forward_pass` leaves first. Each primal operation has its adjoint
+//! method beside it in [`crate::spatial`]; cotangents of motion vectors are force vectors and vice versa. A joint's
 //! rotation is differentiated as a body-frame perturbation q exp(delta): its gradient is vee(R^T Rbar - Rbar^T R).
 //! Checked against dual numbers in the tests.
 
+use super::kinematics::point_acceleration;
+use super::rnea::{backward_pass, Workspace, Wrench};
+use super::root_wrench::{rest_pass, shift_accelerations};
 use super::state::JointState;
-use crate::math::{rotation_matrix, Mat3, Vec3};
+use crate::math::{Mat3, Vec3};
 use crate::model::{Body, NSEG, PARENT};
+use crate::spatial::{Force, Motion};
 
 /// Gradient of one scalar output with respect to the inputs of the root wrench.
 #[derive(Clone, Copy, Debug, Default)]
@@ -24,221 +28,139 @@ pub struct StateGradient {
     pub path_acceleration: Vec3<f64>,
 }
 
-/// Intermediate values of the forward pass, kept for the reverse sweeps.
-#[derive(Clone, Debug)]
-struct Tape {
-    rot: [Mat3<f64>; NSEG],
-    world: [Mat3<f64>; NSEG],
-    va: [Vec3<f64>; NSEG],
-    vl: [Vec3<f64>; NSEG],
-    aa: [Vec3<f64>; NSEG],
-    /// Linear acceleration before the shift.
-    al: [Vec3<f64>; NSEG],
-    /// After the shift.
-    al_shifted: [Vec3<f64>; NSEG],
-    acc: [Vec3<f64>; NSEG],
+/// What the primal overwrites or derives and every sweep reads: the accelerations before the shift, the shift,
+/// and each segment's momentum and centre-of-mass acceleration.
+struct Primal {
+    a_rest: [Motion<f64>; NSEG],
     shift: Vec3<f64>,
-    pa: [Vec3<f64>; NSEG],
-    pl: [Vec3<f64>; NSEG],
-    /// Forces after the backward accumulation.
-    fa: [Vec3<f64>; NSEG],
-    fl: [Vec3<f64>; NSEG],
+    momentum: [Force<f64>; NSEG],
+    com_acceleration: [Vec3<f64>; NSEG],
 }
 
-fn zeros3() -> [Vec3<f64>; NSEG] {
-    [Vec3::zeros(); NSEG]
-}
-
-/// The root wrench `[fx, fy, fz, mx, my, mz]` (as `root_wrench`) and the gradient of each component.
+/// The root wrench `[fx, fy, fz, mx, my, mz]` (as `root_wrench`) and the gradient of each component. `ws` is
+/// scratch: it holds the primal's kinematics and joint forces afterwards.
 pub fn root_wrench_gradients(
     body: &Body<f64>,
     joints: &[JointState<f64>; NSEG],
     path_acceleration: &Vec3<f64>,
+    ws: &mut Workspace<f64>,
 ) -> ([f64; 6], [StateGradient; 6]) {
-    let t = forward(body, joints, path_acceleration);
-    let out = [t.world[0] * t.fl[0], t.world[0] * t.fa[0]];
-    let value = [out[0].x, out[0].y, out[0].z, out[1].x, out[1].y, out[1].z];
+    // The primal, as `root_wrench`, keeping the accelerations the shift overwrites.
+    let (_, [_, _, ca]) = rest_pass(body, *joints, ws);
+    let a_rest = ws.kin.a;
+    let shift = path_acceleration - ca - body.gravity;
+    shift_accelerations(&shift, &mut ws.kin);
+    let wrench = backward_pass(body, ws);
+    let momentum = std::array::from_fn(|i| body.spatial_inertia[i].mul(&ws.kin.v[i]));
+    let com_acceleration = std::array::from_fn(|i| point_acceleration(&ws.kin.v[i], &a_rest[i], &body.com[i]));
+    let primal = Primal { a_rest, shift, momentum, com_acceleration };
     let grads = std::array::from_fn(|k| {
-        let mut gf = Vec3::zeros();
-        let mut gn = Vec3::zeros();
+        let mut out_bar = Wrench { force: Vec3::zeros(), moment: Vec3::zeros() };
         if k < 3 {
-            gf[k] = 1.0;
+            out_bar.force[k] = 1.0;
         } else {
-            gn[k - 3] = 1.0;
+            out_bar.moment[k - 3] = 1.0;
         }
-        reverse(body, joints, &t, &gf, &gn)
+        reverse(body, joints, ws, &primal, &out_bar)
     });
-    (value, grads)
+    (wrench.to_array(), grads)
 }
 
-fn forward(body: &Body<f64>, joints: &[JointState<f64>; NSEG], path_acceleration: &Vec3<f64>) -> Tape {
-    let mut t = Tape {
-        rot: [Mat3::identity(); NSEG],
-        world: [Mat3::identity(); NSEG],
-        va: zeros3(),
-        vl: zeros3(),
-        aa: zeros3(),
-        al: zeros3(),
-        al_shifted: zeros3(),
-        acc: zeros3(),
-        shift: Vec3::zeros(),
-        pa: zeros3(),
-        pl: zeros3(),
-        fa: zeros3(),
-        fl: zeros3(),
-    };
-    for i in 0..NSEG {
-        let j = &joints[i];
-        t.rot[i] = rotation_matrix(&j.q);
-        match PARENT[i] {
-            None => {
-                t.world[i] = t.rot[i];
-                t.va[i] = j.omega;
-                t.aa[i] = j.omega_dot;
-            }
-            Some(p) => {
-                let (e, r) = (t.rot[i].transpose(), body.joint_offset[i]);
-                t.world[i] = t.world[p] * t.rot[i];
-                t.va[i] = e * t.va[p] + j.omega;
-                t.vl[i] = e * (t.vl[p] - r.cross(&t.va[p]));
-                t.aa[i] = e * t.aa[p] + j.omega_dot + t.va[i].cross(&j.omega);
-                t.al[i] = e * (t.al[p] - r.cross(&t.aa[p])) + t.vl[i].cross(&j.omega);
-            }
-        }
-    }
-    let mut ca = Vec3::zeros();
-    for i in 0..NSEG {
-        let (va, c) = (t.va[i], body.com[i]);
-        t.acc[i] = t.al[i] + va.cross(&t.vl[i]) + t.aa[i].cross(&c) + va.cross(&va.cross(&c));
-        ca += t.world[i] * t.acc[i] * (body.mass[i] / body.total_mass);
-    }
-    t.shift = path_acceleration - ca - body.gravity;
-    for i in 0..NSEG {
-        t.al_shifted[i] = t.al[i] + t.world[i].transpose() * t.shift;
-        let s = &body.spatial_inertia[i];
-        let (va, vl, aa, al) = (t.va[i], t.vl[i], t.aa[i], t.al_shifted[i]);
-        t.pa[i] = s.i_origin * va + s.h.cross(&vl);
-        t.pl[i] = vl * s.mass - s.h.cross(&va);
-        t.fa[i] = s.i_origin * aa + s.h.cross(&al) + va.cross(&t.pa[i]) + vl.cross(&t.pl[i]);
-        t.fl[i] = al * s.mass - s.h.cross(&aa) + va.cross(&t.pl[i]);
-    }
-    for i in (1..NSEG).rev() {
-        let p = PARENT[i].expect("non-root");
-        let (rot, r) = (t.rot[i], body.joint_offset[i]);
-        let lin = rot * t.fl[i];
-        t.fa[p] += rot * t.fa[i] + r.cross(&lin);
-        t.fl[p] += lin;
-    }
-    t
-}
-
-/// One reverse sweep for the output cotangent (force part `gf`, moment part `gn`, world axes).
+/// One reverse sweep for the cotangent `out_bar` of the root wrench (world axes).
 fn reverse(
     body: &Body<f64>,
     joints: &[JointState<f64>; NSEG],
-    t: &Tape,
-    gf: &Vec3<f64>,
-    gn: &Vec3<f64>,
+    ws: &Workspace<f64>,
+    primal: &Primal,
+    out_bar: &Wrench<f64>,
 ) -> StateGradient {
-    let mut rot_bar = [Mat3::zeros(); NSEG];
-    let mut world_bar = [Mat3::zeros(); NSEG];
-    let (mut fa_bar, mut fl_bar) = (zeros3(), zeros3());
-    // Output: (W_0 F_0.lin, W_0 F_0.ang).
-    fl_bar[0] = t.world[0].transpose() * gf;
-    fa_bar[0] = t.world[0].transpose() * gn;
-    world_bar[0] += gf * t.fl[0].transpose() + gn * t.fa[0].transpose();
-    // Backward accumulation F_p += (R F_i.ang + r x R F_i.lin, R F_i.lin), parents first in reverse.
+    let k = &ws.kin;
+    let mut g = StateGradient::default();
+    // Cotangents of each segment's joint transform rotation E_i, world rotation W_i, net force, velocity and
+    // acceleration.
+    let mut e_bar = [Mat3::zeros(); NSEG];
+    let mut w_bar = [Mat3::zeros(); NSEG];
+    let mut f_bar = [Motion::zero(); NSEG];
+    let mut v_bar = [Force::zero(); NSEG];
+    let mut a_bar = [Force::zero(); NSEG];
+
+    // backward_pass, output: (W_0 f_0.lin, W_0 f_0.ang).
+    let w0 = &k.rot_world[0];
+    f_bar[0] = Motion::new(w0.tr_mul(&out_bar.moment), w0.tr_mul(&out_bar.force));
+    w_bar[0] += out_bar.force * ws.f[0].lin.transpose() + out_bar.moment * ws.f[0].ang.transpose();
+    // backward_pass, accumulation f_p += X_i^T f_i, run from the root outwards.
     for i in 1..NSEG {
-        let p = PARENT[i].expect("non-root");
-        let (rot, r) = (t.rot[i], body.joint_offset[i]);
-        let (ya, yl) = (fa_bar[p], fl_bar[p]);
-        let ya_x_r = ya.cross(&r);
-        fa_bar[i] += rot.transpose() * ya;
-        fl_bar[i] += rot.transpose() * (yl + ya_x_r);
-        rot_bar[i] += ya * t.fa[i].transpose() + (ya_x_r + yl) * t.fl[i].transpose();
+        let p = PARENT[i].expect("non-root segments have parents");
+        let y = f_bar[p];
+        f_bar[i] += k.x_parent[i].inv_apply_force_adjoint(&ws.f[i], &y, &mut e_bar[i]);
     }
-    let (mut va_bar, mut vl_bar, mut aa_bar, mut al_bar) = (zeros3(), zeros3(), zeros3(), zeros3());
+    // backward_pass, net forces f_i = I_i a_i + v_i x* (I_i v_i).
+    for i in 0..NSEG {
+        let inertia = &body.spatial_inertia[i];
+        a_bar[i] += inertia.mul_adjoint(&f_bar[i]);
+        let (v_cross, momentum_bar) = k.v[i].cross_force_adjoint(&primal.momentum[i], &f_bar[i]);
+        v_bar[i] += v_cross + inertia.mul_adjoint(&momentum_bar);
+    }
+    // shift_accelerations: a_i.lin += W_i^T s.
     let mut shift_bar = Vec3::zeros();
     for i in 0..NSEG {
-        let s = &body.spatial_inertia[i];
-        let (va, vl) = (t.va[i], t.vl[i]);
-        let (fa, fl) = (fa_bar[i], fl_bar[i]);
-        // Net force: fa = I aa + h x al' + va x pa + vl x pl;  fl = m al' - h x aa + va x pl.
-        aa_bar[i] += s.i_origin * fa + s.h.cross(&fl);
-        let al_s_bar = fa.cross(&s.h) + fl * s.mass;
-        let pa_bar = fa.cross(&va);
-        let pl_bar = fa.cross(&vl) + fl.cross(&va);
-        va_bar[i] += t.pa[i].cross(&fa) + t.pl[i].cross(&fl);
-        vl_bar[i] += t.pl[i].cross(&fa);
-        // Momentum: pa = I va + h x vl;  pl = m vl - h x va.
-        va_bar[i] += s.i_origin * pa_bar + s.h.cross(&pl_bar);
-        vl_bar[i] += pa_bar.cross(&s.h) + pl_bar * s.mass;
-        // Shift: al' = al + W^T s.
-        al_bar[i] += al_s_bar;
-        shift_bar += t.world[i] * al_s_bar;
-        world_bar[i] += t.shift * al_s_bar.transpose();
+        shift_bar += k.rot_world[i] * a_bar[i].lin;
+        w_bar[i] += primal.shift * a_bar[i].lin.transpose();
     }
-    // shift = a_path - c_a - g;  c_a = sum (m_i / M) W_i acc_i.
-    let path_bar = shift_bar;
+    // root_wrench: s = a_path - c_a - g.
+    g.path_acceleration = shift_bar;
     let ca_bar = -shift_bar;
+    // centre_of_mass: c_a = sum_i (m_i / M) W_i acc_i with acc_i = point_acceleration(v_i, a_i, c_i).
     for i in 0..NSEG {
-        let w = body.mass[i] / body.total_mass;
-        world_bar[i] += ca_bar * t.acc[i].transpose() * w;
-        let acc_bar = t.world[i].transpose() * ca_bar * w;
-        // acc = al + va x vl + aa x c + va x (va x c).
-        let (va, vl, c) = (t.va[i], t.vl[i], body.com[i]);
-        al_bar[i] += acc_bar;
-        va_bar[i] += vl.cross(&acc_bar) + acc_bar * va.dot(&c) + c * va.dot(&acc_bar) - va * (2.0 * c.dot(&acc_bar));
-        vl_bar[i] += acc_bar.cross(&va);
-        aa_bar[i] += c.cross(&acc_bar);
+        let share = body.mass[i] / body.total_mass;
+        let (v, c) = (&k.v[i], &body.com[i]);
+        w_bar[i] += ca_bar * primal.com_acceleration[i].transpose() * share;
+        let acc_bar = k.rot_world[i].tr_mul(&ca_bar) * share;
+        let (v_point, a_point) = point_acceleration_adjoint(v, c, &acc_bar);
+        v_bar[i] += v_point;
+        a_bar[i] += a_point;
     }
-    let mut g = StateGradient::default();
-    // Accelerations, leaves first: aa_i = E aa_p + wd_i + va_i x w_i;  al_i = E (al_p - r x aa_p) + vl_i x w_i.
+    // forward_pass, leaves first (a segment's cotangents are complete once its children are done).
     for i in (1..NSEG).rev() {
-        let p = PARENT[i].expect("non-root");
-        let (rot, r, w) = (t.rot[i], body.joint_offset[i], joints[i].omega);
-        let (ab, lb) = (aa_bar[i], al_bar[i]);
-        g.omega_dot[i] += ab;
-        aa_bar[p] += rot * ab;
-        rot_bar[i] += t.aa[p] * ab.transpose();
-        va_bar[i] += w.cross(&ab);
-        g.omega[i] += ab.cross(&t.va[i]);
-        let u = t.al[p] - r.cross(&t.aa[p]);
-        let u_bar = rot * lb;
-        rot_bar[i] += u * lb.transpose();
-        al_bar[p] += u_bar;
-        aa_bar[p] += r.cross(&u_bar);
-        vl_bar[i] += w.cross(&lb);
-        g.omega[i] += lb.cross(&t.vl[i]);
+        let p = PARENT[i].expect("non-root segments have parents");
+        let x = &k.x_parent[i];
+        let joint_v = Motion::new(joints[i].omega, Vec3::zeros());
+        // a_i = X_i a_p + (wd_i, 0) + v_i x (w_i, 0).
+        let y = a_bar[i];
+        g.omega_dot[i] += y.ang;
+        let (v_cross, joint_v_bar) = k.v[i].cross_motion_adjoint(&joint_v, &y);
+        v_bar[i] += v_cross;
+        g.omega[i] += joint_v_bar.ang;
+        a_bar[p] += x.apply_motion_adjoint(&primal.a_rest[p], &y, &mut e_bar[i]);
+        // v_i = X_i v_p + (w_i, 0).
+        let y = v_bar[i];
+        g.omega[i] += y.ang;
+        v_bar[p] += x.apply_motion_adjoint(&k.v[p], &y, &mut e_bar[i]);
+        // W_i = W_p R_i with R_i = E_i^T.
+        w_bar[p] += w_bar[i] * x.e;
+        let r_bar = k.rot_world[p].tr_mul(&w_bar[i]) + e_bar[i].transpose();
+        g.rotation[i] = rotation_gradient(&x.e.transpose(), &r_bar);
     }
-    g.omega_dot[0] += aa_bar[0];
-    // Velocities, leaves first: va_i = E va_p + w_i;  vl_i = E (vl_p - r x va_p).
-    for i in (1..NSEG).rev() {
-        let p = PARENT[i].expect("non-root");
-        let (rot, r) = (t.rot[i], body.joint_offset[i]);
-        g.omega[i] += va_bar[i];
-        va_bar[p] += rot * va_bar[i];
-        rot_bar[i] += t.va[p] * va_bar[i].transpose();
-        let u = t.vl[p] - r.cross(&t.va[p]);
-        let u_bar = rot * vl_bar[i];
-        rot_bar[i] += u * vl_bar[i].transpose();
-        vl_bar[p] += u_bar;
-        va_bar[p] += r.cross(&u_bar);
-    }
-    g.omega[0] += va_bar[0];
-    // World rotations, leaves first: W_i = W_p R_i.
-    for i in (1..NSEG).rev() {
-        let p = PARENT[i].expect("non-root");
-        world_bar[p] += world_bar[i] * t.rot[i].transpose();
-        rot_bar[i] += t.world[p].transpose() * world_bar[i];
-    }
-    rot_bar[0] += world_bar[0];
-    for i in 0..NSEG {
-        let m = t.rot[i].transpose() * rot_bar[i];
-        g.rotation[i] = Vec3::new(m[(2, 1)] - m[(1, 2)], m[(0, 2)] - m[(2, 0)], m[(1, 0)] - m[(0, 1)]);
-    }
-    g.path_acceleration = path_bar;
+    // forward_pass, root: v_0 = (w_0, 0), a_0 = (wd_0, 0) at rest, W_0 = R_0.
+    g.omega_dot[0] += a_bar[0].ang;
+    g.omega[0] += v_bar[0].ang;
+    g.rotation[0] = rotation_gradient(&k.rot_world[0], &w_bar[0]);
     g
+}
+
+/// Reverse of [`point_acceleration`] (the point `c` is body data): the cotangents of `v` and `a` for the result's
+/// cotangent `y`.
+fn point_acceleration_adjoint(v: &Motion<f64>, c: &Vec3<f64>, y: &Vec3<f64>) -> (Force<f64>, Force<f64>) {
+    // acc = a.lin + w x v.lin + a.ang x c + w x (w x c), and w x (w x c) = w (w . c) - c (w . w).
+    let w = v.ang;
+    let w_bar = v.lin.cross(y) + y * w.dot(c) + c * w.dot(y) - w * (2.0 * c.dot(y));
+    (Force { ang: w_bar, lin: y.cross(&w) }, Force { ang: c.cross(y), lin: *y })
+}
+
+/// The gradient with respect to a body-frame perturbation R exp(delta) from the cotangent `r_bar` of R.
+fn rotation_gradient(r: &Mat3<f64>, r_bar: &Mat3<f64>) -> Vec3<f64> {
+    let m = r.tr_mul(r_bar);
+    Vec3::new(m[(2, 1)] - m[(1, 2)], m[(0, 2)] - m[(2, 0)], m[(1, 0)] - m[(0, 1)])
 }
 
 #[cfg(test)]
@@ -267,7 +189,8 @@ mod tests {
         let body = Body::new(&ParameterSet::default()).unwrap();
         let bd: Body<Dual64> = body.cast();
         let (joints, acc) = state(12345);
-        let (value, grads) = root_wrench_gradients(&body, &joints, &acc);
+        let mut primal_ws = crate::dynamics::Workspace::default();
+        let (value, grads) = root_wrench_gradients(&body, &joints, &acc, &mut primal_ws);
         let lift = |j: &JointState<f64>| JointState {
             q: Quat::from(j.q.coords.map(Dual64::from)),
             omega: j.omega.map(Dual64::from),

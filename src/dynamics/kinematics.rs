@@ -79,11 +79,9 @@ pub fn forward_pass<T: Real>(body: &Body<T>, s: &MotionSample<T>, gravity: Gravi
 pub fn centre_of_mass<T: Real>(body: &Body<T>, k: &Kinematics<T>) -> [Vec3<T>; 3] {
     let mut out = [Vec3::zeros(); 3];
     for i in 0..NSEG {
-        let (v, a, c) = (&k.v[i], &k.a[i], &body.com[i]);
-        let w = v.ang;
-        let vel = v.lin + w.cross(c);
-        // Classical acceleration of a body-fixed point (Featherstone eq. 2.29 rearranged).
-        let acc = a.lin + w.cross(&v.lin) + a.ang.cross(c) + w.cross(&w.cross(c));
+        let (v, c) = (&k.v[i], &body.com[i]);
+        let vel = v.lin + v.ang.cross(c);
+        let acc = point_acceleration(v, &k.a[i], c);
         let rot = &k.rot_world[i];
         let m = body.mass[i];
         out[0] += (k.pos_world[i] + rot * c) * m;
@@ -91,4 +89,11 @@ pub fn centre_of_mass<T: Real>(body: &Body<T>, k: &Kinematics<T>) -> [Vec3<T>; 3
         out[2] += rot * acc * m;
     }
     out.map(|x| x / body.total_mass)
+}
+
+/// Classical acceleration (segment axes) of the body-fixed point `c` of a segment with spatial velocity `v` and
+/// spatial acceleration `a` (Featherstone eq. 2.29 rearranged).
+pub fn point_acceleration<T: Real>(v: &Motion<T>, a: &Motion<T>, c: &Vec3<T>) -> Vec3<T> {
+    let w = v.ang;
+    a.lin + w.cross(&v.lin) + a.ang.cross(c) + w.cross(&w.cross(c))
 }

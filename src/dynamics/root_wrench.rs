@@ -1,7 +1,7 @@
 //! The root's residual wrench in one kinematics pass, the quantity Newton's law asks to vanish in flight, and the
 //! rest pass it shares with the root translation. Its reverse-mode derivatives are [`super::adjoint`].
 
-use super::kinematics::{centre_of_mass, forward_pass, Gravity};
+use super::kinematics::{centre_of_mass, forward_pass, Gravity, Kinematics};
 use super::rnea::{backward_pass, Workspace, Wrench};
 use super::state::{JointState, MotionSample};
 use crate::math::{Real, Vec3};
@@ -36,9 +36,14 @@ pub fn root_wrench<T: Real>(
 ) -> Wrench<T> {
     let (_, [_, _, ca]) = rest_pass(body, joints, ws);
     let shift = com_acceleration - ca - body.gravity;
-    for i in 0..NSEG {
-        let local = ws.kin.rot_world[i].transpose() * shift;
-        ws.kin.a[i].lin += local;
-    }
+    shift_accelerations(&shift, &mut ws.kin);
     backward_pass(body, ws)
+}
+
+/// Adds the world vector `shift` to every segment's linear acceleration, in segment axes: a_i.lin += W_i^T s.
+pub fn shift_accelerations<T: Real>(shift: &Vec3<T>, k: &mut Kinematics<T>) {
+    for i in 0..NSEG {
+        let local = k.rot_world[i].transpose() * shift;
+        k.a[i].lin += local;
+    }
 }

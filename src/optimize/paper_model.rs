@@ -270,6 +270,7 @@ impl Model for PaperModel {
         let mut h = DMatrix::zeros(n, n);
         let mut g = DVector::zeros(n);
         let mut ws = Workspace::<Dual>::default();
+        let mut primal_ws = Workspace::<f64>::default();
         // Rows of one keyframe interval's nodes (which share their variables), added to H and g together.
         let mut block: Vec<(f64, Vec<(usize, f64)>)> = vec![];
         let mut interval = 0;
@@ -285,7 +286,7 @@ impl Model for PaperModel {
             // Reverse mode for the wrench's dependence on the joints' states, forward mode (vector duals, one
             // evaluation per curve) for the states' dependence on the variables, chained here: r_k = sqrt(w) F_k.
             let p = point(&self.layout, s, At::Node(ix), SUBINTERVALS);
-            let (wrench, grads) = root_wrench_gradients(&self.body, &p.base, &s.path.acceleration);
+            let (wrench, grads) = root_wrench_gradients(&self.body, &p.base, &s.path.acceleration, &mut primal_ws);
             let weight = quadrature_node(&s.times, SUBINTERVALS, ix).1;
             let sw = weight.sqrt();
             let mut rows: Vec<(f64, Vec<(usize, f64)>)> = wrench.iter().map(|f| (f * sw, vec![])).collect();

@@ -2,6 +2,7 @@
 
 use std::time::Instant;
 
+use salto::dynamics::adjoint::root_wrench_gradients;
 use salto::dynamics::{rnea, Workspace};
 use salto::model::ParameterSet;
 use salto::motion::{library_move, Motion};
@@ -42,6 +43,12 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let id = time_per_call(repeat, 20_000, || {
         std::hint::black_box(rnea(&body, std::hint::black_box(&sample), &mut ws));
     });
+    let com_acceleration = body.gravity;
+    let mut primal_ws = Workspace::default();
+    let gradients = time_per_call(repeat, 5_000, || {
+        let joints = std::hint::black_box(&sample.joints);
+        std::hint::black_box(root_wrench_gradients(&body, joints, &com_acceleration, &mut primal_ws));
+    });
     let sample_time = time_per_call(repeat, 20_000, || {
         std::hint::black_box(motion.sample(&body, std::hint::black_box(1.0), &mut ws));
     });
@@ -59,6 +66,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     });
     println!("salto bench (median of {repeat} runs, one thread, f64)");
     println!("  inverse dynamics (RNEA, 14 segments), one call     {:>10.3} us", id * 1e6);
+    println!("  root wrench and its 6 gradients (reverse mode)     {:>10.3} us", gradients * 1e6);
     println!("  motion sample (14 curves + centre-of-mass pass)    {:>10.3} us", sample_time * 1e6);
     println!("  objective of M7 ({nodes} quadrature nodes)          {:>10.3} us", objective * 1e6);
     println!("  keyframe fit of M7 (14 curves, 13 keyframes)       {:>10.3} ms", fit * 1e3);
