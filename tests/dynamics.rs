@@ -5,9 +5,10 @@ mod common;
 
 use common::*;
 use salto::curve::{Knots, QuatCurve};
-use salto::dynamics::{rnea, JointState, MotionSample, Workspace};
+use salto::dynamics::{centroidal_momentum, rest_pass, rnea, root_wrench, JointState, MotionSample, Workspace};
 use salto::math::{exp_rv, rotation_matrix, skew, Mat3, Quat, Vec3};
 use salto::model::{segment_index, Body, ParameterSet, NSEG, PARENT};
+use salto::motion::{library_move, Motion};
 
 fn body() -> Body {
     Body::new(&ParameterSet::default()).unwrap()
@@ -286,4 +287,26 @@ fn joint_loads_scale_with_mass_when_the_proportions_stay() {
     let (_, arm) = compare_loads(&load(&p, "upper_arm_r"), &load(&thigh, "upper_arm_r"));
     assert!(hip.ratio_mean_force - 1.0 > 2.0 * (arm.ratio_mean_force - 1.0).abs(), "{hip:?} {arm:?}");
     assert!(joint_by_name("tail").is_err() && joint_by_name("abdomen").is_err());
+}
+
+#[test]
+fn the_rate_of_angular_momentum_is_the_residual_moment_about_the_centre_of_mass() {
+    // Along M7's keyframe interpolation (which does not conserve H): dH/dt by central differences equals the
+    // root wrench's moment taken to the centre of mass, M_c = M_O - c x F (root at the origin, at rest).
+    let body = body();
+    let motion = Motion::interpolate(&library_move("M7").unwrap(), &body).unwrap();
+    let mut ws = Workspace::default();
+    let h_at = |t: f64, ws: &mut Workspace<f64>| {
+        let (_, [c, _, _]) = rest_pass(&body, motion.joint_states(t), ws);
+        centroidal_momentum(&body, &ws.kin, &c).angular
+    };
+    for t in [0.3, 0.9, 1.45] {
+        let dt = 1e-5;
+        let rate = (h_at(t + dt, &mut ws) - h_at(t - dt, &mut ws)) / (2.0 * dt);
+        let (_, [c, _, _]) = rest_pass(&body, motion.joint_states(t), &mut ws);
+        let w = root_wrench(&body, motion.joint_states(t), motion.com_path.acceleration, &mut ws);
+        let moment_c = w.moment - c.cross(&w.force);
+        assert!(rate.norm() > 1.0, "the test needs a motion that breaks conservation");
+        assert!((rate - moment_c).norm() < 1e-4 * rate.norm(), "t {t}: dH/dt {rate} vs M_c {moment_c}");
+    }
 }

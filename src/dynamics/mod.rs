@@ -3,11 +3,13 @@
 
 pub mod adjoint;
 pub mod kinematics;
+pub mod momentum;
 pub mod rnea;
 pub mod root_wrench;
 pub mod state;
 
 pub use kinematics::{centre_of_mass, forward_pass, point_acceleration, Gravity, Kinematics};
+pub use momentum::{centroidal_momentum, Momentum};
 pub use rnea::{backward_pass, rnea, Workspace, Wrench};
 pub use root_wrench::{rest_pass, root_wrench, shift_accelerations};
 pub use state::{JointState, MotionSample};
