@@ -7,13 +7,11 @@ use serde::Serialize;
 use crate::capture::Capture;
 use crate::dynamics::kinematics::centre_of_mass;
 use crate::dynamics::{forward_pass, Gravity, Kinematics, MotionSample, Workspace};
+use crate::model::solids::segment_semi_axes;
 use crate::model::{Body, ParameterSet, NSEG, PARENT};
 use crate::motion::Motion;
 
 pub use salto_layout::{POSE_FLOATS, SHAPE_FLOATS};
-/// A solid's semi-axis is never longer than this share of its segment's length (the inertia-equivalent
-/// ellipsoid of a long segment would poke through the neighbouring joints).
-const MAX_AXIS_OVER_LENGTH: f64 = 0.55;
 
 #[derive(Clone, Debug, Serialize)]
 pub struct ViewData {
@@ -30,21 +28,9 @@ pub struct ViewData {
     pub keyframe_poses: Vec<f32>,
 }
 
-/// Semi-axes of the solid ellipsoid of the segment's mass and principal moments (I_x = m (b^2 + c^2) / 5 ...),
-/// each capped at [`MAX_AXIS_OVER_LENGTH`] of the length. The parameter set's triangle inequality keeps the
-/// radicands non-negative; `max(0)` only guards rounding.
-pub fn ellipsoid_semi_axes(mass: f64, inertia: [f64; 3], length: f64) -> [f64; 3] {
-    let [ix, iy, iz] = inertia;
-    let k = 2.5 / mass;
-    let cap = MAX_AXIS_OVER_LENGTH * length;
-    [iy + iz - ix, ix + iz - iy, ix + iy - iz].map(|r| (k * r).max(0.0).sqrt().min(cap))
-}
-
 fn shapes(body: &Body, params: &ParameterSet) -> Vec<f32> {
     let mut out = Vec::with_capacity(NSEG * SHAPE_FLOATS);
-    for i in 0..NSEG {
-        let s = &params.segments[i];
-        let axes = ellipsoid_semi_axes(s.mass, s.inertia, s.length);
+    for (i, axes) in segment_semi_axes(params).iter().enumerate() {
         out.extend(body.com[i].iter().chain(axes.iter()).map(|&v| v as f32));
     }
     out

@@ -7,9 +7,10 @@ mod common;
 
 use salto::api::evaluate_request;
 use salto::math::{rotation_matrix, Quat, Vec3};
+use salto::model::solids::ellipsoid_semi_axes;
 use salto::model::{Body, ParameterSet, NSEG};
 use salto::motion::{library_move, Motion};
-use salto::view::{ellipsoid_semi_axes, POSE_FLOATS, SHAPE_FLOATS};
+use salto::view::{POSE_FLOATS, SHAPE_FLOATS};
 
 #[test]
 fn segment_poses_match_independent_kinematics_and_rebuild_the_centre_of_mass() {

@@ -2,8 +2,10 @@
 
 pub mod anthropometry;
 pub mod body;
+pub mod capacity;
 pub mod params;
 pub mod segments;
+pub mod solids;
 
 pub use body::Body;
 pub use params::{ParamError, ParameterSet, SegmentParams, PRESETS};
