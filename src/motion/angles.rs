@@ -16,8 +16,9 @@
 use crate::math::{axis_rotation, rotation_matrix, Quat};
 use crate::model::segments::seg;
 
-/// Signs turning anatomical angles into rotations about the segment's x, z, y axes.
-fn signs(joint: usize) -> [f64; 3] {
+/// Signs turning anatomical angles into rotations about the segment's x, z, y axes (also the signs that turn a
+/// joint moment's x, z, y components into moments towards positive flexion, abduction, rotation).
+pub fn signs(joint: usize) -> [f64; 3] {
     use seg::*;
     match joint {
         PELVIS => [-1.0, 1.0, -1.0],

@@ -1,0 +1,100 @@
+//! What a human joint can do: its range of motion and its strength per anatomical axis, in the angles of
+//! `motion::angles` ([flexion, abduction, rotation], degrees, each joint's signs as there) and in N m for an athlete
+//! of [`STRENGTH_REFERENCE_MASS`], scaled in proportion to body mass. A plausibility envelope for the physics
+//! check, not one athlete's measurement; docs/physics-check.md gives the sources and the choices.
+
+use super::segments::{seg, NSEG};
+
+/// The three anatomical axes of every joint, in the order of the angle triples.
+pub const AXES: [&str; 3] = ["flexion", "abduction", "rotation"];
+
+/// Body mass (kg) the strength table is stated for.
+pub const STRENGTH_REFERENCE_MASS: f64 = 70.0;
+
+/// One joint's envelope.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointCapacity {
+    /// [least, greatest] angle (degrees) per axis.
+    pub range: [[f64; 2]; 3],
+    /// The largest moment (N m, at the reference mass) that drives each axis towards its negative and its positive
+    /// angles: `[[extension, flexion], [adduction, abduction], [rotation -, rotation +]]` for most joints.
+    pub strength: [[f64; 2]; 3],
+}
+
+const HIP: JointCapacity = JointCapacity {
+    range: [[-30.0, 140.0], [-30.0, 50.0], [-45.0, 45.0]],
+    strength: [[250.0, 150.0], [150.0, 150.0], [70.0, 70.0]],
+};
+// Knee flexion swings the shank backward; its negative side is extension (hyperextension past 5 degrees refused).
+// Side bending and twist are a hinge's few degrees.
+const KNEE: JointCapacity = JointCapacity {
+    range: [[-5.0, 150.0], [-5.0, 5.0], [-10.0, 10.0]],
+    strength: [[250.0, 130.0], [60.0, 60.0], [30.0, 30.0]],
+};
+// Ankle flexion is plantarflexion, its negative side dorsiflexion.
+const ANKLE: JointCapacity = JointCapacity {
+    range: [[-20.0, 50.0], [-25.0, 25.0], [-15.0, 15.0]],
+    strength: [[50.0, 150.0], [40.0, 40.0], [20.0, 20.0]],
+};
+const SHOULDER: JointCapacity = JointCapacity {
+    range: [[-60.0, 180.0], [-30.0, 180.0], [-90.0, 70.0]],
+    strength: [[100.0, 100.0], [100.0, 100.0], [60.0, 60.0]],
+};
+// Elbow rotation is the forearm's pronation and supination.
+const ELBOW: JointCapacity = JointCapacity {
+    range: [[-5.0, 150.0], [-5.0, 5.0], [-90.0, 90.0]],
+    strength: [[60.0, 70.0], [40.0, 40.0], [15.0, 15.0]],
+};
+const LUMBAR: JointCapacity = JointCapacity {
+    range: [[-30.0, 60.0], [-25.0, 25.0], [-15.0, 15.0]],
+    strength: [[250.0, 150.0], [150.0, 150.0], [80.0, 80.0]],
+};
+const SPINE: JointCapacity = JointCapacity {
+    range: [[-25.0, 40.0], [-25.0, 25.0], [-35.0, 35.0]],
+    strength: [[250.0, 150.0], [150.0, 150.0], [80.0, 80.0]],
+};
+const NECK: JointCapacity = JointCapacity {
+    range: [[-60.0, 50.0], [-45.0, 45.0], [-80.0, 80.0]],
+    strength: [[50.0, 40.0], [40.0, 40.0], [20.0, 20.0]],
+};
+
+/// The envelope of the joint that moves segment `i`; `None` for the root, which is not a joint of the body.
+pub fn joint_capacity(i: usize) -> Option<&'static JointCapacity> {
+    use seg::*;
+    const TABLE: [Option<&JointCapacity>; NSEG] = {
+        let mut t = [None; NSEG];
+        t[PELVIS] = Some(&LUMBAR);
+        t[THIGH_L] = Some(&HIP);
+        t[SHANK_L] = Some(&KNEE);
+        t[FOOT_L] = Some(&ANKLE);
+        t[THIGH_R] = Some(&HIP);
+        t[SHANK_R] = Some(&KNEE);
+        t[FOOT_R] = Some(&ANKLE);
+        t[THORAX] = Some(&SPINE);
+        t[HEAD] = Some(&NECK);
+        t[UPPER_ARM_L] = Some(&SHOULDER);
+        t[FOREARM_L] = Some(&ELBOW);
+        t[UPPER_ARM_R] = Some(&SHOULDER);
+        t[FOREARM_R] = Some(&ELBOW);
+        t
+    };
+    TABLE[i]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_joint_but_the_root_has_an_envelope_that_holds_the_standing_pose() {
+        assert!(joint_capacity(seg::ABDOMEN).is_none());
+        for i in 1..NSEG {
+            let c = joint_capacity(i).expect("every joint has an envelope");
+            for axis in 0..3 {
+                let [lo, hi] = c.range[axis];
+                assert!(lo < 0.0 && hi > 0.0, "segment {i} axis {axis}: the reference pose must be inside");
+                assert!(c.strength[axis].iter().all(|&s| s > 0.0));
+            }
+        }
+    }
+}
