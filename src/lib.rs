@@ -10,6 +10,7 @@ pub mod analysis;
 pub mod api;
 pub mod bvh;
 pub mod capture;
+pub mod check;
 pub mod curve;
 pub mod dynamics;
 pub mod io;

@@ -283,9 +283,44 @@ fn bvh_mistakes_are_one_line_errors() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
+#[test]
+fn check_reports_a_verdict_with_reasons_and_finite_numbers() {
+    // M1's keyframes do not conserve angular momentum: the verdict says so, naming it.
+    let v = json(&["check", "M1", "--json"]);
+    assert_eq!(v["verdict"]["newton"], false);
+    let reasons: Vec<&str> = v["verdict"]["reasons"].as_array().unwrap().iter().map(|r| r.as_str().unwrap()).collect();
+    assert!(reasons.iter().any(|r| r.starts_with("angular momentum")), "{reasons:?}");
+    assert_eq!(v["joint_moments"].as_array().unwrap().len(), 13);
+    assert_eq!(v["joint_ranges"].as_array().unwrap().len(), 39);
+    assert_eq!(v["keyframes"].as_array().unwrap().len(), 5);
+    fn numbers_are_finite(v: &Value) {
+        match v {
+            Value::Null => panic!("null in the report"),
+            Value::Array(a) => a.iter().for_each(numbers_are_finite),
+            Value::Object(o) => o.values().for_each(numbers_are_finite),
+            _ => {}
+        }
+    }
+    numbers_are_finite(&v);
+    let text = String::from_utf8(salto(&["check", "M1"]).stdout).unwrap();
+    assert!(text.contains("obeys Newton's laws: no"), "{text}");
+    assert!(one_line_error(&["check", "M1", "--model", "exact"]).contains("--model"));
+}
+
 /// Every command the README's table lists: its `--help` runs, exits 0 and names its usage.
-const COMMANDS: [&str; 10] =
-    ["moves", "eval", "export", "import-bvh", "optimize", "table1", "robustness", "compare", "params", "bench"];
+const COMMANDS: [&str; 11] = [
+    "moves",
+    "eval",
+    "export",
+    "import-bvh",
+    "optimize",
+    "table1",
+    "robustness",
+    "compare",
+    "check",
+    "params",
+    "bench",
+];
 
 #[test]
 fn every_command_has_its_own_help() {

@@ -2,6 +2,7 @@
 //! argument errors and the README's command table all follow from those declarations.
 
 mod bench;
+mod check;
 mod common;
 mod compare;
 mod eval;
@@ -46,6 +47,8 @@ enum Command {
     Robustness(robustness::Args),
     /// One joint's force and moment for two bodies
     Compare(compare::Args),
+    /// Whether a motion obeys Newton's laws and a human could do it
+    Check(check::Args),
     /// Print a parameter set (salto-params/1)
     Params(params::Args),
     /// Time inverse dynamics, the objective and a Jacobian
@@ -62,6 +65,7 @@ fn run(command: &Command) -> Result<(), Failure> {
         Command::Table1(a) => table1::run(a),
         Command::Robustness(a) => robustness::run(a),
         Command::Compare(a) => compare::run(a),
+        Command::Check(a) => check::run(a),
         Command::Params(a) => params::run(a),
         Command::Bench(a) => bench::run(a),
     }

@@ -1,0 +1,91 @@
+//! `salto check`: whether a motion obeys Newton's laws in flight and whether a human could do it.
+
+use salto::check::{check_motion, PhysicsCheck};
+use salto::optimize::run::optimize_move;
+
+use crate::common::{fail, print_json, print_progress, setup, usage, Failure, IterArg, ParamsArg, MOVE_HELP};
+
+#[derive(clap::Args)]
+pub struct Args {
+    #[arg(value_name = "MOVE", help = MOVE_HELP)]
+    move_name: String,
+    /// Check the motion optimised under this model instead of the keyframe interpolation (paper or classic)
+    #[arg(long, value_name = "MODEL", value_parser = salto::api::MODEL_NAMES)]
+    model: Option<String>,
+    /// Check the optimised motion (under --model, the paper's by default)
+    #[arg(long)]
+    optimized: bool,
+    #[command(flatten)]
+    iterations: IterArg,
+    #[command(flatten)]
+    params: ParamsArg,
+    /// Print JSON instead of text
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn run(a: &Args) -> Result<(), Failure> {
+    let params = a.params.load()?;
+    let (m, body, mut motion) = setup(&params, &a.move_name)?;
+    if a.optimized || a.model.is_some() {
+        let choice = salto::api::model_choice(a.model.as_deref(), None).or_else(|e| usage(format!("--model: {e}")))?;
+        motion = optimize_move(&m, &body, choice, &a.iterations.options(), &mut print_progress).or_else(fail)?.after;
+    }
+    let r = check_motion(&body, &params, &m, &motion).or_else(fail)?;
+    if a.json {
+        print_json(&r);
+    } else {
+        print_text(&m.spec.name, &r);
+    }
+    Ok(())
+}
+
+fn yes_no(b: bool) -> &'static str {
+    if b {
+        "yes"
+    } else {
+        "no"
+    }
+}
+
+fn print_text(name: &str, r: &PhysicsCheck) {
+    let v = &r.verdict;
+    println!("{name}: obeys Newton's laws: {}; humanly possible: {}", yes_no(v.newton), yes_no(v.humanly_possible));
+    let res = &r.residual;
+    println!(
+        "  residual root wrench  RMS {:.3} ({:.2e} of body weight), peak force {:.2} N, peak moment {:.2} N m",
+        res.wrench_rms, res.wrench_rms_over_weight, res.force_peak, res.moment_peak
+    );
+    let h = &r.angular_momentum;
+    println!(
+        "  angular momentum      change {:.3} % take-off to landing, largest drift {:.3} %",
+        h.change_percent, h.max_drift_percent
+    );
+    let c = &r.contact;
+    println!(
+        "  lowest point          {:+.3} m from the {} at take-off, {:+.3} m from the {} at landing",
+        c.takeoff_clearance, c.takeoff_surface, c.landing_clearance, c.landing_surface
+    );
+    let strongest = r.joint_moments.iter().max_by(|a, b| a.ratio.total_cmp(&b.ratio));
+    if let Some(j) = strongest {
+        println!(
+            "  hardest joint         {} {} {:.0} N m of {:.0} N m ({:.2} of its strength) at {:.2} s",
+            j.joint,
+            j.direction,
+            j.moment.abs(),
+            j.limit,
+            j.ratio,
+            j.time
+        );
+    }
+    let worst = r.keyframes.iter().max_by(|a, b| a.worst_joint_degrees.total_cmp(&b.worst_joint_degrees));
+    if let Some(k) = worst {
+        println!(
+            "  keyframe poses        largest miss {:.1} degrees ({} at keyframe {}), root {:.1} degrees there",
+            k.worst_joint_degrees, k.worst_joint, k.keyframe, k.root_degrees
+        );
+    }
+    for reason in &v.reasons {
+        println!("  - {reason}");
+    }
+}

@@ -1,0 +1,427 @@
+//! The physics check of a motion: does it obey Newton's laws in flight, and could a human do it?
+//!
+//! Newton: in flight gravity is the only external force, so the root must need no wrench from the surroundings and
+//! the angular momentum about the centre of mass must stay constant. Humanly possible: every joint inside its range
+//! of motion and within its strength ([`crate::model::capacity`]), the take-off pose standing on its surface and
+//! the landing pose touching its surface. Every number is sampled evenly over the flight ([`CHECK_SAMPLES`]); the
+//! residual's RMS is the objective's quadrature. Tolerances and the report's fields: docs/physics-check.md.
+
+use serde::Serialize;
+
+use crate::dynamics::{centre_of_mass, centroidal_momentum, rnea, Kinematics, Workspace};
+use crate::math::{rotation_angle_between, Vec3};
+use crate::model::capacity::{joint_capacity, AXES, STRENGTH_REFERENCE_MASS};
+use crate::model::solids::segment_semi_axes;
+use crate::model::{Body, ParameterSet, JOINT_NAMES, NSEG};
+use crate::motion::angles::{joint_angles, signs};
+use crate::motion::{Motion, Move};
+use crate::objective::evaluate;
+
+/// Evenly spaced samples from take-off to landing.
+pub const CHECK_SAMPLES: usize = 201;
+/// Newton holds when the root wrench's RMS over the flight is at most this share of body weight ...
+pub const RESIDUAL_TOLERANCE: f64 = 1e-3;
+/// ... and the angular momentum about the centre of mass changes by at most this share of its take-off value.
+pub const MOMENTUM_TOLERANCE: f64 = 1e-3;
+/// Angular momentum is measured against at least this (kg m^2/s), so a motion without spin is not divided by zero.
+pub const MOMENTUM_FLOOR: f64 = 1.0;
+/// The take-off pose stands on its surface, and the landing pose touches its surface, within this (m).
+pub const CONTACT_TOLERANCE: f64 = 0.03;
+/// A take-off whose centre of mass is at least this high (m) leaves from the platform (top at [`PLATFORM_TOP`]),
+/// not the bed, and enters water at height 0. The renderer draws the same surfaces (render/src/scene.rs).
+pub const PLATFORM_TAKEOFF_HEIGHT: f64 = 3.0;
+pub const PLATFORM_TOP: f64 = 5.0;
+/// The trampoline bed and the water surface are the world's y = 0.
+pub const BED_LEVEL: f64 = 0.0;
+
+#[derive(Clone, Debug, Serialize)]
+pub struct PhysicsCheck {
+    pub flight_time: f64,
+    pub body_mass: f64,
+    /// N.
+    pub body_weight: f64,
+    pub samples: usize,
+    pub residual: Residual,
+    pub angular_momentum: AngularMomentum,
+    pub contact: Contact,
+    /// One entry per joint, the root excluded.
+    pub joint_moments: Vec<JointMoment>,
+    /// One entry per joint and axis.
+    pub joint_ranges: Vec<JointRange>,
+    pub keyframes: Vec<KeyframeError>,
+    pub verdict: Verdict,
+}
+
+/// The wrench the surroundings would have to apply at the root.
+#[derive(Clone, Debug, Serialize)]
+pub struct Residual {
+    /// sqrt(objective / flight time): the RMS of the 6-D root wrench (N and N m together, as the paper's objective).
+    pub wrench_rms: f64,
+    pub wrench_rms_over_weight: f64,
+    /// N.
+    pub force_rms: f64,
+    pub force_peak: f64,
+    /// Moment about the centre of mass, N m.
+    pub moment_rms: f64,
+    pub moment_peak: f64,
+    /// When the 6-D wrench peaks (s).
+    pub peak_time: f64,
+}
+
+/// Angular momentum about the centre of mass, world axes, kg m^2/s.
+#[derive(Clone, Debug, Serialize)]
+pub struct AngularMomentum {
+    pub takeoff: [f64; 3],
+    pub landing: [f64; 3],
+    /// |H(T) - H(0)| / max(|H(0)|, floor), percent.
+    pub change_percent: f64,
+    /// The largest |H(t) - H(0)| over the flight on the same scale, percent.
+    pub max_drift_percent: f64,
+}
+
+/// The body's lowest point (of the segments' solids) against the surfaces it leaves and reaches.
+#[derive(Clone, Debug, Serialize)]
+pub struct Contact {
+    /// "bed" or "platform" at take-off, "bed" or "water" at landing.
+    pub takeoff_surface: &'static str,
+    pub landing_surface: &'static str,
+    /// Lowest point minus surface height (m): positive above it, negative below.
+    pub takeoff_clearance: f64,
+    pub landing_clearance: f64,
+}
+
+/// A joint's largest moment against its strength.
+#[derive(Clone, Debug, Serialize)]
+pub struct JointMoment {
+    pub joint: &'static str,
+    /// Largest |moment| over the flight (N m).
+    pub peak: f64,
+    /// The axis and direction nearest its limit: the moment towards that direction (N m), the limit for this
+    /// body's mass, their ratio and when.
+    pub axis: &'static str,
+    pub direction: &'static str,
+    pub moment: f64,
+    pub limit: f64,
+    pub ratio: f64,
+    pub time: f64,
+}
+
+/// A joint's angle about one anatomical axis over the flight against its range.
+#[derive(Clone, Debug, Serialize)]
+pub struct JointRange {
+    pub joint: &'static str,
+    pub axis: &'static str,
+    /// Degrees.
+    pub least: f64,
+    pub greatest: f64,
+    pub range: [f64; 2],
+    /// Degrees outside the range at the worst instant (0 when inside).
+    pub excess: f64,
+}
+
+/// How far the motion passes from one keyframe's pose.
+#[derive(Clone, Debug, Serialize)]
+pub struct KeyframeError {
+    pub keyframe: usize,
+    pub time: f64,
+    /// Rotation angle between the motion's and the keyframe's root orientation (degrees).
+    pub root_degrees: f64,
+    /// The joint (not the root) furthest from its keyframe rotation, and by how much (degrees).
+    pub worst_joint: &'static str,
+    pub worst_joint_degrees: f64,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct Verdict {
+    pub newton: bool,
+    pub humanly_possible: bool,
+    /// Each failed criterion, naming the joint or quantity and its numbers.
+    pub reasons: Vec<String>,
+}
+
+/// Surfaces at take-off and landing for a take-off centre of mass at `height` (m).
+fn surfaces(height: f64) -> ((&'static str, f64), (&'static str, f64)) {
+    if height >= PLATFORM_TAKEOFF_HEIGHT {
+        (("platform", PLATFORM_TOP), ("water", BED_LEVEL))
+    } else {
+        (("bed", BED_LEVEL), ("bed", BED_LEVEL))
+    }
+}
+
+/// The lowest world height of the segments' solids (ellipsoids with semi-axes `axes` about each centre of mass).
+fn lowest_point(body: &Body, k: &Kinematics<f64>, axes: &[[f64; 3]; NSEG]) -> f64 {
+    (0..NSEG)
+        .map(|i| {
+            let rot = &k.rot_world[i];
+            let centre = k.pos_world[i] + rot * body.com[i];
+            // Support function of an ellipsoid in -y: the row of R times the semi-axes, in norm.
+            let reach = (0..3).map(|c| (rot[(1, c)] * axes[i][c]).powi(2)).sum::<f64>().sqrt();
+            centre.y - reach
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Running extremes of one joint axis's angle.
+#[derive(Clone, Copy)]
+struct Extremes {
+    least: f64,
+    greatest: f64,
+}
+
+/// Checks `motion` (the motion of move `m` on `body`, built from `params`).
+pub fn check_motion(
+    body: &Body,
+    params: &ParameterSet,
+    m: &Move,
+    motion: &Motion<f64>,
+) -> Result<PhysicsCheck, String> {
+    let weight = body.total_mass * body.gravity.norm();
+    let (t0, t1) = (motion.times[0], motion.flight_time());
+    let duration = t1 - t0;
+    let axes = segment_semi_axes(params);
+    let mass_scale = body.total_mass / STRENGTH_REFERENCE_MASS;
+    let ((takeoff_surface, takeoff_level), (landing_surface, landing_level)) = surfaces(m.takeoff_position().y);
+    let mut ws = Workspace::default();
+
+    let mut h0 = Vec3::zeros();
+    let mut h_last = Vec3::zeros();
+    let mut drift: f64 = 0.0;
+    let (mut force_sq, mut moment_sq, mut force_peak, mut moment_peak) = (0.0, 0.0, 0.0_f64, 0.0_f64);
+    let (mut wrench_peak, mut peak_time) = (-1.0, t0);
+    let mut clearance = [0.0; 2];
+    let mut moments: Vec<JointMoment> = (1..NSEG)
+        .map(|j| JointMoment {
+            joint: JOINT_NAMES[j],
+            peak: 0.0,
+            axis: AXES[0],
+            direction: "",
+            moment: 0.0,
+            limit: 0.0,
+            ratio: -1.0,
+            time: t0,
+        })
+        .collect();
+    let mut angles = [[0.0; 3]; NSEG];
+    let mut extremes = [[Extremes { least: f64::INFINITY, greatest: f64::NEG_INFINITY }; 3]; NSEG];
+    for n in 0..CHECK_SAMPLES {
+        let t = t0 + duration * n as f64 / (CHECK_SAMPLES - 1) as f64;
+        let s = motion.sample(body, t, &mut ws);
+        let w = rnea(body, &s, &mut ws);
+        let [c, _, _] = centre_of_mass(body, &ws.kin);
+        let h = centroidal_momentum(body, &ws.kin, &c).angular;
+        if n == 0 {
+            h0 = h;
+        }
+        h_last = h;
+        drift = drift.max((h - h0).norm());
+        // The root wrench's moment about the centre of mass instead of the root's origin.
+        let moment_c = w.moment + (s.root_position - c).cross(&w.force);
+        let (f, mc) = (w.force.norm(), moment_c.norm());
+        force_sq += f * f;
+        moment_sq += mc * mc;
+        force_peak = force_peak.max(f);
+        moment_peak = moment_peak.max(mc);
+        let wrench = w.norm_squared().sqrt();
+        if wrench > wrench_peak {
+            (wrench_peak, peak_time) = (wrench, t);
+        }
+        if n == 0 {
+            clearance[0] = lowest_point(body, &ws.kin, &axes) - takeoff_level;
+        }
+        if n == CHECK_SAMPLES - 1 {
+            clearance[1] = lowest_point(body, &ws.kin, &axes) - landing_level;
+        }
+        for j in 1..NSEG {
+            let cap = joint_capacity(j).expect("every joint has an envelope");
+            let sign = signs(j);
+            let mv = ws.joint_wrench(j).moment;
+            // Components about the flexion (x), abduction (z) and rotation (y) axes, signed as the angles.
+            let along = [sign[0] * mv.x, sign[1] * mv.z, sign[2] * mv.y];
+            let entry = &mut moments[j - 1];
+            entry.peak = entry.peak.max(mv.norm());
+            for a in 0..3 {
+                let side = usize::from(along[a] > 0.0);
+                let limit = cap.strength[a][side] * mass_scale;
+                let ratio = along[a].abs() / limit;
+                if ratio > entry.ratio {
+                    entry.axis = AXES[a];
+                    entry.direction = direction_word(j, a, side);
+                    (entry.moment, entry.limit, entry.ratio, entry.time) = (along[a], limit, ratio, t);
+                }
+            }
+            angles[j] = joint_angles(j, &s.joints[j].q, angles[j]);
+            for a in 0..3 {
+                let e = &mut extremes[j][a];
+                e.least = e.least.min(angles[j][a]);
+                e.greatest = e.greatest.max(angles[j][a]);
+            }
+        }
+    }
+    let scale = h0.norm().max(MOMENTUM_FLOOR);
+    let wrench_rms = (evaluate(body, motion).objective / duration).sqrt();
+    let residual = Residual {
+        wrench_rms,
+        wrench_rms_over_weight: wrench_rms / weight,
+        force_rms: (force_sq / CHECK_SAMPLES as f64).sqrt(),
+        force_peak,
+        moment_rms: (moment_sq / CHECK_SAMPLES as f64).sqrt(),
+        moment_peak,
+        peak_time,
+    };
+    let angular_momentum = AngularMomentum {
+        takeoff: h0.into(),
+        landing: h_last.into(),
+        change_percent: 100.0 * (h_last - h0).norm() / scale,
+        max_drift_percent: 100.0 * drift / scale,
+    };
+    let contact =
+        Contact { takeoff_surface, landing_surface, takeoff_clearance: clearance[0], landing_clearance: clearance[1] };
+    let mut ranges = Vec::with_capacity(3 * (NSEG - 1));
+    for j in 1..NSEG {
+        let cap = joint_capacity(j).expect("every joint has an envelope");
+        for a in 0..3 {
+            let [lo, hi] = cap.range[a];
+            let e = extremes[j][a];
+            let excess = (lo - e.least).max(e.greatest - hi).max(0.0);
+            ranges.push(JointRange {
+                joint: JOINT_NAMES[j],
+                axis: AXES[a],
+                least: e.least,
+                greatest: e.greatest,
+                range: [lo, hi],
+                excess,
+            });
+        }
+    }
+    let keyframes = keyframe_errors(m, motion);
+    let verdict = verdict(&residual, &angular_momentum, &contact, &moments, &ranges);
+    let report = PhysicsCheck {
+        flight_time: duration,
+        body_mass: body.total_mass,
+        body_weight: weight,
+        samples: CHECK_SAMPLES,
+        residual,
+        angular_momentum,
+        contact,
+        joint_moments: moments,
+        joint_ranges: ranges,
+        keyframes,
+        verdict,
+    };
+    finite(&report)?;
+    Ok(report)
+}
+
+/// The anatomical word for driving axis `a` of joint `j` towards its negative (side 0) or positive (side 1) angles.
+fn direction_word(j: usize, a: usize, side: usize) -> &'static str {
+    use crate::model::segments::seg::*;
+    match (j, a) {
+        (SHANK_L | SHANK_R, 0) => ["extension", "flexion"][side],
+        (FOOT_L | FOOT_R, 0) => ["dorsiflexion", "plantarflexion"][side],
+        (_, 0) => ["extension", "flexion"][side],
+        (PELVIS | THORAX | HEAD, 1) => ["side bend right", "side bend left"][side],
+        (_, 1) => ["adduction", "abduction"][side],
+        (PELVIS | THORAX | HEAD, _) => ["turn right", "turn left"][side],
+        (FOREARM_L | FOREARM_R, _) => ["supination", "pronation"][side],
+        _ => ["external rotation", "internal rotation"][side],
+    }
+}
+
+fn keyframe_errors(m: &Move, motion: &Motion<f64>) -> Vec<KeyframeError> {
+    m.keys
+        .iter()
+        .zip(&motion.times)
+        .enumerate()
+        .map(|(k, (key, &t))| {
+            let joints = motion.joint_states(t);
+            let err = |i: usize| rotation_angle_between(&joints[i].q, &key[i]).to_degrees();
+            let worst = (1..NSEG).max_by(|&a, &b| err(a).total_cmp(&err(b))).expect("joints exist");
+            KeyframeError {
+                keyframe: k + 1,
+                time: t,
+                root_degrees: err(0),
+                worst_joint: JOINT_NAMES[worst],
+                worst_joint_degrees: err(worst),
+            }
+        })
+        .collect()
+}
+
+fn verdict(
+    residual: &Residual,
+    momentum: &AngularMomentum,
+    contact: &Contact,
+    moments: &[JointMoment],
+    ranges: &[JointRange],
+) -> Verdict {
+    let mut reasons = vec![];
+    let mut newton = true;
+    if residual.wrench_rms_over_weight > RESIDUAL_TOLERANCE {
+        newton = false;
+        reasons.push(format!(
+            "residual root wrench: RMS {:.3} ({:.2e} of body weight, at most {RESIDUAL_TOLERANCE:.0e}), peak force \
+             {:.1} N, peak moment {:.1} N m at {:.2} s",
+            residual.wrench_rms,
+            residual.wrench_rms_over_weight,
+            residual.force_peak,
+            residual.moment_peak,
+            residual.peak_time
+        ));
+    }
+    if momentum.change_percent > 100.0 * MOMENTUM_TOLERANCE {
+        newton = false;
+        reasons.push(format!(
+            "angular momentum about the centre of mass changes by {:.2} % from take-off to landing (at most {:.1} %)",
+            momentum.change_percent,
+            100.0 * MOMENTUM_TOLERANCE
+        ));
+    }
+    let mut human = true;
+    for j in moments.iter().filter(|j| j.ratio > 1.0) {
+        human = false;
+        reasons.push(format!(
+            "{}: {} moment {:.0} N m at {:.2} s, {:.1} times its limit {:.0} N m",
+            j.joint,
+            j.direction,
+            j.moment.abs(),
+            j.time,
+            j.ratio,
+            j.limit
+        ));
+    }
+    for r in ranges.iter().filter(|r| r.excess > 0.0) {
+        human = false;
+        reasons.push(format!(
+            "{} {}: {:.1} to {:.1} degrees, {:.1} degrees outside its range {:.0} to {:.0}",
+            r.joint, r.axis, r.least, r.greatest, r.excess, r.range[0], r.range[1]
+        ));
+    }
+    for (when, surface, clearance) in [
+        ("take-off", contact.takeoff_surface, contact.takeoff_clearance),
+        ("landing", contact.landing_surface, contact.landing_clearance),
+    ] {
+        if clearance.abs() > CONTACT_TOLERANCE {
+            human = false;
+            let side = if clearance > 0.0 { "above" } else { "below" };
+            reasons.push(format!(
+                "{when}: the body's lowest point is {:.2} m {side} the {surface} (within {CONTACT_TOLERANCE} m)",
+                clearance.abs()
+            ));
+        }
+    }
+    Verdict { newton, humanly_possible: human, reasons }
+}
+
+/// Every number of the report is finite, or an error naming the first that is not.
+fn finite(r: &PhysicsCheck) -> Result<(), String> {
+    let value = serde_json::to_value(r).map_err(|e| format!("physics check: {e}"))?;
+    fn walk(v: &serde_json::Value, path: &str) -> Result<(), String> {
+        match v {
+            serde_json::Value::Null => Err(format!("physics check: {path} is not a finite number (overflow)")),
+            serde_json::Value::Array(a) => a.iter().enumerate().try_for_each(|(i, x)| walk(x, &format!("{path}[{i}]"))),
+            serde_json::Value::Object(o) => o.iter().try_for_each(|(k, x)| walk(x, &format!("{path}.{k}"))),
+            _ => Ok(()),
+        }
+    }
+    walk(&value, "check")
+}

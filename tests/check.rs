@@ -1,0 +1,140 @@
+//! The physics check against physics computed another way, and against motions built to break one rule each.
+
+mod common;
+
+use salto::check::{check_motion, PhysicsCheck, CONTACT_TOLERANCE};
+use salto::dynamics::{rest_pass, root_wrench, Workspace};
+use salto::math::Vec3;
+use salto::model::solids::segment_semi_axes;
+use salto::model::{Body, ParameterSet, NSEG};
+use salto::motion::move_file::{KeyframeSpec, RootAngles};
+use salto::motion::{library_move, Motion, Move, MoveSpec};
+use salto::objective::quadrature_nodes;
+
+fn check(spec: MoveSpec) -> (PhysicsCheck, Move, Motion<f64>) {
+    let params = ParameterSet::default();
+    let body = Body::new(&params).unwrap();
+    let m = Move::from_spec(spec).unwrap();
+    let motion = Motion::interpolate(&m, &body).unwrap();
+    (check_motion(&body, &params, &m, &motion).unwrap(), m, motion)
+}
+
+fn spec(id: &str) -> MoveSpec {
+    library_move(id).unwrap().spec
+}
+
+#[test]
+fn the_change_of_angular_momentum_is_the_integral_of_the_residual_moment() {
+    // M7's keyframe interpolation breaks conservation badly. H(T) - H(0) from the check's momentum must equal the
+    // integral of the root wrench's moment about the centre of mass, computed here by the one-pass wrench.
+    let body = Body::new(&ParameterSet::default()).unwrap();
+    let (r, _, motion) = check(spec("M7"));
+    let mut ws = Workspace::default();
+    let mut integral = Vec3::zeros();
+    for (t, w) in quadrature_nodes(&motion.times) {
+        let (_, [c, _, _]) = rest_pass(&body, motion.joint_states(t), &mut ws);
+        let f = root_wrench(&body, motion.joint_states(t), motion.com_path.acceleration, &mut ws);
+        integral += (f.moment - c.cross(&f.force)) * w;
+    }
+    let change = Vec3::from(r.angular_momentum.landing) - Vec3::from(r.angular_momentum.takeoff);
+    assert!(integral.norm() > 1.0, "the test needs a motion that breaks conservation: {integral}");
+    assert!((change - integral).norm() < 1e-3 * integral.norm(), "{change} vs {integral}");
+    assert!(!r.verdict.newton);
+    assert!(r.verdict.reasons.iter().any(|s| s.starts_with("angular momentum")));
+}
+
+#[test]
+fn a_body_spinning_stiffly_about_a_principal_axis_obeys_newton() {
+    // Every joint in the reference pose (left-right symmetric, so the lateral axis is principal) and the
+    // somersault at a constant rate: torque-free rotation, no residual, constant momentum.
+    let mut s = spec("M1");
+    let n = s.keyframes.len();
+    s.keyframes = (0..n)
+        .map(|k| {
+            let f = k as f64 / (n - 1) as f64;
+            let root = RootAngles { somersault: -360.0 * f, ..RootAngles::default() };
+            KeyframeSpec { t: s.flight_time * f, root, joints: Default::default() }
+        })
+        .collect();
+    let (r, _, _) = check(s);
+    assert!(r.verdict.newton, "{:?}", r.verdict.reasons);
+    assert!(r.residual.wrench_rms_over_weight < 1e-6, "{}", r.residual.wrench_rms_over_weight);
+    assert!(r.angular_momentum.max_drift_percent < 1e-4, "{}", r.angular_momentum.max_drift_percent);
+}
+
+#[test]
+fn a_hyperextended_knee_is_flagged_by_name() {
+    let mut s = spec("M1");
+    for k in &mut s.keyframes[1..3] {
+        k.joints.insert("knee_l".into(), [-20.0, 0.0, 0.0]);
+    }
+    let (r, _, _) = check(s);
+    let knee = r.joint_ranges.iter().find(|e| e.joint == "knee_l" && e.axis == "flexion").unwrap();
+    assert!(knee.least <= -19.9 && knee.excess >= 14.9, "{knee:?}");
+    assert!(r.verdict.reasons.iter().any(|s| s.starts_with("knee_l flexion")), "{:?}", r.verdict.reasons);
+    assert!(!r.verdict.humanly_possible);
+    let other = r.joint_ranges.iter().find(|e| e.joint == "knee_r" && e.axis == "flexion").unwrap();
+    assert_eq!(other.excess, 0.0, "{other:?}");
+}
+
+#[test]
+fn a_hip_swung_faster_than_its_muscles_allow_is_flagged_by_name() {
+    // Five swings of 60 degrees in 0.1 s each: about 1000 rad/s^2 on a leg of about 1 kg m^2 about the hip.
+    let mut s = spec("M1");
+    let first = s.keyframes[0].clone();
+    let mut swings: Vec<KeyframeSpec> = (1..5)
+        .map(|k| {
+            let mut key = first.clone();
+            key.t = 0.1 * k as f64;
+            key.root.somersault = -90.0 * key.t / s.keyframes[1].t;
+            key.joints.insert("hip_l".into(), [if k % 2 == 1 { 60.0 } else { 0.0 }, 0.0, 0.0]);
+            key
+        })
+        .collect();
+    let rest = s.keyframes.split_off(1);
+    s.keyframes.append(&mut swings);
+    s.keyframes.extend(rest);
+    let (r, _, _) = check(s);
+    let hip = r.joint_moments.iter().find(|j| j.joint == "hip_l").unwrap();
+    assert!(hip.peak > 500.0 && hip.ratio > 1.0, "{hip:?}");
+    assert!(r.verdict.reasons.iter().any(|s| s.starts_with("hip_l:")), "{:?}", r.verdict.reasons);
+    assert!(!r.verdict.humanly_possible);
+}
+
+#[test]
+fn the_lowest_point_is_that_of_the_solids_on_independent_kinematics() {
+    let params = ParameterSet::default();
+    let body = Body::new(&params).unwrap();
+    let (r, _, motion) = check(spec("M1"));
+    let axes = segment_semi_axes(&params);
+    let mut ws = Workspace::default();
+    let lowest = |t: f64, ws: &mut Workspace<f64>| {
+        let poses = common::world_poses(&body, &motion.sample(&body, t, ws));
+        (0..NSEG)
+            .map(|i| {
+                let (rot, origin) = poses[i];
+                // The lowest point of an ellipsoid x = c + R diag(a) u, |u| = 1: c_y - |diag(a) R^T e_y|.
+                let down = rot.transpose() * Vec3::y();
+                let reach = Vec3::new(axes[i][0] * down.x, axes[i][1] * down.y, axes[i][2] * down.z).norm();
+                (origin + rot * body.com[i]).y - reach
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    assert!((r.contact.takeoff_clearance - lowest(0.0, &mut ws)).abs() < 1e-9);
+    assert!((r.contact.landing_clearance - lowest(motion.flight_time(), &mut ws)).abs() < 1e-9);
+    // Raising the take-off raises the body by as much.
+    let mut higher = spec("M1");
+    higher.takeoff.com_position[1] += 0.5;
+    let (h, _, _) = check(higher);
+    assert!((h.contact.takeoff_clearance - r.contact.takeoff_clearance - 0.5).abs() < 1e-9);
+    assert!(h.verdict.reasons.iter().any(|s| s.starts_with("take-off") && s.contains("above the bed")));
+    assert!(h.contact.takeoff_clearance > CONTACT_TOLERANCE);
+}
+
+#[test]
+fn a_dive_leaves_from_the_platform_and_enters_the_water() {
+    let (r, _, _) = check(spec("dive5m"));
+    assert_eq!((r.contact.takeoff_surface, r.contact.landing_surface), ("platform", "water"));
+    let (t, _, _) = check(spec("M2"));
+    assert_eq!((t.contact.takeoff_surface, t.contact.landing_surface), ("bed", "bed"));
+}
