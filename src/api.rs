@@ -17,6 +17,7 @@ use crate::optimize::paper_model_size;
 use crate::optimize::run::{optimize_move, ModelChoice, OptimizeReport};
 use crate::optimize::sqp::{Options, Progress};
 use crate::optimize::MotionState;
+use crate::check::{check_motion, PhysicsCheck};
 use crate::view::{capture_view, view_data, ViewData};
 
 /// Default number of trajectory samples in a response.
@@ -108,6 +109,8 @@ pub struct Request {
 #[derive(Clone, Debug, Serialize)]
 pub struct EvalResponse {
     pub report: EvalReport,
+    /// The physics check of the keyframe interpolation (docs/physics-check.md).
+    pub check: PhysicsCheck,
     pub trajectory: TrajectoryExport,
     pub view: ViewData,
 }
@@ -115,6 +118,8 @@ pub struct EvalResponse {
 #[derive(Clone, Debug, Serialize)]
 pub struct OptimizeResponse {
     pub report: OptimizeReport,
+    /// The physics check of the optimised motion.
+    pub check: PhysicsCheck,
     pub trajectory: TrajectoryExport,
     pub view: ViewData,
 }
@@ -158,6 +163,7 @@ pub fn evaluate_request(request_json: &str) -> Result<EvalResponse, String> {
     let motion = Motion::interpolate(&p.m, &p.body)?;
     Ok(EvalResponse {
         report: eval_report(&p.m, &p.body, &motion),
+        check: check_motion(&p.body, &p.params, &p.m, &motion)?,
         trajectory: export_trajectory(&p.m.spec.id, &p.body, &motion, p.samples),
         view: view_data(&p.body, &p.params, &motion, p.samples),
     })
@@ -201,6 +207,7 @@ pub fn optimize_request_motion(
     let mut report_progress = |s: &Progress<MotionState>| progress(s, &p);
     let r = optimize_move(&p.m, &p.body, choice, options, &mut report_progress)?;
     let response = OptimizeResponse {
+        check: check_motion(&p.body, &p.params, &p.m, &r.after)?,
         trajectory: export_trajectory(&p.m.spec.id, &p.body, &r.after, p.samples),
         view: view_data(&p.body, &p.params, &r.after, p.samples),
         report: r.report,
