@@ -9,6 +9,7 @@ use crate::bvh::parse as parse_bvh;
 use crate::capture::to_bvh::motion_to_bvh;
 use crate::capture::to_move::{move_from_capture, suggest_keyframes, ImportReport};
 use crate::capture::Capture;
+use crate::check::{check_motion, PhysicsCheck};
 use crate::io::{export_trajectory, TrajectoryExport};
 use crate::model::{Body, ParameterSet};
 use crate::motion::{library_move, move_ids, Motion, Move, MoveSpec};
@@ -17,7 +18,6 @@ use crate::optimize::paper_model_size;
 use crate::optimize::run::{optimize_move, ModelChoice, OptimizeReport};
 use crate::optimize::sqp::{Options, Progress};
 use crate::optimize::MotionState;
-use crate::check::{check_motion, PhysicsCheck};
 use crate::view::{capture_view, view_data, ViewData};
 
 /// Default number of trajectory samples in a response.

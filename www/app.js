@@ -354,6 +354,7 @@ function testFacade() {
     frames: () => [page.view3d?.frames ?? 0, page.view3d?.drawMs ?? 0],
     running: () => s.running,
     report: (which) => s[which]?.report ?? null,
+    check: (which) => s[which]?.check ?? null,
     compareReport: (which) => s.compare[which]?.report ?? null,
     history: () => ({ iterations: s.history.length, snapshots: s.history.filter((p) => p.view).length }),
     doc: () => structuredClone(s.doc),

@@ -1,5 +1,5 @@
-// The Numbers panel: the report before and after optimising, the objective per iteration and the keyframe times
-// before and after.
+// The Numbers panel: the report before and after optimising, the physics check of the motion on show, the
+// objective per iteration and the keyframe times before and after.
 import { $, fmt } from "./dom.js";
 import { t } from "./i18n.js";
 import { Plot } from "./plots.js";
@@ -21,6 +21,26 @@ export function reportRows(b, a) {
   return rows;
 }
 
+// Reasons shown before the rest are folded into a count.
+const SHOWN_REASONS = 6;
+
+// The physics check in words: a headline per question with the numbers that decide Newton's, and the reasons
+// (each naming a joint or a quantity) under them.
+export function verdictLines(check) {
+  if (!check) return { lines: [], reasons: [], hidden: 0 };
+  const { residual: r, angular_momentum: h, verdict: v } = check;
+  const newton =
+    `${t(v.newton ? "newton_yes" : "newton_no")}: ${t("residual_rms")} ${fmt(r.wrench_rms)} ` +
+    `(${(100 * r.wrench_rms_over_weight).toFixed(2)} % ${t("of_weight")}), ` +
+    `${t("momentum_change")} ${h.change_percent.toFixed(2)} %`;
+  const lines = [
+    { key: "newton", ok: v.newton, text: newton },
+    { key: "human", ok: v.humanly_possible, text: t(v.humanly_possible ? "human_yes" : "human_no") },
+  ];
+  const reasons = v.reasons.slice(0, SHOWN_REASONS);
+  return { lines, reasons, hidden: v.reasons.length - reasons.length };
+}
+
 export class NumbersPanel {
   constructor({ store }) {
     this.store = store;
@@ -29,6 +49,7 @@ export class NumbersPanel {
       times: new Plot($("plot-times"), { ...this.labels().times, points: true }),
     };
     store.subscribe(["before", "after", "language"], () => this.showReport());
+    store.subscribe(["before", "after", "language"], () => this.showVerdict());
     store.subscribe(["before", "after"], () => this.plotTimes());
     store.subscribe(["history"], () => this.plotObjective());
     store.subscribe(["language"], () => {
@@ -56,6 +77,32 @@ export class NumbersPanel {
       tr.insertCell().textContent = before ?? "–";
       tr.insertCell().textContent = after ?? "";
     }
+  }
+
+  // The check of the motion on show: the optimised one once there is one.
+  showVerdict() {
+    const after = this.store.get("after");
+    const check = (after ?? this.store.get("before"))?.check;
+    const box = $("verdict");
+    box.replaceChildren();
+    if (!check) return;
+    const title = document.createElement("h3");
+    title.textContent = `${t("physics_check")} ${t(after ? "of_optimised" : "of_keyframes")}`;
+    box.append(title);
+    const { lines, reasons, hidden } = verdictLines(check);
+    for (const { key, ok, text } of lines) {
+      const p = document.createElement("p");
+      p.dataset.key = key;
+      p.className = ok ? "ok" : "fails";
+      p.textContent = `${ok ? "✓" : "✗"} ${text}`;
+      box.append(p);
+    }
+    if (!reasons.length) return;
+    const list = document.createElement("ul");
+    for (const reason of reasons) list.append(Object.assign(document.createElement("li"), { textContent: reason }));
+    if (hidden)
+      list.append(Object.assign(document.createElement("li"), { textContent: `… ${hidden} ${t("more_reasons")}` }));
+    box.append(list);
   }
 
   plotObjective() {

@@ -168,6 +168,14 @@ async function runBrowser(label, flags, full) {
           await reportValue(page, "objective"),
           Number(s.objective.toFixed(3)) || (await reportValue(page, "objective")),
         );
+        // The physics check of the optimised motion reaches the page as the worker computed it.
+        const verdict = await page.evaluate(() => ({
+          newton: salto.check("after").verdict.newton,
+          title: document.querySelector("#verdict h3").textContent,
+          shown: document.querySelector("#verdict p[data-key=newton]").className,
+        }));
+        assert.match(verdict.title, /optimised/);
+        assert.equal(verdict.shown, verdict.newton ? "ok" : "fails");
         await page.locator("#canvas-box").screenshot({ path: `${OUT}/${label}-m3-optimised.png` });
         const link = await shareLink(page);
         assert.match(link, /#s1\./);

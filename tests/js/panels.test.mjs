@@ -3,7 +3,7 @@ import assert from "node:assert/strict";
 import { test } from "node:test";
 import { paramsWithValues } from "../../www/body.js";
 import { meanLoad } from "../../www/forces.js";
-import { reportRows } from "../../www/numbers.js";
+import { reportRows, verdictLines } from "../../www/numbers.js";
 import { validShow } from "../../www/playback.js";
 import { initialSession } from "../../www/state.js";
 import { FLIGHT_RANGE, flightHeights, withTakeoff } from "../../www/takeoff.js";
@@ -30,6 +30,29 @@ test("the report shows the solver's rows only after an optimisation, with its st
   assert.equal(rows.length, 10);
   assert.deepEqual(rows.at(-1).slice(1), ["", "stalled"]);
   assert.equal(rows.find((r) => r[3] === "objective")[2], "0.090");
+});
+
+test("the physics check reads as two verdicts with the numbers that decide them and folded reasons", () => {
+  const check = {
+    residual: { wrench_rms: 7.557, wrench_rms_over_weight: 0.011 },
+    angular_momentum: { change_percent: 8.77 },
+    verdict: { newton: false, humanly_possible: true, reasons: Array.from({ length: 9 }, (_, i) => `reason ${i}`) },
+  };
+  const { lines, reasons, hidden } = verdictLines(check);
+  assert.deepEqual(
+    lines.map((l) => [l.key, l.ok]),
+    [
+      ["newton", false],
+      ["human", true],
+    ],
+  );
+  assert.match(
+    lines[0].text,
+    /^Does not obey Newton's laws in flight: .* 7\.557 \(1\.10 % of body weight\), .* 8\.77 %$/,
+  );
+  assert.equal(reasons.length + hidden, 9);
+  assert.ok(hidden > 0 && reasons[0] === "reason 0");
+  assert.deepEqual(verdictLines(undefined).lines, []);
 });
 
 test("a joint's mean load is the mean of its force or moment norm over the samples", () => {
