@@ -267,3 +267,32 @@ fn the_export_frame_count_is_bounded_before_anything_is_allocated() {
     assert!(e.contains("at most") && e.contains(&salto::bvh::MAX_FRAMES.to_string()), "{e}");
     assert!(frame_grid(f64::INFINITY, 60.0).is_err());
 }
+
+/// M3 exported at 100 frames per second with its frames repeated `times` over: `2 times` somersaults.
+fn repeated_m3(times: usize) -> String {
+    let (p, body, _, motion) = m3();
+    let text = motion_to_bvh(&p, &body, &motion, 100.0).unwrap();
+    let (head, rest) = text.split_once("Frames:").unwrap();
+    let mut lines = rest.lines();
+    let count: usize = lines.next().unwrap().trim().parse().unwrap();
+    let frame_time = lines.next().unwrap().to_owned();
+    let frames: Vec<&str> = lines.filter(|l| !l.trim().is_empty()).collect();
+    assert_eq!(frames.len(), count);
+    let all: Vec<&str> = (0..times).flat_map(|_| frames.iter().copied()).collect();
+    format!("{head}Frames: {}\n{frame_time}\n{}\n", all.len(), all.join("\n"))
+}
+
+#[test]
+fn a_capture_with_many_turns_gets_at_most_the_documented_keyframes() {
+    use salto::capture::to_move::MAX_KEYFRAMES;
+    let body = Body::new(&ParameterSet::default()).unwrap();
+    let c = Capture::from_bvh(&parse(&repeated_m3(4)).unwrap(), &BTreeMap::new(), &body).unwrap();
+    match suggest_keyframes(&c, 0, c.frame_count() - 1) {
+        Ok((keys, _)) => assert!(keys.len() <= MAX_KEYFRAMES, "{} keyframes", keys.len()),
+        Err(e) => assert!(e.contains("keyframes"), "{e}"),
+    }
+    // Longer than any flight: refused by its frames and duration before any fitting.
+    let long = Capture::from_bvh(&parse(&repeated_m3(5)).unwrap(), &BTreeMap::new(), &body).unwrap();
+    let e = suggest_keyframes(&long, 0, long.frame_count() - 1).unwrap_err();
+    assert!(e.contains("longer than a flight may be") && e.contains("frames 0 to"), "{e}");
+}

@@ -9,6 +9,7 @@ use std::collections::BTreeMap;
 
 use super::retarget::Capture;
 use crate::curve::{fit_curve, Knots};
+use crate::limits::FLIGHT_TIME_RANGE;
 use crate::math::{rotation_angle_between, vec_to_array, Quat, Vec3};
 use crate::model::{JOINT_NAMES, NSEG};
 use crate::motion::move_file::{KeyframeSpec, Move, MoveSpec, RootAngles, Takeoff, MIN_KEYFRAME_GAP, MOVE_FORMAT};
@@ -27,6 +28,9 @@ const MAX_ANGLE_STEP_DEG: f64 = 90.0;
 const ANGLE_STEP_DEG: f64 = 1e-3;
 /// An RMS distance of the centre of mass from one ballistic arc above this (m) suggests contact with the ground.
 pub const BALLISTIC_WARNING_M: f64 = 0.05;
+/// The search for the worst-fitting frame looks at most at this many evenly spaced frames, so each round costs the
+/// same for a long capture as for a short one; the reported fit error is measured on every frame.
+const SEARCH_FRAMES: usize = 2000;
 
 /// Frames where one of the root's angles turns back by at least the prominence.
 fn root_extremes(c: &Capture, first: usize, last: usize) -> Vec<usize> {
@@ -58,6 +62,13 @@ fn root_extremes(c: &Capture, first: usize, last: usize) -> Vec<usize> {
 /// frame `first..=last`.
 fn fit_errors(c: &Capture, keys: &[usize]) -> Result<Vec<f64>, String> {
     let (first, last) = (keys[0], keys[keys.len() - 1]);
+    fit_errors_at(c, keys, (first..=last).collect::<Vec<_>>().as_slice())
+}
+
+/// Worst rotation (degrees) between the capture and the interpolation through `keys` at each of `frames` (within
+/// the keys' span).
+fn fit_errors_at(c: &Capture, keys: &[usize], frames: &[usize]) -> Result<Vec<f64>, String> {
+    let first = keys[0];
     let times: Vec<f64> = keys.iter().map(|&f| (f - first) as f64 * c.frame_time).collect();
     let knots = Knots::from_times(&times);
     let curves = (0..NSEG)
@@ -66,8 +77,9 @@ fn fit_errors(c: &Capture, keys: &[usize]) -> Result<Vec<f64>, String> {
             fit_curve(&times, &q).map_err(|e| format!("joint '{}': {e}", JOINT_NAMES[j]))
         })
         .collect::<Result<Vec<_>, _>>()?;
-    Ok((first..=last)
-        .map(|f| {
+    Ok(frames
+        .iter()
+        .map(|&f| {
             let t = (f - first) as f64 * c.frame_time;
             let basis = knots.cumulative(t);
             (0..NSEG)
@@ -83,8 +95,16 @@ fn check_range(c: &Capture, first: usize, last: usize) -> Result<(), String> {
     if first >= last || last >= n {
         return Err(format!("frame range {first}..{last} must lie within 0..{} and hold at least two frames", n - 1));
     }
-    if (last - first) as f64 * c.frame_time < MIN_SPACING {
+    let flight = (last - first) as f64 * c.frame_time;
+    if flight < MIN_SPACING {
         return Err(format!("the capture's flight ({} frames) is shorter than {MIN_SPACING} s", last - first + 1));
+    }
+    let longest = FLIGHT_TIME_RANGE.1;
+    if flight > longest {
+        return Err(format!(
+            "frames {first} to {last} last {flight:.2} s, longer than a flight may be ({longest} s): choose the airborne \
+             frames (the range option)"
+        ));
     }
     Ok(())
 }
@@ -96,15 +116,24 @@ pub fn suggest_keyframes(c: &Capture, first: usize, last: usize) -> Result<(Vec<
     let mut keys = vec![first, last];
     let mut extremes = root_extremes(c, first, last);
     extremes.sort_unstable();
-    for f in extremes {
+    // More extremes than keyframes (many turns): an evenly spread choice of them.
+    let room = MAX_KEYFRAMES - keys.len();
+    let picked: Vec<usize> = if extremes.len() > room {
+        (0..room).map(|k| extremes[k * (extremes.len() - 1) / (room - 1).max(1)]).collect()
+    } else {
+        extremes
+    };
+    for f in picked {
         try_insert(&mut keys, f, spacing);
     }
     split_long_steps(c, &mut keys, spacing);
+    let stride = (last - first).div_ceil(SEARCH_FRAMES).max(1);
+    let searched: Vec<usize> = (first..=last).step_by(stride).collect();
     loop {
-        let errors = fit_errors(c, &keys)?;
+        let errors = fit_errors_at(c, &keys, &searched)?;
         let worst = errors.iter().copied().fold(0.0, f64::max);
         if worst <= FIT_TOLERANCE_DEG || keys.len() >= MAX_KEYFRAMES {
-            return Ok((keys, worst));
+            break;
         }
         // The worst frame that keeps the spacing; none left means the tolerance cannot be met at this spacing.
         let mut order: Vec<usize> = (0..errors.len()).collect();
@@ -112,11 +141,13 @@ pub fn suggest_keyframes(c: &Capture, first: usize, last: usize) -> Result<(Vec<
         let added = order
             .into_iter()
             .take_while(|&k| errors[k] > FIT_TOLERANCE_DEG)
-            .any(|k| try_insert(&mut keys, first + k, spacing));
+            .any(|k| try_insert(&mut keys, searched[k], spacing));
         if !added {
-            return Ok((keys, worst));
+            break;
         }
     }
+    let worst = fit_errors(c, &keys)?.into_iter().fold(0.0, f64::max);
+    Ok((keys, worst))
 }
 
 /// Halves every step between keyframes in which some angle turns more than [`MAX_ANGLE_STEP_DEG`] (a curve
@@ -127,7 +158,7 @@ fn split_long_steps(c: &Capture, keys: &mut Vec<usize>, spacing: usize) {
         (0..NSEG).flat_map(|j| (0..3).map(move |k| (pb[j][k] - pa[j][k]).abs())).fold(0.0, f64::max)
     };
     let mut k = 1;
-    while k < keys.len() {
+    while k < keys.len() && keys.len() < MAX_KEYFRAMES {
         let (a, b) = (keys[k - 1], keys[k]);
         if turn(a, b) > MAX_ANGLE_STEP_DEG && try_insert(keys, (a + b) / 2, spacing) {
             continue;

@@ -62,7 +62,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     };
     let r = import_bvh(&text, &options).or_else(|e| fail(format!("'{path}': {e}")))?;
     let rep = &r.report;
-    eprintln!("{} frames at {:.4} s, {:.5} m per unit, up {}", rep.frames, rep.frame_time, rep.scale, rep.up_axis);
+    eprintln!("{} frames at {:.6} s, {:.5} m per unit, up {}", rep.frames, rep.frame_time, rep.scale, rep.up_axis);
     let pairs: Vec<String> = rep.mapping.iter().map(|(s, j)| format!("{s}={j}")).collect();
     eprintln!("mapping: {}", pairs.join(" "));
     eprintln!(
