@@ -1,7 +1,10 @@
-//! `salto bench`: times inverse dynamics, a motion sample, the objective, the keyframe fit and a Jacobian.
+//! `salto bench`: times inverse dynamics, a motion sample, the objective, the keyframe fit and a Jacobian; with
+//! `--bvh`, BVH import from 1k to 100k frames.
 
 use std::time::Instant;
 
+use salto::api::{import_bvh, ImportOptions};
+use salto::capture::to_bvh::motion_to_bvh;
 use salto::dynamics::adjoint::root_wrench_gradients;
 use salto::dynamics::{rnea, Workspace};
 use salto::model::ParameterSet;
@@ -16,6 +19,9 @@ pub struct Args {
     /// Timed runs of each measurement (the median is printed)
     #[arg(long, value_name = "N", default_value_t = 15, value_parser = whole_number(2, 10_000))]
     repeat: usize,
+    /// Time BVH import instead: M3 at 500 frames per second, each frame repeated to 1k ... 100k frames
+    #[arg(long)]
+    bvh: bool,
 }
 
 /// Median of repeated timings of `f`, in seconds per call.
@@ -33,7 +39,42 @@ fn time_per_call(repeat: usize, calls: usize, mut f: impl FnMut()) -> f64 {
     runs[runs.len() / 2]
 }
 
+/// M3's keyframe motion as BVH at 500 frames per second with every frame written `times` over (and the frame
+/// time divided as much): the same flight in ever more frames.
+fn dense_m3_bvh(times: usize) -> Result<String, Failure> {
+    let params = ParameterSet::default();
+    let body = make_body(&params)?;
+    let motion = Motion::interpolate(&library_move("M3").or_else(fail)?, &body).or_else(fail)?;
+    let text = motion_to_bvh(&params, &body, &motion, 500.0).or_else(fail)?;
+    let (head, rest) = text.split_once("Frames:").expect("BVH has a frame count");
+    let mut lines = rest.lines().skip(1);
+    let frame_time: f64 =
+        lines.next().and_then(|l| l.split(':').nth(1)).and_then(|v| v.trim().parse().ok()).unwrap_or(0.002);
+    let frames: Vec<&str> = lines.filter(|l| !l.trim().is_empty()).collect();
+    let all: Vec<&str> = frames.iter().flat_map(|f| std::iter::repeat_n(*f, times)).collect();
+    Ok(format!("{head}Frames: {}\nFrame Time: {:.12}\n{}\n", all.len(), frame_time / times as f64, all.join("\n")))
+}
+
+fn bench_bvh(repeat: usize) -> Result<(), Failure> {
+    println!("salto bench --bvh (median of {} runs, one thread): BVH import, suggested keyframes", repeat.min(3));
+    println!("  {:>8} {:>10} {:>12} {:>10}", "frames", "seconds", "us / frame", "keyframes");
+    for times in [1, 4, 16, 98] {
+        let text = dense_m3_bvh(times)?;
+        let mut keyframes = 0;
+        let seconds = time_per_call(repeat.min(3), 1, || {
+            let r = import_bvh(std::hint::black_box(&text), &ImportOptions::default());
+            keyframes = r.map_or(0, |r| r.report.keyframe_frames.len());
+        });
+        let frames = text.lines().filter(|l| l.starts_with(|c: char| c.is_ascii_digit() || c == '-')).count();
+        println!("  {frames:>8} {seconds:>10.3} {:>12.2} {keyframes:>10}", seconds / frames as f64 * 1e6);
+    }
+    Ok(())
+}
+
 pub fn run(a: &Args) -> Result<(), Failure> {
+    if a.bvh {
+        return bench_bvh(a.repeat);
+    }
     let repeat = a.repeat;
     let body = make_body(&ParameterSet::default())?;
     let m = library_move("M7").or_else(fail)?;
