@@ -97,12 +97,16 @@ export class CapturePanel {
     }
     if (keyframes?.some((f) => !Number.isInteger(f) || f < 0)) return this.problem(t("frames_whole"));
     $("capture-status").textContent = t("importing");
+    // The import runs in the worker like an optimisation: the page's Cancel stops it.
+    this.store.set({ running: true });
     let r;
     try {
       r = await this.core.call("import_bvh", { text: this.text, options });
     } catch (e) {
-      $("capture-status").textContent = "";
-      return this.problem(`${this.fileName}: ${e.message}`);
+      $("capture-status").textContent = e.cancelled ? t("import_cancelled") : "";
+      return e.cancelled ? this.problem("") : this.problem(`${this.fileName}: ${e.message}`);
+    } finally {
+      this.store.set({ running: false });
     }
     const problem = await this.adopt(r.move);
     if (problem) return this.problem(problem);

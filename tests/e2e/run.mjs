@@ -465,6 +465,25 @@ async function runBrowser(label, flags, full) {
           frames.length - 1,
           "the last good design stays",
         );
+        // A long capture (every frame written 300 times over) imports in the worker; Cancel stops it.
+        const [head, rest] = text.split("Frames:");
+        const rows = rest
+          .split("\n")
+          .slice(2)
+          .filter((l) => l.trim());
+        const dense = rows.flatMap((r) => Array(300).fill(r));
+        const dt = Number(/Frame Time: ([\d.e-]+)/.exec(text)[1]) / 300;
+        await page.setInputFiles("#bvh-file", {
+          name: "long.bvh",
+          mimeType: "text/plain",
+          buffer: Buffer.from(`${head}Frames: ${dense.length}\nFrame Time: ${dt}\n${dense.join("\n")}\n`),
+        });
+        await page.waitForFunction(() => !document.getElementById("cancel").disabled);
+        await page.click("#cancel");
+        await page.waitForFunction(() => document.getElementById("cancel").disabled);
+        assert.match(await page.$eval("#capture-status", (el) => el.textContent), /cancelled/);
+        assert.equal(await page.evaluate(() => salto.report("before").keyframes), frames.length - 1);
+        assert.equal(await page.$eval("#export-bvh", (el) => el.disabled), false, "the panel is usable again");
       },
     );
 
