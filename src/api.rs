@@ -10,6 +10,7 @@ use crate::capture::to_bvh::motion_to_bvh;
 use crate::capture::to_move::{move_from_capture, suggest_keyframes, ImportReport};
 use crate::capture::Capture;
 use crate::check::{check_motion, PhysicsCheck};
+use crate::finite::ensure_finite;
 use crate::io::{export_trajectory, TrajectoryExport};
 use crate::model::{Body, ParameterSet};
 use crate::motion::{library_move, move_ids, Motion, Move, MoveSpec};
@@ -63,10 +64,11 @@ pub struct EvalReport {
     pub total_mass: f64,
 }
 
-pub fn eval_report(m: &Move, body: &Body, motion: &Motion<f64>) -> EvalReport {
+/// The numbers of a move's motion, every one finite or an error naming it.
+pub fn eval_report(m: &Move, body: &Body, motion: &Motion<f64>) -> Result<EvalReport, String> {
     let e = evaluate(body, motion);
     let size = paper_model_size(m.keyframe_count());
-    EvalReport {
+    let report = EvalReport {
         move_id: m.spec.id.clone(),
         keyframes: m.keyframe_count(),
         variables: size.variables,
@@ -77,7 +79,9 @@ pub fn eval_report(m: &Move, body: &Body, motion: &Motion<f64>) -> EvalReport {
         mean_root_moment: e.mean_root_moment,
         flight_time: m.flight_time(),
         total_mass: body.total_mass,
-    }
+    };
+    ensure_finite("eval", &report)?;
+    Ok(report)
 }
 
 /// A move by library id, or written out in full.
@@ -162,7 +166,7 @@ pub fn evaluate_request(request_json: &str) -> Result<EvalResponse, String> {
     let p = prepare(request_json)?;
     let motion = Motion::interpolate(&p.m, &p.body)?;
     Ok(EvalResponse {
-        report: eval_report(&p.m, &p.body, &motion),
+        report: eval_report(&p.m, &p.body, &motion)?,
         check: check_motion(&p.body, &p.params, &p.m, &motion)?,
         trajectory: export_trajectory(&p.m.spec.id, &p.body, &motion, p.samples),
         view: view_data(&p.body, &p.params, &motion, p.samples),

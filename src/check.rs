@@ -9,6 +9,7 @@
 use serde::Serialize;
 
 use crate::dynamics::{centre_of_mass, centroidal_momentum, rnea, Kinematics, Workspace};
+use crate::finite::ensure_finite;
 use crate::math::{rotation_angle_between, Vec3};
 use crate::model::capacity::{joint_capacity, AXES, STRENGTH_REFERENCE_MASS};
 use crate::model::solids::segment_semi_axes;
@@ -308,7 +309,7 @@ pub fn check_motion(
         keyframes,
         verdict,
     };
-    finite(&report)?;
+    ensure_finite("physics check", &report)?;
     Ok(report)
 }
 
@@ -410,18 +411,4 @@ fn verdict(
         }
     }
     Verdict { newton, humanly_possible: human, reasons }
-}
-
-/// Every number of the report is finite, or an error naming the first that is not.
-fn finite(r: &PhysicsCheck) -> Result<(), String> {
-    let value = serde_json::to_value(r).map_err(|e| format!("physics check: {e}"))?;
-    fn walk(v: &serde_json::Value, path: &str) -> Result<(), String> {
-        match v {
-            serde_json::Value::Null => Err(format!("physics check: {path} is not a finite number (overflow)")),
-            serde_json::Value::Array(a) => a.iter().enumerate().try_for_each(|(i, x)| walk(x, &format!("{path}[{i}]"))),
-            serde_json::Value::Object(o) => o.iter().try_for_each(|(k, x)| walk(x, &format!("{path}.{k}"))),
-            _ => Ok(()),
-        }
-    }
-    walk(&value, "check")
 }

@@ -13,6 +13,7 @@ pub mod capture;
 pub mod check;
 pub mod curve;
 pub mod dynamics;
+pub mod finite;
 pub mod io;
 pub mod limits;
 pub mod math;

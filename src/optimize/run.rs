@@ -6,6 +6,7 @@ use super::classic_model::ClassicModel;
 use super::paper_model::PaperModel;
 use super::sqp::{solve, Model, Options, Outcome, Progress, Status};
 use super::state::MotionState;
+use crate::finite::ensure_finite;
 use crate::model::Body;
 use crate::motion::{Motion, Move};
 use crate::objective::{evaluate, node_indices, SUBINTERVALS};
@@ -141,6 +142,7 @@ pub fn optimize_move(
         effort_before: effort.map(|e| e.0),
         effort_after: effort.map(|e| e.1),
     };
+    ensure_finite("optimize", &report)?;
     Ok(OptimizeResult { report, before, after })
 }
 

@@ -2,7 +2,7 @@
 
 use salto::api::eval_report;
 
-use crate::common::{print_json, setup, Failure, ParamsArg, MOVE_HELP};
+use crate::common::{fail, print_json, setup, Failure, ParamsArg, MOVE_HELP};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -17,7 +17,7 @@ pub struct Args {
 
 pub fn run(a: &Args) -> Result<(), Failure> {
     let (m, body, motion) = setup(&a.params.load()?, &a.move_name)?;
-    let r = eval_report(&m, &body, &motion);
+    let r = eval_report(&m, &body, &motion).or_else(fail)?;
     if a.json {
         print_json(&r);
     } else {
