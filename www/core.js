@@ -25,6 +25,11 @@ export class Core {
       p.onProgress?.(msg.progress);
       return;
     }
+    if (msg.crashed) {
+      // The core trapped: its memory cannot be trusted, so the worker is replaced (rejecting this call too).
+      this.restart(msg.error);
+      return;
+    }
     this.pending.delete(msg.id);
     if (msg.ok) p.resolve(msg.result);
     else p.reject(new Error(msg.error));

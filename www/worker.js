@@ -2,6 +2,7 @@
 // {id, op, request}; out: {id, ok: true, result} | {id, ok: false, error} | {id, progress}. Cancel is the page
 // terminating this worker (a computing single-threaded worker reads no messages).
 import init, { evaluate, export_bvh, import_bvh, joints, move_spec, moves, optimize, params } from "../pkg/salto.js";
+import { errorReply } from "./errors.js";
 
 const ready = init();
 
@@ -62,6 +63,6 @@ self.onmessage = async (e) => {
     const [result, transfer] = run(op, request, id);
     postMessage({ id, ok: true, result }, transfer);
   } catch (err) {
-    postMessage({ id, ok: false, error: String(err?.message ? err.message : err) });
+    postMessage(errorReply(id, err));
   }
 };
