@@ -6,6 +6,9 @@ export const LINK_VERSION = 1;
 const PREFIX = `#s${LINK_VERSION}.`;
 // Largest decoded state accepted (a link is typed or pasted; this bounds the inflate).
 export const MAX_STATE_BYTES = 1 << 20;
+// Longest link read at all: the base64url of the largest state stored uncompressed (deflate's stored blocks add
+// 5 bytes per 64 KiB; 1 KiB covers them), so a link no valid state could make is refused before any decoding.
+export const MAX_LINK_CHARS = PREFIX.length + Math.ceil((MAX_STATE_BYTES + 1024) / 3) * 4;
 
 export function defaultState() {
   return {
@@ -27,8 +30,12 @@ function toBase64Url(bytes) {
 function fromBase64Url(text) {
   if (!/^[A-Za-z0-9_-]*$/.test(text)) throw new Error("the link contains characters that are not base64url");
   const b = atob(text.replace(/-/g, "+").replace(/_/g, "/") + "===".slice((text.length + 3) % 4));
-  return Uint8Array.from(b, (c) => c.charCodeAt(0));
+  const bytes = new Uint8Array(b.length);
+  for (let i = 0; i < b.length; i++) bytes[i] = b.charCodeAt(i);
+  return bytes;
 }
+
+class TooLarge extends Error {}
 
 async function pipe(bytes, stream) {
   const reader = new Blob([bytes]).stream().pipeThrough(stream).getReader();
@@ -40,7 +47,7 @@ async function pipe(bytes, stream) {
     total += value.length;
     if (total > MAX_STATE_BYTES) {
       await reader.cancel();
-      throw new Error("the link's state is too large");
+      throw new TooLarge(`this link's state is larger than ${MAX_STATE_BYTES} bytes, the most a share link may carry`);
     }
     chunks.push(value);
   }
@@ -89,6 +96,9 @@ export function checkState(s) {
 // Decodes a fragment: {state} (state null when there is no fragment at all) or {error}.
 export async function decodeState(hash) {
   if (!hash || hash === "#") return { state: null };
+  if (hash.length > MAX_LINK_CHARS) {
+    return { error: `this link has ${hash.length} characters; a share link has at most ${MAX_LINK_CHARS}` };
+  }
   const m = /^#s(\d+)\.(.*)$/s.exec(hash);
   if (!m) return { error: "this link is not a Salto share link (it should start with #s1.)" };
   if (Number(m[1]) > LINK_VERSION) {
@@ -103,6 +113,7 @@ export async function decodeState(hash) {
       await pipe(fromBase64Url(m[2]), new DecompressionStream("deflate-raw")),
     );
   } catch (e) {
+    if (e instanceof TooLarge) return { error: e.message };
     return { error: `this share link is damaged or truncated (${e.message || e})` };
   }
   let state;

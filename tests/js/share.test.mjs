@@ -2,7 +2,14 @@
 
 import assert from "node:assert/strict";
 import { test } from "node:test";
-import { decodeState, defaultState, encodeState, LINK_VERSION } from "../../www/share.js";
+import {
+  decodeState,
+  defaultState,
+  encodeState,
+  LINK_VERSION,
+  MAX_LINK_CHARS,
+  MAX_STATE_BYTES,
+} from "../../www/share.js";
 
 test("a state survives the round trip", async () => {
   const s = {
@@ -54,4 +61,41 @@ test("random input never throws", async () => {
     const r = await decodeState(text);
     assert.ok(r.state !== undefined || typeof r.error === "string");
   }
+});
+
+// Characters that deflate cannot shrink much (mulberry32, seeded, so every run sees the same text).
+function incompressible(n) {
+  const alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
+  let a = 2008;
+  const out = new Array(n);
+  for (let i = 0; i < n; i++) {
+    a = (a + 0x6d2b79f5) | 0;
+    let t = Math.imul(a ^ (a >>> 15), 1 | a);
+    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
+    out[i] = alphabet[((t ^ (t >>> 14)) >>> 0) % 62];
+  }
+  return out.join("");
+}
+
+test("the largest state makes a link within the length limit, and a longer link is refused unread", async () => {
+  const base = JSON.stringify({ ...defaultState(), custom: { note: "" } }).length;
+  const largest = { ...defaultState(), custom: { note: incompressible(MAX_STATE_BYTES - base) } };
+  assert.equal(JSON.stringify(largest).length, MAX_STATE_BYTES);
+  const hash = await encodeState(largest);
+  assert.ok(hash.length <= MAX_LINK_CHARS, `${hash.length} > ${MAX_LINK_CHARS}`);
+  assert.deepEqual((await decodeState(hash)).state, largest);
+  const over = `#s1.${"A".repeat(MAX_LINK_CHARS - 3)}`;
+  assert.equal(over.length, MAX_LINK_CHARS + 1);
+  assert.match(
+    (await decodeState(over)).error,
+    new RegExp(`${MAX_LINK_CHARS + 1} characters.*at most ${MAX_LINK_CHARS}`),
+  );
+});
+
+test("a state one byte over the limit is refused, however well it compresses", async () => {
+  const base = JSON.stringify({ ...defaultState(), custom: { note: "" } }).length;
+  const over = { ...defaultState(), custom: { note: "0".repeat(MAX_STATE_BYTES + 1 - base) } };
+  const hash = await encodeState(over);
+  assert.ok(hash.length < 10_000, "a run of zeros compresses to a short link");
+  assert.match((await decodeState(hash)).error, /larger than 1048576 bytes/);
 });
