@@ -8,7 +8,7 @@ import { $ } from "./dom.js";
 import { Editor } from "./editor.js";
 import { ForcesPanel } from "./forces.js";
 import { language, setLanguage, t } from "./i18n.js";
-import { NumbersPanel } from "./numbers.js";
+import { iterationCount, NumbersPanel, statusWords } from "./numbers.js";
 import { Playback } from "./playback.js";
 import { decodeState, defaultState, validEpsilon } from "./share.js";
 import { optimiseOnLoad, persist, Store, shownViews, startingDoc } from "./state.js";
@@ -179,7 +179,7 @@ async function optimise() {
       show: "after",
     });
     const seconds = ((performance.now() - started) / 1000).toFixed(1);
-    progressLine(`${r.report.status} · ${r.report.iterations} ${t("iterations").toLowerCase()} · ${seconds} s`);
+    progressLine(`${statusWords(r.report.status)} · ${iterationCount(r.report.iterations)} · ${seconds} s`);
   } catch (e) {
     if (e.cancelled) {
       message(t("cancelled"), "info");

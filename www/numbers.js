@@ -4,6 +4,18 @@ import { $, fmt } from "./dom.js";
 import { t } from "./i18n.js";
 import { Plot } from "./plots.js";
 
+// The solver's status in words: what it promises (the core's names: optimize::run::status_name).
+export function statusWords(status) {
+  const key = `status_${status}`;
+  const words = t(key);
+  return words === key ? status : words;
+}
+
+// "1 iteration", "12 iterations".
+export function iterationCount(n) {
+  return n === 1 ? t("iterations_one") : t("iterations_done").replace("{n}", String(n));
+}
+
 // Rows of the report table: [label, before, after, key] (key names the row for tests and styling).
 export function reportRows(b, a) {
   const rows = [
@@ -16,7 +28,7 @@ export function reportRows(b, a) {
   ];
   if (a) {
     rows.push([t("iterations"), "", a.iterations], [t("seconds"), "", a.seconds.toFixed(2)]);
-    rows.push([t("max_violation"), "", fmt(a.max_violation)], [t("status"), "", a.status]);
+    rows.push([t("max_violation"), "", fmt(a.max_violation)], [t("status"), "", statusWords(a.status)]);
   }
   return rows;
 }

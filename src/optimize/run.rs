@@ -73,7 +73,8 @@ pub fn check_epsilon(epsilon: f64) -> Result<f64, String> {
     }
 }
 
-fn status_name(s: Status) -> &'static str {
+/// The name a report gives a status (the page words each: `status_<name>` in www/i18n.js).
+pub fn status_name(s: Status) -> &'static str {
     match s {
         Status::Converged => "converged",
         Status::Stalled => "stalled",

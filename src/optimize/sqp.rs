@@ -159,6 +159,17 @@ pub enum Status {
 }
 
 impl Status {
+    /// Every status a run can end with.
+    pub const ALL: [Status; 7] = [
+        Status::Converged,
+        Status::Stalled,
+        Status::Infeasible,
+        Status::IterationLimit,
+        Status::TimeLimit,
+        Status::Cancelled,
+        Status::InvalidStart,
+    ];
+
     /// A usable result: every constraint met and the objective no longer worth lowering (converged or stalled).
     pub fn is_solution(self) -> bool {
         matches!(self, Status::Converged | Status::Stalled)

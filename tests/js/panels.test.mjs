@@ -3,7 +3,7 @@ import assert from "node:assert/strict";
 import { test } from "node:test";
 import { paramsWithValues } from "../../www/body.js";
 import { meanLoad } from "../../www/forces.js";
-import { reportRows, verdictLines } from "../../www/numbers.js";
+import { iterationCount, reportRows, statusWords, verdictLines } from "../../www/numbers.js";
 import { validShow } from "../../www/playback.js";
 import { initialSession } from "../../www/state.js";
 import { FLIGHT_RANGE, flightHeights, withTakeoff } from "../../www/takeoff.js";
@@ -28,8 +28,30 @@ test("the report shows the solver's rows only after an optimisation, with its st
   };
   const rows = reportRows(before, after);
   assert.equal(rows.length, 10);
-  assert.deepEqual(rows.at(-1).slice(1), ["", "stalled"]);
+  assert.deepEqual(rows.at(-1).slice(1), ["", statusWords("stalled")]);
   assert.equal(rows.find((r) => r[3] === "objective")[2], "0.090");
+});
+
+test("every status the core reports has its own words, and only converged claims the tolerances", () => {
+  const statuses = [
+    "converged",
+    "stalled",
+    "infeasible",
+    "iteration_limit",
+    "time_limit",
+    "cancelled",
+    "invalid_start",
+  ];
+  const words = statuses.map(statusWords);
+  assert.equal(new Set(words).size, statuses.length);
+  words.forEach((w, i) => assert.ok(w !== statuses[i] || w === "cancelled", `${statuses[i]} has no words`));
+  assert.deepEqual(
+    words.map((w) => /tolerances were met/.test(w)),
+    statuses.map((s) => s === "converged"),
+  );
+  assert.equal(statusWords("something_new"), "something_new");
+  assert.equal(iterationCount(1), "1 iteration");
+  assert.equal(iterationCount(12), "12 iterations");
 });
 
 test("the physics check reads as two verdicts with the numbers that decide them and folded reasons", () => {
