@@ -126,4 +126,13 @@ fn bad_keyframes_are_refused_with_a_reason() {
     let far = exp_rv(&Vec3::new(MAX_KEYFRAME_STEP + 0.05, 0.0, 0.0));
     let e = fit_curve(&[0.0, 1.0], &[q, far]).unwrap_err();
     assert!(matches!(e, FitError::StepTooLarge { index: 0, .. }), "{e}");
+    // Just past the limit, the stated step is past the stated limit.
+    let just = exp_rv(&Vec3::new(MAX_KEYFRAME_STEP + 1e-6, 0.0, 0.0));
+    let e = fit_curve(&[0.0, 1.0], &[q, just]).unwrap_err().to_string();
+    let number = |after: &str| -> f64 {
+        let rest = &e[e.find(after).unwrap() + after.len()..];
+        rest.split(|c: char| !(c.is_ascii_digit() || c == '.')).next().unwrap().parse().unwrap()
+    };
+    assert!(number("are ") > number("at most "), "{e}");
+    assert!(fit_curve(&[0.0, 1.0], &[q, exp_rv(&Vec3::new(MAX_KEYFRAME_STEP - 1e-6, 0.0, 0.0))]).is_ok());
 }

@@ -33,11 +33,13 @@ pub enum FitError {
 impl std::fmt::Display for FitError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
+            // Rounded up to 0.01 degree, so a step just past the limit never reads as the limit itself.
             FitError::StepTooLarge { index, degrees } => write!(
                 f,
-                "keyframes {} and {} are {degrees:.0} degrees apart (at most {:.0}): add a keyframe between them",
+                "keyframes {} and {} are {:.2} degrees apart (at most {:.0}): add a keyframe between them",
                 index + 1,
                 index + 2,
+                (degrees * 100.0).ceil() / 100.0,
                 MAX_KEYFRAME_STEP.to_degrees()
             ),
             FitError::BadTimes(m) => write!(f, "{m}"),
