@@ -1,0 +1,115 @@
+//! Free flight: with gravity the only external force, the angular momentum about the centre of mass is constant, so
+//! the joints' motion decides how the root turns (the classic simulation of aerial movement; Yeadon, J. Biomech.
+//! 23, 1990).
+//!
+//! H = I_c w + h: I_c is the whole body's inertia about its centre of mass, w the root's angular velocity (world)
+//! and h the momentum the joints' motion carries while the root does not turn. A given H therefore fixes
+//! w = I_c^-1 (H - h). One derivative further, dH/dt = 0 is a zero residual moment; that moment is affine in the
+//! root's angular acceleration with the composite inertia as slope, so one inverse-dynamics pass gives it.
+
+use super::kinematics::Kinematics;
+use super::momentum::centroidal_momentum;
+use super::rnea::Workspace;
+use super::root_wrench::{rest_pass, root_wrench};
+use super::state::JointState;
+use crate::math::{rotation_matrix, skew, Mat3, Vec3};
+use crate::model::{Body, NSEG};
+
+/// The whole body's inertia about its centre of mass `com`, world axes, from a forward pass `k` (parallel axes).
+pub fn composite_inertia(body: &Body<f64>, k: &Kinematics<f64>, com: &Vec3<f64>) -> Mat3<f64> {
+    let mut i_c = Mat3::zeros();
+    for i in 0..NSEG {
+        let rot = k.rot_world[i];
+        let d = k.pos_world[i] + rot * body.com[i] - com;
+        i_c += rot * body.inertia_com[i] * rot.transpose() - skew(&d) * skew(&d) * body.mass[i];
+    }
+    i_c
+}
+
+/// The root's angular velocity (root axes) at which the body with these joint states (the root's orientation
+/// read from `joints[0].q`, its rates ignored) has angular momentum `h` (world axes) about its centre of mass.
+pub fn root_rate_for_momentum(
+    body: &Body<f64>,
+    mut joints: [JointState<f64>; NSEG],
+    h: &Vec3<f64>,
+    ws: &mut Workspace<f64>,
+) -> Vec3<f64> {
+    joints[0].omega = Vec3::zeros();
+    joints[0].omega_dot = Vec3::zeros();
+    let (_, [com, _, _]) = rest_pass(body, joints, ws);
+    let from_joints = centroidal_momentum(body, &ws.kin, &com).angular;
+    let i_c = composite_inertia(body, &ws.kin, &com);
+    let omega_world = solve_spd(&i_c, &(h - from_joints));
+    rotation_matrix(&joints[0].q).transpose() * omega_world
+}
+
+/// The root's angular acceleration (root axes) at which the motion with these joint states (root orientation and
+/// angular velocity included; its acceleration ignored) needs no moment from outside: dH/dt = 0.
+pub fn root_acceleration_for_free_flight(
+    body: &Body<f64>,
+    mut joints: [JointState<f64>; NSEG],
+    ws: &mut Workspace<f64>,
+) -> Vec3<f64> {
+    joints[0].omega_dot = Vec3::zeros();
+    // With the centre of mass falling freely the residual force is zero, so the moment (world axes) is dH/dt,
+    // and it grows by I_c R0 a for a root acceleration a in root axes.
+    let moment = root_wrench(body, joints, body.gravity, ws).moment;
+    let (_, [com, _, _]) = rest_pass(body, joints, ws);
+    let r0 = rotation_matrix(&joints[0].q);
+    r0.transpose() * -solve_spd(&composite_inertia(body, &ws.kin, &com), &moment)
+}
+
+/// x with a x = b for a symmetric positive definite 3x3 `a` (an inertia).
+fn solve_spd(a: &Mat3<f64>, b: &Vec3<f64>) -> Vec3<f64> {
+    a.cholesky().expect("a body's composite inertia is positive definite").solve(b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::{centre_of_mass, forward_pass, Gravity, MotionSample};
+    use crate::math::exp_rv;
+    use crate::model::ParameterSet;
+
+    fn moving_joints() -> [JointState<f64>; NSEG] {
+        std::array::from_fn(|i| {
+            let f = i as f64;
+            JointState {
+                q: exp_rv(&Vec3::new(0.1 * f, -0.3 + 0.02 * f, 0.05 * f)),
+                omega: Vec3::new(0.4 - 0.1 * f, 0.2 * f.sin(), 1.0 - 0.05 * f),
+                omega_dot: Vec3::new(0.3 * f.cos(), -2.0, 0.7),
+            }
+        })
+    }
+
+    #[test]
+    fn the_root_rate_gives_the_body_the_asked_momentum() {
+        // Checked with a full forward pass at a translating root: the centroidal momentum of the sample with the
+        // computed root rate is the one asked for, whatever the root's linear velocity.
+        let body = Body::new(&ParameterSet::default()).unwrap();
+        let h = Vec3::new(40.0, -3.0, 12.0);
+        let mut s = MotionSample::rest();
+        s.joints = moving_joints();
+        s.joints[0].omega = root_rate_for_momentum(&body, s.joints, &h, &mut Workspace::default());
+        s.root_position = Vec3::new(1.0, 2.0, -0.5);
+        s.root_velocity = Vec3::new(0.2, 9.0, 0.1);
+        let mut k = Kinematics::default();
+        forward_pass(&body, &s, Gravity::Excluded, &mut k);
+        let [com, _, _] = centre_of_mass(&body, &k);
+        let got = centroidal_momentum(&body, &k, &com).angular;
+        assert!((got - h).norm() < 1e-10 * h.norm(), "{got} vs {h}");
+    }
+
+    #[test]
+    fn the_free_flight_acceleration_leaves_no_residual_moment() {
+        let body = Body::new(&ParameterSet::default()).unwrap();
+        let mut joints = moving_joints();
+        let mut ws = Workspace::default();
+        joints[0].omega_dot = root_acceleration_for_free_flight(&body, joints, &mut ws);
+        let w = root_wrench(&body, joints, body.gravity, &mut ws);
+        assert!(w.moment.norm() < 1e-10 && w.force.norm() < 1e-10, "{:?}", w);
+        // And it is not the trivial answer: without it the moment is large.
+        joints[0].omega_dot = Vec3::zeros();
+        assert!(root_wrench(&body, joints, body.gravity, &mut ws).moment.norm() > 1.0);
+    }
+}
