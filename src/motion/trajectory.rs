@@ -1,7 +1,10 @@
 //! A motion: one quaternion curve per joint on shared keyframe knots, and the root translation that keeps the
 //! centre of mass on its ballistic path (paper section 5.3): B(t) = s(t) - s'(t), with s'(t) the centre of mass the
 //! rotations alone produce with the root held at the origin. Velocity and acceleration of B follow exactly from the
-//! same forward pass, so the total linear momentum changes by gravity alone.
+//! same forward pass, so the total linear momentum changes by gravity alone. A motion in free flight replaces the
+//! root's curve by a rule ([`RootRule`]): its root turns as its conserved angular momentum demands.
+
+use std::sync::Arc;
 
 use super::com_path::ComPath;
 use super::move_file::Move;
@@ -16,20 +19,22 @@ pub struct Motion<T: Real> {
     pub knots: Knots<T>,
     pub curves: [QuatCurve<T>; NSEG],
     pub com_path: ComPath<T>,
+    /// When set, the root's state comes from this rule instead of its curve.
+    pub root_rule: Option<RootRule<T>>,
 }
 
-/// The full state at time t of the motion given by `curves` on `knots` with its centre of mass on `path`: joint
-/// rotations from the curves, root translation from the centre of mass. `ws` is scratch space (its kinematics are
-/// overwritten).
-pub fn sample_motion<T: Real>(
-    body: &Body<T>,
-    knots: &Knots<T>,
-    curves: &[QuatCurve<T>; NSEG],
-    path: &ComPath<T>,
-    t: T,
-    ws: &mut Workspace<T>,
-) -> MotionSample<T> {
-    complete_sample(body, curve_states(knots, curves, t), path, t, ws)
+/// The root's state at time t given the other joints' states there: a free flight, whose root turns as its
+/// conserved angular momentum demands, is a rule rather than a curve.
+#[derive(Clone)]
+pub struct RootRule<T: Real>(pub Arc<RootFn<T>>);
+
+/// The root's state from the time and the joints' states (the root's entry holds its curve's state).
+pub type RootFn<T> = dyn Fn(T, &[JointState<T>; NSEG]) -> JointState<T> + Send + Sync;
+
+impl<T: Real> std::fmt::Debug for RootRule<T> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("RootRule")
+    }
 }
 
 /// Every joint's state at time t from its curve.
@@ -58,7 +63,7 @@ impl<T: Real> Motion<T> {
     /// A motion from keyframe times and each joint's curve (`times.len() + 2` control points each).
     pub fn new(times: Vec<T>, curves: [QuatCurve<T>; NSEG], com_path: ComPath<T>) -> Self {
         let knots = Knots::from_times(&times);
-        Self { times, knots, curves, com_path }
+        Self { times, knots, curves, com_path, root_rule: None }
     }
 
     pub fn flight_time(&self) -> T {
@@ -67,12 +72,17 @@ impl<T: Real> Motion<T> {
 
     /// The joints' states at time t.
     pub fn joint_states(&self, t: T) -> [JointState<T>; NSEG] {
-        curve_states(&self.knots, &self.curves, t)
+        let mut states = curve_states(&self.knots, &self.curves, t);
+        if let Some(rule) = &self.root_rule {
+            states[0] = (rule.0)(t, &states);
+        }
+        states
     }
 
-    /// The full state at time t (see [`sample_motion`]).
+    /// The full state at time t: the joints' states with the root translation that keeps the centre of mass on
+    /// its path (see [`complete_sample`]).
     pub fn sample(&self, body: &Body<T>, t: T, ws: &mut Workspace<T>) -> MotionSample<T> {
-        sample_motion(body, &self.knots, &self.curves, &self.com_path, t, ws)
+        complete_sample(body, self.joint_states(t), &self.com_path, t, ws)
     }
 }
 

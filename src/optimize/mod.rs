@@ -1,6 +1,7 @@
 //! The optimisation models and their solver.
 
 pub mod classic_model;
+pub mod free_flight;
 pub mod local;
 pub mod paper_model;
 pub mod paper_table;
