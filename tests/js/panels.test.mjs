@@ -44,7 +44,9 @@ test("every status the core reports has its own words, and only converged claims
   ];
   const words = statuses.map(statusWords);
   assert.equal(new Set(words).size, statuses.length);
-  words.forEach((w, i) => assert.ok(w !== statuses[i] || w === "cancelled", `${statuses[i]} has no words`));
+  for (const [i, w] of words.entries()) {
+    assert.ok(w !== statuses[i] || w === "cancelled", `${statuses[i]} has no words`);
+  }
   assert.deepEqual(
     words.map((w) => /tolerances were met/.test(w)),
     statuses.map((s) => s === "converged"),
