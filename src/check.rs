@@ -14,7 +14,7 @@ use crate::math::{rotation_angle_between, Vec3};
 use crate::model::capacity::{joint_capacity, AXES, STRENGTH_REFERENCE_MASS};
 use crate::model::solids::segment_semi_axes;
 use crate::model::{Body, ParameterSet, JOINT_NAMES, NSEG};
-use crate::motion::angles::{joint_angles, signs};
+use crate::motion::angles::{joint_angles, root_angles, signs};
 use crate::motion::{Motion, Move};
 use crate::objective::evaluate;
 
@@ -26,6 +26,12 @@ pub const RESIDUAL_TOLERANCE: f64 = 1e-3;
 pub const MOMENTUM_TOLERANCE: f64 = 1e-3;
 /// Angular momentum is measured against at least this (kg m^2/s), so a motion without spin is not divided by zero.
 pub const MOMENTUM_FLOOR: f64 = 1.0;
+/// The skill is kept when the somersault and the twist turned from take-off to landing are within these of the
+/// design's (degrees) ...
+pub const SOMERSAULT_TOLERANCE_DEG: f64 = 20.0;
+pub const TWIST_TOLERANCE_DEG: f64 = 30.0;
+/// ... and the landing orientation within this of the last keyframe's (degrees).
+pub const LANDING_ORIENTATION_TOLERANCE_DEG: f64 = 20.0;
 /// The take-off pose stands on its surface, and the landing pose touches its surface, within this (m).
 pub const CONTACT_TOLERANCE: f64 = 0.03;
 /// A take-off whose centre of mass is at least this high (m) leaves from the platform (top at [`PLATFORM_TOP`]),
@@ -50,7 +56,18 @@ pub struct PhysicsCheck {
     /// One entry per joint and axis.
     pub joint_ranges: Vec<JointRange>,
     pub keyframes: Vec<KeyframeError>,
+    pub turns: Turns,
     pub verdict: Verdict,
+}
+
+/// The somersault and twist turned from take-off to landing (degrees, followed continuously through the flight),
+/// beside the design's (the move's first and last keyframes).
+#[derive(Clone, Debug, Serialize)]
+pub struct Turns {
+    pub somersault: f64,
+    pub twist: f64,
+    pub design_somersault: f64,
+    pub design_twist: f64,
 }
 
 /// The wrench the surroundings would have to apply at the root.
@@ -136,6 +153,8 @@ pub struct KeyframeError {
 pub struct Verdict {
     pub newton: bool,
     pub humanly_possible: bool,
+    /// The designed skill: its somersault and twist, and its landing orientation (see the tolerances above).
+    pub skill_kept: bool,
     /// Each failed criterion, naming the joint or quantity and its numbers.
     pub reasons: Vec<String>,
 }
@@ -295,7 +314,9 @@ pub fn check_motion(
         }
     }
     let keyframes = keyframe_errors(m, motion);
-    let verdict = verdict(&residual, &angular_momentum, &contact, &moments, &ranges);
+    let turns = turns(m, motion);
+    let mut verdict = verdict(&residual, &angular_momentum, &contact, &moments, &ranges);
+    skill_verdict(&turns, keyframes.last().expect("a move has keyframes"), &mut verdict);
     let report = PhysicsCheck {
         flight_time: duration,
         body_mass: body.total_mass,
@@ -307,6 +328,7 @@ pub fn check_motion(
         joint_moments: moments,
         joint_ranges: ranges,
         keyframes,
+        turns,
         verdict,
     };
     ensure_finite("physics check", &report)?;
@@ -346,6 +368,51 @@ fn keyframe_errors(m: &Move, motion: &Motion<f64>) -> Vec<KeyframeError> {
             }
         })
         .collect()
+}
+
+/// The turns of `motion`: its root's somersault and twist angles followed sample by sample from the first
+/// keyframe's.
+fn turns(m: &Move, motion: &Motion<f64>) -> Turns {
+    let first = &m.spec.keyframes[0].root;
+    let last = &m.spec.keyframes[m.spec.keyframes.len() - 1].root;
+    let start = [first.somersault, first.tilt, first.twist];
+    let duration = motion.flight_time();
+    let mut angles = root_angles(&motion.joint_states(0.0)[0].q, start);
+    for k in 1..CHECK_SAMPLES {
+        let t = duration * k as f64 / (CHECK_SAMPLES - 1) as f64;
+        angles = root_angles(&motion.joint_states(t)[0].q, angles);
+    }
+    Turns {
+        somersault: angles[0] - start[0],
+        twist: angles[2] - start[2],
+        design_somersault: last.somersault - first.somersault,
+        design_twist: last.twist - first.twist,
+    }
+}
+
+/// Adds the skill's verdict and its reasons.
+fn skill_verdict(turns: &Turns, landing: &KeyframeError, v: &mut Verdict) {
+    v.skill_kept = true;
+    for (what, done, design, tolerance) in [
+        ("somersault", turns.somersault, turns.design_somersault, SOMERSAULT_TOLERANCE_DEG),
+        ("twist", turns.twist, turns.design_twist, TWIST_TOLERANCE_DEG),
+    ] {
+        if (done - design).abs() > tolerance {
+            v.skill_kept = false;
+            v.reasons.push(format!(
+                "{what}: {:.2} turns from take-off to landing, the design {:.2} (within {tolerance:.0} degrees)",
+                done / 360.0,
+                design / 360.0
+            ));
+        }
+    }
+    if landing.root_degrees > LANDING_ORIENTATION_TOLERANCE_DEG {
+        v.skill_kept = false;
+        v.reasons.push(format!(
+            "landing: the body's orientation is {:.0} degrees from the last keyframe's (within {:.0})",
+            landing.root_degrees, LANDING_ORIENTATION_TOLERANCE_DEG
+        ));
+    }
 }
 
 fn verdict(
@@ -410,5 +477,5 @@ fn verdict(
             ));
         }
     }
-    Verdict { newton, humanly_possible: human, reasons }
+    Verdict { newton, humanly_possible: human, skill_kept: true, reasons }
 }

@@ -138,3 +138,20 @@ fn a_dive_leaves_from_the_platform_and_enters_the_water() {
     let (t, _, _) = check(spec("M2"));
     assert_eq!((t.contact.takeoff_surface, t.contact.landing_surface), ("bed", "bed"));
 }
+
+#[test]
+fn a_twist_short_by_a_whole_turn_is_not_the_designed_skill() {
+    // M4's keyframe motion (half a twist) checked against a design asking for 1 1/2 twists: the landing
+    // orientation is the same, so only following the twist through the flight tells them apart.
+    let params = ParameterSet::default();
+    let body = Body::new(&params).unwrap();
+    let (own, m, motion) = check(spec("M4"));
+    assert!(own.verdict.skill_kept, "{:?}", own.verdict.reasons);
+    assert!((own.turns.twist - 180.0).abs() < 1.0 && (own.turns.somersault - 360.0).abs() < 1.0, "{:?}", own.turns);
+    let mut more = m.clone();
+    more.spec.keyframes.last_mut().unwrap().root.twist += 360.0;
+    let r = check_motion(&body, &params, &more, &motion).unwrap();
+    assert!(r.keyframes.last().unwrap().root_degrees < 1e-6, "the orientation alone matches");
+    assert!(!r.verdict.skill_kept);
+    assert!(r.verdict.reasons.iter().any(|s| s.starts_with("twist: 0.50 turns") && s.contains("design 1.50")));
+}
