@@ -174,13 +174,14 @@ pub fn evaluate_request(request_json: &str) -> Result<EvalResponse, String> {
 }
 
 /// The models a request may name; the first is the default.
-pub const MODEL_NAMES: [&str; 2] = ["paper", "classic"];
+pub const MODEL_NAMES: [&str; 3] = ["paper", "classic", "physical"];
 
 /// The model a request asks for.
 pub fn model_choice(model: Option<&str>, epsilon: Option<f64>) -> Result<ModelChoice, String> {
     match (model.unwrap_or(MODEL_NAMES[0]), epsilon) {
         ("paper", None) => Ok(ModelChoice::Paper),
-        ("paper", Some(_)) => Err("epsilon applies to the classic model only".into()),
+        ("paper" | "physical", Some(_)) => Err("epsilon applies to the classic model only".into()),
+        ("physical", None) => Ok(ModelChoice::Physical),
         ("classic", e) => {
             Ok(ModelChoice::Classic { epsilon: crate::optimize::run::check_epsilon(e.unwrap_or(DEFAULT_EPSILON))? })
         }

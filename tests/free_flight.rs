@@ -6,7 +6,7 @@ use salto::dynamics::{centre_of_mass, centroidal_momentum, composite_inertia, fo
 use salto::math::{log_rv, rotation_angle_between, rotation_matrix, Vec3};
 use salto::model::{Body, ParameterSet};
 use salto::motion::{library_move, Motion};
-use salto::optimize::free_flight::{fly, free_motion, shoot, ShotStatus, LANDING_TOLERANCE};
+use salto::optimize::free_flight::{design_angles, fly, free_motion, shoot, ShotStatus, LANDING_TOLERANCE};
 
 fn body() -> Body<f64> {
     Body::new(&ParameterSet::default()).unwrap()
@@ -87,7 +87,7 @@ fn shooting_lands_a_twisting_somersault_in_its_last_keyframe() {
     let m = library_move("M4").unwrap();
     let motion = Motion::interpolate(&m, &body).unwrap();
     let keys: Vec<_> = m.keys.iter().map(|k| k[0]).collect();
-    let shot = shoot(&body, &motion, &keys);
+    let shot = shoot(&body, &motion, &design_angles(&m));
     assert_eq!(shot.status, ShotStatus::Converged);
     let free = free_motion(&body, &motion, shot.flight);
     let landing = free.joint_states(motion.flight_time())[0].q;

@@ -10,12 +10,15 @@ use crate::dynamics::{
 };
 use std::sync::Arc;
 
-use nalgebra::{DMatrix, DVector, Matrix3};
+use nalgebra::{DVector, Matrix3};
 
-use crate::math::{log_rv, Quat, Vec3};
+use super::least_squares::levenberg_marquardt;
+
+use crate::math::{Quat, Vec3};
 use crate::model::Body;
+use crate::motion::angles::root_angles;
 use crate::motion::trajectory::RootRule;
-use crate::motion::Motion;
+use crate::motion::{Motion, Move};
 
 /// Integration steps per second of flight (classic fourth-order Runge-Kutta on the root's quaternion). At 500 the
 /// landing orientation of M1-M7 moves by less than 1e-8 rad when the rate is doubled.
@@ -26,14 +29,10 @@ pub const LANDING_TOLERANCE: f64 = 1e-8;
 pub const MAX_SHOOTING_STEPS: usize = 40;
 /// The landing's weight against each other keyframe in the fit of the take-off momentum.
 pub const LANDING_WEIGHT: f64 = 10.0;
-/// The fit stops when a step lowers its squared misses by less than this share ...
-const FIT_DECREASE: f64 = 1e-10;
-/// ... or moves the momentum by less than this share of it.
-const FIT_STEP: f64 = 1e-10;
 /// Landing exactly may change the fitted take-off momentum by at most this share of it.
 pub const MAX_LANDING_CORRECTION: f64 = 0.25;
 /// Central-difference step of the shooting Jacobian (kg m^2/s).
-const JACOBIAN_STEP: f64 = 1e-4;
+pub const JACOBIAN_STEP: f64 = 1e-4;
 /// Samples of the keyframe motion averaged for the first guess of the take-off momentum.
 const GUESS_SAMPLES: usize = 51;
 
@@ -69,7 +68,8 @@ pub fn flight_times(keyframe_times: &[f64]) -> Vec<f64> {
     let mut out = vec![keyframe_times[0]];
     for w in keyframe_times.windows(2) {
         let n = ((w[1] - w[0]) * STEPS_PER_SECOND).ceil().max(1.0) as usize;
-        out.extend((1..=n).map(|k| w[0] + (w[1] - w[0]) * k as f64 / n as f64));
+        out.extend((1..n).map(|k| w[0] + (w[1] - w[0]) * k as f64 / n as f64));
+        out.push(w[1]);
     }
     out
 }
@@ -142,88 +142,74 @@ pub fn mean_momentum(body: &Body<f64>, motion: &Motion<f64>) -> Vec3<f64> {
     sum / GUESS_SAMPLES as f64
 }
 
-/// The flight that starts in the motion's take-off orientation and passes as near its keyframes' root
-/// orientations as Newton's laws allow, landing in the last one when that can be reached.
-///
-/// Two stages. First a damped Gauss-Newton fit (Levenberg-Marquardt) of the take-off momentum to every keyframe's
-/// orientation, the landing weighted [`LANDING_WEIGHT`] times: it starts from the keyframe motion's mean momentum
-/// and finds the flight nearest the design, whatever the landing. Then Newton's method from there on the landing
-/// alone, kept when it lands within [`LANDING_TOLERANCE`] with a momentum within [`MAX_LANDING_CORRECTION`] of the
-/// fit's (a flight that lands only by a much larger spin is not the designed skill).
-pub fn shoot(body: &Body<f64>, motion: &Motion<f64>, keys: &[Quat<f64>]) -> Shot {
-    let times = flight_times(&motion.times);
-    let q0 = motion.joint_states(times[0])[0].q;
-    let at_keys: Vec<usize> = motion
-        .times
-        .iter()
-        .map(|t| times.iter().position(|x| x == t).expect("keyframe times are flight times"))
-        .collect();
-    let target = *keys.last().expect("a move has keyframes");
-    let misses = |h: &Vec3<f64>| -> Vec<Vec3<f64>> {
-        let qs = orientations(body, motion, &times, q0, h);
-        at_keys.iter().zip(keys).skip(1).map(|(&i, k)| log_rv(&(k.conjugate() * qs[i]))).collect()
-    };
-    let weighted = |m: &[Vec3<f64>]| -> DVector<f64> {
-        let n = m.len();
-        DVector::from_iterator(
-            3 * n,
-            m.iter().enumerate().flat_map(|(i, v)| {
-                let w = if i + 1 == n { LANDING_WEIGHT } else { 1.0 };
-                (v * w).iter().copied().collect::<Vec<_>>()
-            }),
-        )
-    };
-    let (h_fit, fit_iterations) = levenberg_marquardt(mean_momentum(body, motion), |h| weighted(&misses(h)));
-    let landing_miss = |h: &Vec3<f64>| *misses(h).last().expect("a move has two keyframes or more");
-    let (h, status, landing_iterations) = match newton(h_fit, landing_miss) {
-        (h, true, it) if (h - h_fit).norm() <= MAX_LANDING_CORRECTION * h_fit.norm().max(1.0) => {
-            (h, ShotStatus::Converged, it)
-        }
-        (_, _, it) => (h_fit, ShotStatus::Stalled, it),
-    };
-    let flight = fly(body, motion, q0, h);
-    let landing = flight.root.last().expect("a flight has times").q;
-    let miss = log_rv(&(target.conjugate() * landing)).norm();
-    Shot { flight, status, iterations: fit_iterations + landing_iterations, landing_miss: miss }
+/// The design's root angles at each keyframe, [somersault, tilt, twist] in degrees as the move file gives them
+/// (whole turns included).
+pub fn design_angles(m: &Move) -> Vec<[f64; 3]> {
+    m.spec.keyframes.iter().map(|k| [k.root.somersault, k.root.tilt, k.root.twist]).collect()
 }
 
-/// Levenberg-Marquardt on the residual `r` over the take-off momentum (forward-difference Jacobian).
-fn levenberg_marquardt(mut h: Vec3<f64>, r: impl Fn(&Vec3<f64>) -> DVector<f64>) -> (Vec3<f64>, usize) {
-    let mut res = r(&h);
-    let mut lambda = 1e-3;
-    for it in 0..MAX_SHOOTING_STEPS {
-        let mut jac = DMatrix::zeros(res.len(), 3);
-        for c in 0..3 {
-            let mut e = Vec3::zeros();
-            e[c] = JACOBIAN_STEP;
-            jac.set_column(c, &((r(&(h + e)) - &res) / JACOBIAN_STEP));
-        }
-        let jtj = jac.transpose() * &jac;
-        let g = jac.transpose() * &res;
-        loop {
-            let mut a = jtj.clone();
-            for d in 0..3 {
-                a[(d, d)] += lambda * jtj[(d, d)].max(1e-12);
-            }
-            let Some(step) = a.lu().solve(&-&g) else { return (h, it) };
-            let trial = h + Vec3::new(step[0], step[1], step[2]);
-            let r_trial = r(&trial);
-            if r_trial.norm_squared() < res.norm_squared() {
-                let gain = 1.0 - r_trial.norm_squared() / res.norm_squared();
-                (h, res) = (trial, r_trial);
-                lambda = (lambda / 3.0).max(1e-12);
-                if gain < FIT_DECREASE || step.norm() < FIT_STEP * (1.0 + h.norm()) {
-                    return (h, it + 1);
-                }
-                break;
-            }
-            lambda *= 4.0;
-            if lambda > 1e12 {
-                return (h, it + 1);
-            }
+/// The misses (rad, [somersault, tilt, twist]) of the flight from the motion's take-off orientation with momentum
+/// `h` at keyframes 1.. against the design's angles (keyframe 0 is met by construction). The flight's angles are
+/// followed continuously from take-off, so a twist short by a whole turn misses by a whole turn even where the
+/// orientation itself would match.
+pub fn keyframe_misses(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]], h: &Vec3<f64>) -> Vec<Vec3<f64>> {
+    let times = flight_times(&motion.times);
+    let q0 = motion.joint_states(times[0])[0].q;
+    let qs = orientations(body, motion, &times, q0, h);
+    let mut angles = root_angles(&q0, design[0]);
+    let mut next = 1;
+    let mut out = Vec::with_capacity(design.len() - 1);
+    for (t, q) in times.iter().zip(&qs).skip(1) {
+        angles = root_angles(q, angles);
+        if next < design.len() && *t == motion.times[next] {
+            out.push(Vec3::from_fn(|i, _| (angles[i] - design[next][i]).to_radians()));
+            next += 1;
         }
     }
-    (h, MAX_SHOOTING_STEPS)
+    out
+}
+
+/// The misses stacked into one residual, the landing's weighted [`LANDING_WEIGHT`] times.
+pub fn weighted_misses(misses: &[Vec3<f64>]) -> DVector<f64> {
+    let n = misses.len();
+    DVector::from_iterator(
+        3 * n,
+        misses.iter().enumerate().flat_map(|(i, v)| (v * if i + 1 == n { LANDING_WEIGHT } else { 1.0 }).data.0[0]),
+    )
+}
+
+/// The flight that starts in the motion's take-off orientation and passes as near its keyframes' root
+/// angles `design` as Newton's laws allow, landing in the last one when that can be reached.
+///
+/// Two stages. First a Levenberg-Marquardt fit of the take-off momentum to every keyframe's orientation, the
+/// landing weighted: from the keyframe motion's mean momentum it finds the flight nearest the design, whatever the
+/// landing. Then [`land`] from there.
+pub fn shoot(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]]) -> Shot {
+    let fit = levenberg_marquardt(
+        DVector::from_column_slice(mean_momentum(body, motion).as_slice()),
+        &[JACOBIAN_STEP; 3],
+        |x| Some(weighted_misses(&keyframe_misses(body, motion, design, &Vec3::new(x[0], x[1], x[2])))),
+        MAX_SHOOTING_STEPS,
+        &|| false,
+        &mut |_, _, _| {},
+    );
+    let h_fit = Vec3::new(fit.x[0], fit.x[1], fit.x[2]);
+    let (h, landed, landing_iterations) = land(body, motion, design, h_fit);
+    let flight = fly(body, motion, motion.joint_states(0.0)[0].q, h);
+    let miss = keyframe_misses(body, motion, design, &h).last().expect("two keyframes or more").norm();
+    let status = if landed { ShotStatus::Converged } else { ShotStatus::Stalled };
+    Shot { flight, status, iterations: fit.iterations + landing_iterations, landing_miss: miss }
+}
+
+/// Newton's method on the landing alone from the momentum `h_fit`: the momentum, whether it lands within
+/// [`LANDING_TOLERANCE`] with a momentum within [`MAX_LANDING_CORRECTION`] of `h_fit` (a flight that lands only
+/// by a much larger spin is not the designed skill; then `h_fit` is returned), and the steps taken.
+pub fn land(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]], h_fit: Vec3<f64>) -> (Vec3<f64>, bool, usize) {
+    let landing_miss = |h: &Vec3<f64>| *keyframe_misses(body, motion, design, h).last().expect("two keyframes or more");
+    match newton(h_fit, landing_miss) {
+        (h, true, it) if (h - h_fit).norm() <= MAX_LANDING_CORRECTION * h_fit.norm().max(1.0) => (h, true, it),
+        (_, _, it) => (h_fit, false, it),
+    }
 }
 
 /// Newton's method with backtracking on a square residual `r` over the take-off momentum: the momentum, whether

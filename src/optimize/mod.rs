@@ -2,9 +2,11 @@
 
 pub mod classic_model;
 pub mod free_flight;
+pub mod least_squares;
 pub mod local;
 pub mod paper_model;
 pub mod paper_table;
+pub mod physical_model;
 pub mod robustness;
 pub mod run;
 pub mod size;

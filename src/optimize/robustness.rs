@@ -119,6 +119,7 @@ pub fn robustness(
             let (model, epsilon) = match choice {
                 ModelChoice::Paper => ("paper", None),
                 ModelChoice::Classic { epsilon } => ("classic", Some(epsilon)),
+                ModelChoice::Physical => ("physical", None),
             };
             rows.push(RobustnessRow {
                 move_id: id.to_owned(),

@@ -4,6 +4,7 @@ use serde::Serialize;
 
 use super::classic_model::ClassicModel;
 use super::paper_model::PaperModel;
+use super::physical_model::solve_physical;
 use super::sqp::{solve, Model, Options, Outcome, Progress, Status};
 use super::state::MotionState;
 use crate::finite::ensure_finite;
@@ -56,6 +57,9 @@ pub enum ModelChoice {
     Classic {
         epsilon: f64,
     },
+    /// Newton's laws exact by construction: the root in free flight, take-off momentum and keyframe times fitted
+    /// to the keyframes' root orientations.
+    Physical,
 }
 
 pub struct OptimizeResult {
@@ -96,6 +100,9 @@ pub fn optimize_move(
     progress: &mut dyn FnMut(&Progress<MotionState>),
 ) -> Result<OptimizeResult, String> {
     let before = Motion::interpolate(m, body)?;
+    if choice == ModelChoice::Physical {
+        return optimize_physical(m, body, before, options, progress);
+    }
     let start = MotionState::from_motion(&before);
     let (outcome, variables, constraints, name, epsilon, effort) = match choice {
         ModelChoice::Paper => {
@@ -113,6 +120,7 @@ pub fn optimize_move(
             let efforts = (effort(&MotionState::from_motion(&before)), effort(&outcome.state));
             (outcome, model.dimension(), constraints, "classic", Some(epsilon), Some(efforts))
         }
+        ModelChoice::Physical => unreachable!("handled above"),
     };
     if outcome.status == Status::InvalidStart {
         return Err(format!(
@@ -145,6 +153,42 @@ pub fn optimize_move(
     };
     ensure_finite("optimize", &report)?;
     Ok(OptimizeResult { report, before, after })
+}
+
+/// The physical model's run, in the same report: its objective fields still measure Newton's law (eq. 1), which
+/// its motion meets to rounding; `max_violation` is the landing orientation missed (rad), its one constraint.
+fn optimize_physical(
+    m: &Move,
+    body: &Body<f64>,
+    before: Motion<f64>,
+    options: &Options,
+    progress: &mut dyn FnMut(&Progress<MotionState>),
+) -> Result<OptimizeResult, String> {
+    let out = solve_physical(m, body, options, progress)?;
+    let (eb, ea) = (evaluate(body, &before), evaluate(body, &out.motion));
+    let report = OptimizeReport {
+        move_id: m.id().to_owned(),
+        model: "physical".into(),
+        converged: out.status == Status::Converged,
+        solved: out.status == Status::Converged,
+        status: status_name(out.status).into(),
+        iterations: out.iterations,
+        seconds: out.seconds,
+        variables: out.variables,
+        constraints: 1,
+        objective_before: eb.objective,
+        objective_after: ea.objective,
+        mean_root_wrench_before: eb.mean_root_wrench,
+        mean_root_wrench_after: ea.mean_root_wrench,
+        max_violation: out.landing_miss,
+        keyframe_times_before: before.times.clone(),
+        keyframe_times_after: out.motion.times.clone(),
+        epsilon: None,
+        effort_before: None,
+        effort_after: None,
+    };
+    ensure_finite("optimize", &report)?;
+    Ok(OptimizeResult { report, before, after: out.motion })
 }
 
 /// Optimises a move with the paper's model.

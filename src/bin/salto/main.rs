@@ -39,7 +39,7 @@ enum Command {
     Export(export::Args),
     /// A motion capture (BVH) as a move file (salto-move/1 on stdout)
     ImportBvh(import_bvh::Args),
-    /// Optimise a move (paper model: Newton's law as the objective; classic: as a constraint)
+    /// Optimise a move (paper model: Newton's law as the objective; classic: as a constraint; physical: exact)
     Optimize(optimize::Args),
     /// All seven moves optimised, beside the paper's Table 1
     Table1(table1::Args),

@@ -1,4 +1,5 @@
-//! `salto optimize`: one move optimised under the paper's or the classic model; progress lines on stderr.
+//! `salto optimize`: one move optimised under the paper's, the classic or the physical model; progress lines on
+//! stderr.
 
 use salto::optimize::run::optimize_move;
 
@@ -10,7 +11,8 @@ use crate::common::{
 pub struct Args {
     #[arg(value_name = "MOVE", help = MOVE_HELP)]
     move_name: String,
-    /// paper: Newton's law as the objective, keyframe times free; classic: |root wrench| <= E, times fixed
+    /// paper: Newton's law as the objective, keyframe times free; classic: |root wrench| <= E, times fixed;
+    /// physical: Newton's laws exact (the root in free flight), take-off spin and keyframe times fitted
     #[arg(long, value_name = "MODEL", value_parser = salto::api::MODEL_NAMES)]
     model: Option<String>,
     /// The classic model's bound on the root wrench

@@ -1,0 +1,61 @@
+//! The physical model: Newton's laws exact, measured by the physics check (full inverse dynamics and momentum,
+//! which know nothing of how the motion was made), the keyframes met where physics allows, the skill kept.
+
+use salto::check::check_motion;
+use salto::model::{Body, ParameterSet};
+use salto::motion::angles::root_angles;
+use salto::motion::{library_move, MIN_KEYFRAME_GAP};
+use salto::optimize::run::{optimize_move, ModelChoice};
+use salto::optimize::sqp::Options;
+use std::sync::Arc;
+
+fn options() -> Options {
+    let start = std::time::Instant::now();
+    Options {
+        max_iterations: 80,
+        time_budget: 600.0,
+        clock: Arc::new(move || start.elapsed().as_secs_f64()),
+        cancel: Arc::new(|| false),
+    }
+}
+
+#[test]
+fn a_layout_somersault_meets_every_keyframe_with_newton_exact() {
+    let params = ParameterSet::default();
+    let body = Body::new(&params).unwrap();
+    let m = library_move("M1").unwrap();
+    let r = optimize_move(&m, &body, ModelChoice::Physical, &options(), &mut |_| {}).unwrap();
+    assert_eq!(r.report.status, "converged");
+    let check = check_motion(&body, &params, &m, &r.after).unwrap();
+    assert!(check.residual.wrench_rms_over_weight < 1e-9, "{:?}", check.residual);
+    assert!(check.angular_momentum.change_percent < 1e-6);
+    for k in &check.keyframes {
+        assert!(k.root_degrees < 1e-3 && k.worst_joint_degrees < 1e-3, "{k:?}");
+    }
+    // The keyframe interpolation it started from does not obey Newton's laws.
+    let before = check_motion(&body, &params, &m, &r.before).unwrap();
+    assert!(before.residual.wrench_rms_over_weight > 1e-3);
+    let times = &r.report.keyframe_times_after;
+    assert!(times.windows(2).all(|w| w[1] - w[0] >= MIN_KEYFRAME_GAP), "{times:?}");
+}
+
+#[test]
+fn a_twisting_somersault_lands_with_its_somersault_and_twist() {
+    // Landing in the last keyframe's orientation does not say how many turns were made on the way: follow the
+    // somersault and twist angles continuously through the flight and compare with the design (M4: one front
+    // somersault, half a twist).
+    let params = ParameterSet::default();
+    let body = Body::new(&params).unwrap();
+    let m = library_move("M4").unwrap();
+    let r = optimize_move(&m, &body, ModelChoice::Physical, &options(), &mut |_| {}).unwrap();
+    assert_eq!(r.report.status, "converged");
+    let t_end = r.after.flight_time();
+    let mut angles = root_angles(&r.after.joint_states(0.0)[0].q, [0.0; 3]);
+    for k in 1..=400 {
+        angles = root_angles(&r.after.joint_states(t_end * k as f64 / 400.0)[0].q, angles);
+    }
+    let [somersault, tilt, twist] = angles;
+    assert!((somersault - 360.0).abs() < 1.0 && tilt.abs() < 1.0 && (twist - 180.0).abs() < 1.0, "{angles:?}");
+    let check = check_motion(&body, &params, &m, &r.after).unwrap();
+    assert!(check.residual.wrench_rms_over_weight < 1e-9 && check.angular_momentum.change_percent < 1e-6);
+}
