@@ -33,6 +33,16 @@ export function reportRows(b, a) {
   return rows;
 }
 
+// The turns done beside the design's, in turns with two decimals.
+function turnsText(turns) {
+  const n = (deg) => (deg / 360).toFixed(2);
+  return t("turns_line")
+    .replace("{s}", n(turns.somersault))
+    .replace("{ds}", n(turns.design_somersault))
+    .replace("{t}", n(turns.twist))
+    .replace("{dt}", n(turns.design_twist));
+}
+
 // Reasons shown before the rest are folded into a count.
 const SHOWN_REASONS = 6;
 
@@ -48,6 +58,11 @@ export function verdictLines(check) {
   const lines = [
     { key: "newton", ok: v.newton, text: newton },
     { key: "human", ok: v.humanly_possible, text: t(v.humanly_possible ? "human_yes" : "human_no") },
+    {
+      key: "skill",
+      ok: v.skill_kept,
+      text: `${t(v.skill_kept ? "skill_yes" : "skill_no")}: ${turnsText(check.turns)}`,
+    },
   ];
   const reasons = v.reasons.slice(0, SHOWN_REASONS);
   return { lines, reasons, hidden: v.reasons.length - reasons.length };

@@ -4,6 +4,8 @@
 
 export const LINK_VERSION = 1;
 const PREFIX = `#s${LINK_VERSION}.`;
+// The models a link may name (the core's api::MODEL_NAMES).
+export const MODELS = ["paper", "classic", "physical"];
 // Largest decoded state accepted (a link is typed or pasted; this bounds the inflate).
 export const MAX_STATE_BYTES = 1 << 20;
 // Longest link read at all: the base64url of the largest state stored uncompressed (deflate's stored blocks add
@@ -82,8 +84,8 @@ export function checkState(s) {
     return "the link's parameter set is not an object";
   const o = s.options;
   if (typeof o !== "object" || o === null) return "the link has no options";
-  if (o.model !== "paper" && o.model !== "classic")
-    return `the link's model must be paper or classic, got ${JSON.stringify(o.model)}`;
+  if (!MODELS.includes(o.model))
+    return `the link's model must be one of ${MODELS.join(", ")}, got ${JSON.stringify(o.model)}`;
   if (!validEpsilon(o.epsilon)) return "the link's epsilon must be a positive number";
   if (typeof s.optimized !== "boolean") return "the link's optimised flag must be true or false";
   // Added within version 1 (older links lack it): a second body to compare.

@@ -56,11 +56,17 @@ test("every status the core reports has its own words, and only converged claims
   assert.equal(iterationCount(12), "12 iterations");
 });
 
-test("the physics check reads as two verdicts with the numbers that decide them and folded reasons", () => {
+test("the physics check reads as three verdicts with the numbers that decide them and folded reasons", () => {
   const check = {
     residual: { wrench_rms: 7.557, wrench_rms_over_weight: 0.011 },
     angular_momentum: { change_percent: 8.77 },
-    verdict: { newton: false, humanly_possible: true, reasons: Array.from({ length: 9 }, (_, i) => `reason ${i}`) },
+    turns: { somersault: 360, twist: 180, design_somersault: 360, design_twist: 540 },
+    verdict: {
+      newton: false,
+      humanly_possible: true,
+      skill_kept: false,
+      reasons: Array.from({ length: 9 }, (_, i) => `reason ${i}`),
+    },
   };
   const { lines, reasons, hidden } = verdictLines(check);
   assert.deepEqual(
@@ -68,7 +74,12 @@ test("the physics check reads as two verdicts with the numbers that decide them 
     [
       ["newton", false],
       ["human", true],
+      ["skill", false],
     ],
+  );
+  assert.equal(
+    lines[2].text,
+    "The designed skill: changed: somersault 1.00 turns (design 1.00), twist 0.50 turns (design 1.50)",
   );
   assert.match(
     lines[0].text,
