@@ -167,7 +167,7 @@ pub fn evaluate_request(request_json: &str) -> Result<EvalResponse, String> {
     let motion = Motion::interpolate(&p.m, &p.body)?;
     Ok(EvalResponse {
         report: eval_report(&p.m, &p.body, &motion)?,
-        check: check_motion(&p.body, &p.params, &p.m, &motion)?,
+        check: check_motion(&p.body, &p.m, &motion)?,
         trajectory: export_trajectory(&p.m.spec.id, &p.body, &motion, p.samples),
         view: view_data(&p.body, &p.params, &motion, p.samples),
     })
@@ -212,7 +212,7 @@ pub fn optimize_request_motion(
     let mut report_progress = |s: &Progress<MotionState>| progress(s, &p);
     let r = optimize_move(&p.m, &p.body, choice, options, &mut report_progress)?;
     let response = OptimizeResponse {
-        check: check_motion(&p.body, &p.params, &p.m, &r.after)?,
+        check: check_motion(&p.body, &p.m, &r.after)?,
         trajectory: export_trajectory(&p.m.spec.id, &p.body, &r.after, p.samples),
         view: view_data(&p.body, &p.params, &r.after, p.samples),
         report: r.report,

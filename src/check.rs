@@ -8,13 +8,13 @@
 
 use serde::Serialize;
 
-use crate::dynamics::{centre_of_mass, centroidal_momentum, rnea, Kinematics, Workspace};
+use crate::dynamics::{centre_of_mass, centroidal_momentum, rnea, Workspace};
 use crate::finite::ensure_finite;
 use crate::math::{rotation_angle_between, Vec3};
 use crate::model::capacity::{joint_capacity, AXES, STRENGTH_REFERENCE_MASS};
-use crate::model::solids::segment_semi_axes;
-use crate::model::{Body, ParameterSet, JOINT_NAMES, NSEG};
+use crate::model::{Body, JOINT_NAMES, NSEG};
 use crate::motion::angles::{joint_angles, root_angles, signs};
+use crate::motion::contact::{lowest_point, surfaces};
 use crate::motion::{Motion, Move};
 use crate::objective::evaluate;
 
@@ -34,13 +34,6 @@ pub const TWIST_TOLERANCE_DEG: f64 = 30.0;
 pub const LANDING_ORIENTATION_TOLERANCE_DEG: f64 = 20.0;
 /// The take-off pose stands on its surface, and the landing pose touches its surface, within this (m).
 pub const CONTACT_TOLERANCE: f64 = 0.03;
-/// A take-off whose centre of mass is at least this high (m) leaves from the platform (top at [`PLATFORM_TOP`]),
-/// not the bed, and enters water at height 0. The renderer draws the same surfaces (render/src/scene.rs).
-pub const PLATFORM_TAKEOFF_HEIGHT: f64 = 3.0;
-pub const PLATFORM_TOP: f64 = 5.0;
-/// The trampoline bed and the water surface are the world's y = 0.
-pub const BED_LEVEL: f64 = 0.0;
-
 #[derive(Clone, Debug, Serialize)]
 pub struct PhysicsCheck {
     pub flight_time: f64,
@@ -159,28 +152,6 @@ pub struct Verdict {
     pub reasons: Vec<String>,
 }
 
-/// Surfaces at take-off and landing for a take-off centre of mass at `height` (m).
-fn surfaces(height: f64) -> ((&'static str, f64), (&'static str, f64)) {
-    if height >= PLATFORM_TAKEOFF_HEIGHT {
-        (("platform", PLATFORM_TOP), ("water", BED_LEVEL))
-    } else {
-        (("bed", BED_LEVEL), ("bed", BED_LEVEL))
-    }
-}
-
-/// The lowest world height of the segments' solids (ellipsoids with semi-axes `axes` about each centre of mass).
-fn lowest_point(body: &Body, k: &Kinematics<f64>, axes: &[[f64; 3]; NSEG]) -> f64 {
-    (0..NSEG)
-        .map(|i| {
-            let rot = &k.rot_world[i];
-            let centre = k.pos_world[i] + rot * body.com[i];
-            // Support function of an ellipsoid in -y: the row of R times the semi-axes, in norm.
-            let reach = (0..3).map(|c| (rot[(1, c)] * axes[i][c]).powi(2)).sum::<f64>().sqrt();
-            centre.y - reach
-        })
-        .fold(f64::INFINITY, f64::min)
-}
-
 /// Running extremes of one joint axis's angle.
 #[derive(Clone, Copy)]
 struct Extremes {
@@ -188,19 +159,13 @@ struct Extremes {
     greatest: f64,
 }
 
-/// Checks `motion` (the motion of move `m` on `body`, built from `params`).
-pub fn check_motion(
-    body: &Body,
-    params: &ParameterSet,
-    m: &Move,
-    motion: &Motion<f64>,
-) -> Result<PhysicsCheck, String> {
+/// Checks `motion` (the motion of move `m` on `body`).
+pub fn check_motion(body: &Body, m: &Move, motion: &Motion<f64>) -> Result<PhysicsCheck, String> {
     let weight = body.total_mass * body.gravity.norm();
     let (t0, t1) = (motion.times[0], motion.flight_time());
     let duration = t1 - t0;
-    let axes = segment_semi_axes(params);
     let mass_scale = body.total_mass / STRENGTH_REFERENCE_MASS;
-    let ((takeoff_surface, takeoff_level), (landing_surface, landing_level)) = surfaces(m.takeoff_position().y);
+    let (takeoff_surface, landing_surface) = surfaces(m.takeoff_position().y);
     let mut ws = Workspace::default();
 
     let mut h0 = Vec3::zeros();
@@ -246,10 +211,10 @@ pub fn check_motion(
             (wrench_peak, peak_time) = (wrench, t);
         }
         if n == 0 {
-            clearance[0] = lowest_point(body, &ws.kin, &axes) - takeoff_level;
+            clearance[0] = lowest_point(body, &ws.kin) - takeoff_surface.level;
         }
         if n == CHECK_SAMPLES - 1 {
-            clearance[1] = lowest_point(body, &ws.kin, &axes) - landing_level;
+            clearance[1] = lowest_point(body, &ws.kin) - landing_surface.level;
         }
         for j in 1..NSEG {
             let cap = joint_capacity(j).expect("every joint has an envelope");
@@ -294,8 +259,12 @@ pub fn check_motion(
         change_percent: 100.0 * (h_last - h0).norm() / scale,
         max_drift_percent: 100.0 * drift / scale,
     };
-    let contact =
-        Contact { takeoff_surface, landing_surface, takeoff_clearance: clearance[0], landing_clearance: clearance[1] };
+    let contact = Contact {
+        takeoff_surface: takeoff_surface.name,
+        landing_surface: landing_surface.name,
+        takeoff_clearance: clearance[0],
+        landing_clearance: clearance[1],
+    };
     let mut ranges = Vec::with_capacity(3 * (NSEG - 1));
     for j in 1..NSEG {
         let cap = joint_capacity(j).expect("every joint has an envelope");

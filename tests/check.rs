@@ -16,7 +16,7 @@ fn check(spec: MoveSpec) -> (PhysicsCheck, Move, Motion<f64>) {
     let body = Body::new(&params).unwrap();
     let m = Move::from_spec(spec).unwrap();
     let motion = Motion::interpolate(&m, &body).unwrap();
-    (check_motion(&body, &params, &m, &motion).unwrap(), m, motion)
+    (check_motion(&body, &m, &motion).unwrap(), m, motion)
 }
 
 fn spec(id: &str) -> MoveSpec {
@@ -150,7 +150,7 @@ fn a_twist_short_by_a_whole_turn_is_not_the_designed_skill() {
     assert!((own.turns.twist - 180.0).abs() < 1.0 && (own.turns.somersault - 360.0).abs() < 1.0, "{:?}", own.turns);
     let mut more = m.clone();
     more.spec.keyframes.last_mut().unwrap().root.twist += 360.0;
-    let r = check_motion(&body, &params, &more, &motion).unwrap();
+    let r = check_motion(&body, &more, &motion).unwrap();
     assert!(r.keyframes.last().unwrap().root_degrees < 1e-6, "the orientation alone matches");
     assert!(!r.verdict.skill_kept);
     assert!(r.verdict.reasons.iter().any(|s| s.starts_with("twist: 0.50 turns") && s.contains("design 1.50")));

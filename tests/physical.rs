@@ -26,14 +26,14 @@ fn a_layout_somersault_meets_every_keyframe_with_newton_exact() {
     let m = library_move("M1").unwrap();
     let r = optimize_move(&m, &body, ModelChoice::Physical, &options(), &mut |_| {}).unwrap();
     assert_eq!(r.report.status, "converged");
-    let check = check_motion(&body, &params, &m, &r.after).unwrap();
+    let check = check_motion(&body, &m, &r.after).unwrap();
     assert!(check.residual.wrench_rms_over_weight < 1e-9, "{:?}", check.residual);
     assert!(check.angular_momentum.change_percent < 1e-6);
     for k in &check.keyframes {
         assert!(k.root_degrees < 1e-3 && k.worst_joint_degrees < 1e-3, "{k:?}");
     }
     // The keyframe interpolation it started from does not obey Newton's laws.
-    let before = check_motion(&body, &params, &m, &r.before).unwrap();
+    let before = check_motion(&body, &m, &r.before).unwrap();
     assert!(before.residual.wrench_rms_over_weight > 1e-3);
     let times = &r.report.keyframe_times_after;
     assert!(times.windows(2).all(|w| w[1] - w[0] >= MIN_KEYFRAME_GAP), "{times:?}");
@@ -56,6 +56,6 @@ fn a_twisting_somersault_lands_with_its_somersault_and_twist() {
     }
     let [somersault, tilt, twist] = angles;
     assert!((somersault - 360.0).abs() < 1.0 && tilt.abs() < 1.0 && (twist - 180.0).abs() < 1.0, "{angles:?}");
-    let check = check_motion(&body, &params, &m, &r.after).unwrap();
+    let check = check_motion(&body, &m, &r.after).unwrap();
     assert!(check.residual.wrench_rms_over_weight < 1e-9 && check.angular_momentum.change_percent < 1e-6);
 }

@@ -4,6 +4,7 @@
 use super::anthropometry as anthro;
 use super::params::{ParamError, ParameterSet};
 use super::segments::{seg, NSEG, PARENT};
+use super::solids::segment_semi_axes;
 use crate::math::{Mat3, Real, Vec3};
 use crate::spatial::Inertia;
 
@@ -20,6 +21,8 @@ pub struct Body<T: Real = f64> {
     pub spatial_inertia: [Inertia<T>; NSEG],
     pub gravity: Vec3<T>,
     pub total_mass: T,
+    /// Semi-axes of each segment's solid ([`super::solids`]), segment axes: the body's outline, for contact.
+    pub solids: [[f64; 3]; NSEG],
 }
 
 /// Which way a segment extends from its proximal joint in the reference pose.
@@ -71,6 +74,7 @@ impl Body<f64> {
             spatial_inertia,
             gravity: Vec3::from(p.gravity),
             total_mass: mass.iter().sum(),
+            solids: segment_semi_axes(p),
         })
     }
 
@@ -85,6 +89,7 @@ impl Body<f64> {
             spatial_inertia: self.spatial_inertia.each_ref().map(|s| s.cast()),
             gravity: v(&self.gravity),
             total_mass: U::from(self.total_mass),
+            solids: self.solids,
         }
     }
 }

@@ -2,6 +2,7 @@
 
 pub mod angles;
 pub mod com_path;
+pub mod contact;
 pub mod library;
 pub mod move_file;
 pub mod trajectory;

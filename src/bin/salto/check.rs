@@ -31,7 +31,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         let choice = salto::api::model_choice(a.model.as_deref(), None).or_else(|e| usage(format!("--model: {e}")))?;
         motion = optimize_move(&m, &body, choice, &a.iterations.options(), &mut print_progress).or_else(fail)?.after;
     }
-    let r = check_motion(&body, &params, &m, &motion).or_else(fail)?;
+    let r = check_motion(&body, &m, &motion).or_else(fail)?;
     if a.json {
         print_json(&r);
     } else {
