@@ -37,6 +37,17 @@ fn a_layout_somersault_meets_every_keyframe_with_newton_exact() {
     assert!(before.residual.wrench_rms_over_weight > 1e-3);
     let times = &r.report.keyframe_times_after;
     assert!(times.windows(2).all(|w| w[1] - w[0] >= MIN_KEYFRAME_GAP), "{times:?}");
+    // The keyframe motion's take-off pose reaches below the bed; the physical flight starts standing on it, as
+    // high as that takes, and lasts until the landing pose stands on it.
+    assert!(before.contact.takeoff_clearance < -0.03, "{:?}", before.contact);
+    assert!(
+        check.contact.takeoff_clearance.abs() < 1e-9 && check.contact.landing_clearance.abs() < 1e-6,
+        "{:?}",
+        check.contact
+    );
+    let lift = r.report.takeoff_height_after.unwrap() - r.report.takeoff_height_before.unwrap();
+    assert!((lift + before.contact.takeoff_clearance).abs() < 1e-9, "lift {lift}");
+    assert!(r.after.flight_time() > r.before.flight_time(), "a higher take-off flies longer to the same bed");
 }
 
 #[test]

@@ -2,7 +2,9 @@
 //! instead of an objective. The joints follow their keyframe curves; the root flies freely under its conserved
 //! angular momentum ([`super::free_flight`]). Variables: the take-off angular momentum and the interior keyframe
 //! times. Objective: the keyframes' root orientations missed, squared (the landing weighted). Last, Newton's
-//! method on the momentum lands the flight in the last keyframe's orientation where that is near enough.
+//! method on the momentum lands the flight in the last keyframe's orientation where that is near enough. The
+//! take-off is raised or lowered until the take-off pose stands on its surface (the bed, or the platform), and the
+//! flight lasts until the landing pose reaches its surface (the keyframe times scaled to fit).
 
 use nalgebra::DVector;
 
@@ -12,8 +14,10 @@ use super::free_flight::{
 use super::least_squares::{levenberg_marquardt, FitEnd};
 use super::sqp::{Options, Progress, Status};
 use super::state::MotionState;
+use crate::dynamics::{centre_of_mass, forward_pass, Gravity, Workspace};
 use crate::math::Vec3;
 use crate::model::Body;
+use crate::motion::contact::{lowest_point, surfaces};
 use crate::motion::{Motion, Move, MIN_KEYFRAME_GAP};
 
 /// Difference step of a keyframe time (s).
@@ -34,17 +38,60 @@ pub struct PhysicalOutcome {
     /// The landing orientation missed (rad).
     pub landing_miss: f64,
     pub variables: usize,
+    /// The take-off centre of mass's height (m): the move's, and the one at which the take-off pose stands on its
+    /// surface, which the flight starts from.
+    pub takeoff_height_before: f64,
+    pub takeoff_height_after: f64,
 }
 
-/// The move with its keyframes at `times`, its joints' curves refitted; `None` where the times break the move's
-/// rules (order, the minimum gap) or a curve cannot be fitted.
-fn retimed(m: &Move, body: &Body<f64>, times: &[f64]) -> Option<Motion<f64>> {
+/// How far to raise the take-off (m) so that the take-off pose's lowest point rests on the surface it leaves.
+fn standing_lift(body: &Body<f64>, m: &Move, start: &Motion<f64>) -> f64 {
+    let mut ws = Workspace::default();
+    let s = start.sample(body, start.times[0], &mut ws);
+    forward_pass(body, &s, Gravity::Excluded, &mut ws.kin);
+    surfaces(m.takeoff_position().y).0.level - lowest_point(body, &ws.kin)
+}
+
+/// The flight time at which the ballistic centre of mass, leaving `lift` higher than the move says, brings the
+/// landing pose's lowest point to the surface it lands on: the later root of
+/// y0 + vy T + g T^2 / 2 = level + (centre of mass above lowest point). The move's own time where none exists
+/// (the landing surface is never reached).
+fn landing_flight_time(body: &Body<f64>, m: &Move, start: &Motion<f64>, lift: f64) -> f64 {
+    let t_end = start.flight_time();
+    let mut ws = Workspace::default();
+    let s = start.sample(body, t_end, &mut ws);
+    forward_pass(body, &s, Gravity::Excluded, &mut ws.kin);
+    let [com, _, _] = centre_of_mass(body, &ws.kin);
+    let above = com.y - lowest_point(body, &ws.kin);
+    let target = surfaces(m.takeoff_position().y).1.level + above;
+    let (y0, vy, g) = (start.com_path.s0.y + lift, start.com_path.v0.y, body.gravity.y);
+    // g T^2 / 2 + vy T + (y0 - target) = 0 with g < 0: the later root.
+    let disc = vy * vy - 2.0 * g * (y0 - target);
+    if g >= 0.0 || disc < 0.0 {
+        return t_end;
+    }
+    (-vy - disc.sqrt()) / g
+}
+
+/// The move with every keyframe time scaled so that the flight lasts `flight_time`.
+fn scaled(m: &Move, flight_time: f64) -> Move {
+    let k = flight_time / m.flight_time();
+    let mut out = m.clone();
+    out.times = m.times.iter().map(|t| t * k).collect();
+    out
+}
+
+/// The move with its keyframes at `times`, its joints' curves refitted and its take-off raised by `lift`; `None`
+/// where the times break the move's rules (order, the minimum gap) or a curve cannot be fitted.
+fn retimed(m: &Move, body: &Body<f64>, times: &[f64], lift: f64) -> Option<Motion<f64>> {
     if times.windows(2).any(|w| w[1] - w[0] < MIN_KEYFRAME_GAP) {
         return None;
     }
     let mut moved = m.clone();
     moved.times = times.to_vec();
-    Motion::interpolate(&moved, body).ok()
+    let mut motion = Motion::interpolate(&moved, body).ok()?;
+    motion.com_path.s0.y += lift;
+    Some(motion)
 }
 
 /// Keyframe times with the interior ones from `x` (after the three momentum components).
@@ -65,6 +112,15 @@ pub fn solve_physical(
     let started = (options.clock)();
     let design = design_angles(m);
     let start = Motion::interpolate(m, body)?;
+    let lift = standing_lift(body, m, &start);
+    let m = &scaled(m, landing_flight_time(body, m, &start, lift));
+    if retimed(m, body, &m.times, lift).is_none() {
+        return Err(format!(
+            "move '{}': its keyframes do not fit a flight of {:.3} s, the time from standing take-off to landing",
+            m.id(),
+            m.flight_time()
+        ));
+    }
     let h0 = mean_momentum(body, &start);
     let n = m.times.len();
     let mut x0 = DVector::zeros(3 + n - 2);
@@ -73,14 +129,14 @@ pub fn solve_physical(
     let mut steps = vec![JACOBIAN_STEP; 3];
     steps.resize(x0.len(), TIME_STEP);
     let residual = |x: &DVector<f64>| {
-        let motion = retimed(m, body, &times_of(m, x))?;
+        let motion = retimed(m, body, &times_of(m, x), lift)?;
         Some(weighted_misses(&keyframe_misses(body, &motion, &design, &Vec3::new(x[0], x[1], x[2]))))
     };
     let deadline = started + options.time_budget;
     let (clock, cancel) = (options.clock.clone(), options.cancel.clone());
     let stop = move || cancel() || clock() > deadline;
     let mut report = |iteration: usize, objective: f64, x: &DVector<f64>| {
-        if let Some(motion) = retimed(m, body, &times_of(m, x)) {
+        if let Some(motion) = retimed(m, body, &times_of(m, x), lift) {
             let state = MotionState::from_motion(&motion);
             let elapsed = (options.clock)() - started;
             progress(&Progress {
@@ -96,7 +152,7 @@ pub fn solve_physical(
     };
     let fit = levenberg_marquardt(x0, &steps, residual, options.max_iterations, &stop, &mut report);
     let times = times_of(m, &fit.x);
-    let joints = retimed(m, body, &times).expect("the fit keeps its times allowed");
+    let joints = retimed(m, body, &times, lift).expect("the fit keeps its times allowed");
     let h_fit = Vec3::new(fit.x[0], fit.x[1], fit.x[2]);
     let (h, landed, landing_iterations) = land(body, &joints, &design, h_fit);
     let status = match fit.end {
@@ -117,5 +173,7 @@ pub fn solve_physical(
         objective: weighted_misses(&misses).norm_squared(),
         landing_miss: misses.last().expect("two keyframes or more").norm(),
         variables: 3 + n - 2,
+        takeoff_height_before: start.com_path.s0.y,
+        takeoff_height_after: start.com_path.s0.y + lift,
     })
 }

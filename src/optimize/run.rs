@@ -47,6 +47,12 @@ pub struct OptimizeReport {
     pub effort_before: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub effort_after: Option<f64>,
+    /// Physical model only: the take-off centre of mass's height (m), the move's and the one where the take-off
+    /// pose stands on its surface.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub takeoff_height_before: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub takeoff_height_after: Option<f64>,
 }
 
 /// Which model to run.
@@ -150,6 +156,8 @@ pub fn optimize_move(
         epsilon,
         effort_before: effort.map(|e| e.0),
         effort_after: effort.map(|e| e.1),
+        takeoff_height_before: None,
+        takeoff_height_after: None,
     };
     ensure_finite("optimize", &report)?;
     Ok(OptimizeResult { report, before, after })
@@ -186,6 +194,8 @@ fn optimize_physical(
         epsilon: None,
         effort_before: None,
         effort_after: None,
+        takeoff_height_before: Some(out.takeoff_height_before),
+        takeoff_height_after: Some(out.takeoff_height_after),
     };
     ensure_finite("optimize", &report)?;
     Ok(OptimizeResult { report, before, after: out.motion })

@@ -48,5 +48,8 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let times = |t: &[f64]| t.iter().map(|x| format!("{x:.3}")).collect::<Vec<_>>().join(" ");
     println!("  keyframe times   {} s", times(&r.keyframe_times_before));
     println!("              ->   {} s", times(&r.keyframe_times_after));
+    if let (Some(before), Some(after)) = (r.takeoff_height_before, r.takeoff_height_after) {
+        println!("  take-off height  {before:.3} -> {after:.3} m (the take-off pose standing on its surface)");
+    }
     Ok(())
 }
