@@ -232,6 +232,31 @@ async function runBrowser(label, flags, full) {
       await page.waitForFunction(() => !salto.running() && salto.status() === "converged", null, { timeout: 60_000 });
     });
 
+    await check(`${label}: the physical model returns an exact flight and the verdict says so`, async () => {
+      await page.selectOption("#model", "physical");
+      await page.selectOption("#move", "M1");
+      await page.waitForFunction(
+        () => salto.report("before")?.move === "M1" && salto.doc().options.model === "physical",
+      );
+      await page.click("#optimize");
+      await page.waitForFunction(() => !salto.running() && salto.report("after"), null, { timeout: OPTIMISE_TIMEOUT });
+      const r = await page.evaluate(() => ({
+        status: salto.status(),
+        model: salto.report("after").model,
+        residual: salto.check("after").residual.wrench_rms_over_weight,
+        newton: document.querySelector("#verdict p[data-key=newton]").className,
+        skill: document.querySelector("#verdict p[data-key=skill]").textContent,
+      }));
+      console.log(`     ${JSON.stringify(r)}`);
+      assert.equal(r.model, "physical");
+      assert.equal(r.status, "converged");
+      assert.ok(r.residual < 1e-9, `residual ${r.residual}`);
+      assert.equal(r.newton, "ok");
+      assert.match(r.skill, /kept.*somersault -1\.00 turns \(design -1\.00\)/);
+      await page.selectOption("#model", "paper");
+      await page.waitForFunction(() => salto.doc().options.model === "paper");
+    });
+
     await check(`${label}: a worker that dies is reported and replaced`, async () => {
       await page.evaluate(() => salto.killWorker("test: the worker was killed"));
       assert.match(await page.$eval("#message", (el) => el.textContent), /restarted/);
