@@ -12,13 +12,14 @@ export const MAX_STATE_BYTES = 1 << 20;
 // 5 bytes per 64 KiB; 1 KiB covers them), so a link no valid state could make is refused before any decoding.
 export const MAX_LINK_CHARS = PREFIX.length + Math.ceil((MAX_STATE_BYTES + 1024) / 3) * 4;
 
+// A new page starts with the physical model: its motion obeys Newton's laws exactly. A link keeps the model it names.
 export function defaultState() {
   return {
     v: LINK_VERSION,
     move: "M1",
     custom: null,
     params: null,
-    options: { model: "paper", epsilon: 100 },
+    options: { model: "physical", epsilon: 100 },
     optimized: false,
   };
 }
