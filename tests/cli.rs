@@ -213,6 +213,22 @@ fn the_classic_model_and_the_optimised_export_run() {
 }
 
 #[test]
+fn the_physical_models_export_needs_no_root_wrench() {
+    // Every exported sample's root wrench (6-D) is zero to rounding, against several N m in the keyframe motion.
+    let e = json(&["export", "M1", "--model", "physical", "--samples", "21", "--json"]);
+    let worst = e["samples"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|s| s["root_wrench"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap().abs()))
+        .fold(0.0, f64::max);
+    assert!(worst < 1e-9, "largest root wrench component {worst}");
+    let t = json(&["optimize", "M1", "--model", "physical", "--json"]);
+    assert_eq!((t["model"].as_str(), t["status"].as_str()), (Some("physical"), Some("converged")));
+    assert!(t["takeoff_height_after"].as_f64().unwrap() > t["takeoff_height_before"].as_f64().unwrap());
+}
+
+#[test]
 fn bad_optimiser_options_are_refused() {
     assert!(one_line_error(&["optimize", "M1", "--model", "magic"]).contains("--model"));
     assert!(one_line_error(&["optimize", "M1", "--model", "classic", "--epsilon", "-3"]).contains("--epsilon"));

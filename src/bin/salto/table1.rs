@@ -1,15 +1,19 @@
-//! `salto table1`: the seven moves optimised under the paper's model, beside the paper's Table 1.
+//! `salto table1`: the seven moves optimised (under the paper's model unless `--model` says), beside the paper's
+//! Table 1.
 
 use salto::model::ParameterSet;
 use salto::motion::{library_move, PAPER_MOVES};
 use salto::optimize::paper_table::{paper_row, PaperRow};
-use salto::optimize::run::{optimize_paper, OptimizeReport};
+use salto::optimize::run::{optimize_move, OptimizeReport};
 use serde::Serialize;
 
-use crate::common::{fail, make_body, print_json, print_progress, Failure, IterArg};
+use crate::common::{fail, make_body, print_json, print_progress, usage, Failure, IterArg};
 
 #[derive(clap::Args)]
 pub struct Args {
+    /// The model to run (paper, classic or physical); the paper's Table 1 stays beside it
+    #[arg(long, value_name = "MODEL", value_parser = salto::api::MODEL_NAMES)]
+    model: Option<String>,
     #[command(flatten)]
     iterations: IterArg,
     /// Print JSON instead of a Markdown table
@@ -30,20 +34,22 @@ struct Table1 {
 }
 
 pub fn run(a: &Args) -> Result<(), Failure> {
+    let choice = salto::api::model_choice(a.model.as_deref(), None).or_else(|e| usage(format!("--model: {e}")))?;
     let body = make_body(&ParameterSet::default())?;
     let mut rows = vec![];
     for id in PAPER_MOVES {
         let m = library_move(id).or_else(fail)?;
         eprintln!("{id}: {}", m.spec.name);
-        let r = optimize_paper(&m, &body, &a.iterations.options(), &mut print_progress).or_else(fail)?.report;
+        let r = optimize_move(&m, &body, choice, &a.iterations.options(), &mut print_progress).or_else(fail)?.report;
         rows.push(Row { paper: paper_row(id), ours: r });
     }
     if a.json {
         print_json(&Table1 { moves: rows });
         return Ok(());
     }
+    let model = rows.first().map_or("paper", |r| r.ours.model.as_str());
     println!(
-        "Paper model on the seven moves (ours / the paper's Table 1). Mean root wrench: ours is the 6-D wrench, the"
+        "{model} model on the seven moves (ours / the paper's Table 1). Mean root wrench: ours is the 6-D wrench, the"
     );
     println!("paper's column is its \"average force acting on the root\".");
     println!(
