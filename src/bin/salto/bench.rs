@@ -10,6 +10,7 @@ use salto::dynamics::{rnea, Workspace};
 use salto::model::ParameterSet;
 use salto::motion::{library_move, Motion};
 use salto::objective::{evaluate, quadrature_nodes};
+use salto::optimize::free_flight::{design_angles, flight_times, keyframe_misses, mean_momentum};
 use salto::optimize::{MotionState, PaperModel};
 
 use crate::common::{fail, make_body, whole_number, Failure};
@@ -105,6 +106,11 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let linearize = time_per_call(repeat.min(5), 1, || {
         std::hint::black_box(salto::optimize::sqp::Model::linearize(&model, &state, &mut || false));
     });
+    let h = mean_momentum(&body, &motion);
+    let steps = flight_times(&motion.times).len() - 1;
+    let flight = time_per_call(repeat.min(5), 3, || {
+        std::hint::black_box(keyframe_misses(&body, &motion, &design_angles(&m), std::hint::black_box(&h)));
+    });
     println!("salto bench (median of {repeat} runs, one thread, f64)");
     println!("  inverse dynamics (RNEA, 14 segments), one call     {:>10.3} us", id * 1e6);
     println!("  root wrench and its 6 gradients (reverse mode)     {:>10.3} us", gradients * 1e6);
@@ -112,5 +118,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     println!("  objective of M7 ({nodes} quadrature nodes)          {:>10.3} us", objective * 1e6);
     println!("  keyframe fit of M7 (14 curves, 13 keyframes)       {:>10.3} ms", fit * 1e3);
     println!("  paper model of M7: exact Jacobian and Gauss-Newton  {:>10.3} ms", linearize * 1e3);
+    let label = format!("physical model of M7: one flight, {steps} RK4 steps");
+    println!("  {label:<51}{:>10.3} ms", flight * 1e3);
     Ok(())
 }
