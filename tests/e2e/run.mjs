@@ -253,8 +253,13 @@ async function runBrowser(label, flags, full) {
       assert.ok(r.residual < 1e-9, `residual ${r.residual}`);
       assert.equal(r.newton, "ok");
       assert.match(r.skill, /kept.*somersault -1\.00 turns \(design -1\.00\)/);
+      assert.equal(await page.isVisible("#epsilon-box"), false, "epsilon belongs to the classic model only");
+      await page.selectOption("#model", "classic");
+      await page.waitForFunction(() => salto.doc().options.model === "classic");
+      assert.equal(await page.isVisible("#epsilon-box"), true);
       await page.selectOption("#model", "paper");
       await page.waitForFunction(() => salto.doc().options.model === "paper");
+      assert.equal(await page.isVisible("#epsilon-box"), false);
     });
 
     await check(`${label}: a worker that dies is reported and replaced`, async () => {
