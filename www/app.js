@@ -4,7 +4,7 @@
 import { BodyPanel } from "./body.js";
 import { CapturePanel } from "./capture.js";
 import { Core } from "./core.js";
-import { $ } from "./dom.js";
+import { $, withDetail } from "./dom.js";
 import { Editor } from "./editor.js";
 import { ForcesPanel } from "./forces.js";
 import { language, setLanguage, t } from "./i18n.js";
@@ -292,7 +292,7 @@ function tick(now) {
       if (page.firstFrameMs === null) {
         page.firstFrameMs = performance.now();
         $("timing").textContent =
-          `${page.view3d.backend} (${page.view3d.adapter}) · ${t("first_frame")} ${Math.round(page.firstFrameMs)} ms`;
+          `${withDetail(page.view3d.backend, page.view3d.adapter)} · ${t("first_frame")} ${Math.round(page.firstFrameMs)} ms`;
       }
     } catch (e) {
       message(`${t("renderer_failed")}: ${e.message || e}`);

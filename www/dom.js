@@ -15,6 +15,11 @@ export function fmt(x, digits = 3) {
   return Math.abs(x) >= 1e4 || (Math.abs(x) < 1e-2 && x !== 0) ? x.toExponential(digits) : x.toFixed(digits);
 }
 
+// "name (detail)", or the name alone when there is no detail.
+export function withDetail(name, detail) {
+  return detail ? `${name} (${detail})` : name;
+}
+
 // Enables or disables every listed control.
 export function setDisabled(ids, disabled) {
   for (const id of ids) $(id).disabled = disabled;

@@ -140,3 +140,10 @@ test("a show that is not available falls back to the interpolation", () => {
   assert.equal(validShow(s, "after"), "after");
   assert.equal(validShow(s, "compare"), "before");
 });
+
+test("a detail is shown in brackets only when there is one", async () => {
+  const { withDetail } = await import("../../www/dom.js");
+  assert.equal(withDetail("WebGPU", "SwiftShader"), "WebGPU (SwiftShader)");
+  assert.equal(withDetail("WebGPU", ""), "WebGPU");
+  assert.equal(withDetail("WebGL2", undefined), "WebGL2");
+});
