@@ -131,3 +131,13 @@ pub fn params(request: &str) -> Result<String, JsError> {
 pub fn joints() -> String {
     serde_json::to_string(&crate::model::JOINT_NAMES).unwrap_or_default()
 }
+
+/// Each joint's range of motion by name, `{"knee_l": [[least, greatest] x 3 axes], ...}` in degrees (the root has
+/// none): the editor's sliders span it.
+#[wasm_bindgen]
+pub fn joint_ranges() -> String {
+    let ranges: std::collections::BTreeMap<&str, [[f64; 2]; 3]> = (1..crate::model::NSEG)
+        .filter_map(|j| crate::model::capacity::joint_capacity(j).map(|c| (crate::model::JOINT_NAMES[j], c.range)))
+        .collect();
+    serde_json::to_string(&ranges).unwrap_or_default()
+}

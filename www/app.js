@@ -420,6 +420,7 @@ async function main() {
   requestAnimationFrame(tick);
   page.moves = await core.call("moves");
   page.joints = await core.call("joints");
+  const jointRanges = await core.call("joint_ranges");
   page.panels.forces = new ForcesPanel({
     store,
     joints: page.joints,
@@ -441,6 +442,7 @@ async function main() {
   page.panels.design = new Editor({
     store,
     joints: page.joints,
+    ranges: jointRanges,
     apply: (spec) => applySpec(spec),
     onSelect: (time) => {
       page.playback.pause();

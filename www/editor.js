@@ -12,6 +12,7 @@ const ROOT_RANGE = [
   [-90, 90],
   [-1440, 1440],
 ];
+// A joint's slider spans its range of motion (the core's joint_ranges); this only where none is known.
 const JOINT_RANGE = [-180, 180];
 
 const clone = (x) => structuredClone(x);
@@ -23,7 +24,8 @@ const CONTROLS = ["kf-add", "kf-dup", "kf-del", "kf-time", "design-load"];
 export class Editor {
   // apply(spec): resolves to null when the core accepts the design, else to the core's message;
   // onSelect(time): a keyframe was picked, at this time.
-  constructor({ store, joints, apply, onSelect }) {
+  constructor({ store, joints, ranges = {}, apply, onSelect }) {
+    this.ranges = ranges;
     this.store = store;
     this.joints = joints;
     this.apply = apply;
@@ -112,7 +114,7 @@ export class Editor {
     const rows = $("angles").querySelectorAll(".angle");
     rows.forEach((row, a) => {
       const [range, num] = row.querySelectorAll("input");
-      const [lo, hi] = this.joint === "root" ? ROOT_RANGE[a] : JOINT_RANGE;
+      const [lo, hi] = this.joint === "root" ? ROOT_RANGE[a] : (this.ranges[this.joint]?.[a] ?? JOINT_RANGE);
       range.min = lo;
       range.max = hi;
       range.value = num.value = Math.round(angles[a] * 1000) / 1000;

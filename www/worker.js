@@ -1,7 +1,17 @@
 // The module web worker: the whole Salto core (wasm) runs here, so the page never blocks. Messages in:
 // {id, op, request}; out: {id, ok: true, result} | {id, ok: false, error} | {id, progress}. Cancel is the page
 // terminating this worker (a computing single-threaded worker reads no messages).
-import init, { evaluate, export_bvh, import_bvh, joints, move_spec, moves, optimize, params } from "../pkg/salto.js";
+import init, {
+  evaluate,
+  export_bvh,
+  import_bvh,
+  joint_ranges,
+  joints,
+  move_spec,
+  moves,
+  optimize,
+  params,
+} from "../pkg/salto.js";
 import { errorReply } from "./errors.js";
 
 const ready = init();
@@ -23,6 +33,8 @@ function run(op, request, id) {
       return [JSON.parse(moves()), transfer];
     case "joints":
       return [JSON.parse(joints()), transfer];
+    case "joint_ranges":
+      return [JSON.parse(joint_ranges()), transfer];
     case "move_spec":
       return [JSON.parse(move_spec(request)), transfer];
     case "params":

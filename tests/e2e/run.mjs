@@ -324,6 +324,13 @@ async function runBrowser(label, flags, full) {
         await page.selectOption("#kf", "2");
         await page.selectOption("#joint-edit", "knee_r");
         const flexion = page.locator("#angles .angle").first().locator('input[type="number"]');
+        // The knee's sliders span its range of motion: flexion -5 to 150 degrees, a hinge's few degrees sideways.
+        const spans = await page.$$eval("#angles .angle input[type=range]", (els) => els.map((e) => [e.min, e.max]));
+        assert.deepEqual(spans, [
+          ["-5", "150"],
+          ["-5", "5"],
+          ["-10", "10"],
+        ]);
         const rootPlot = () => page.evaluate(() => JSON.stringify(salto.plotted().rootMoment.data));
         const plotBefore = await rootPlot();
         await flexion.fill("20");
