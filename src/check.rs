@@ -32,6 +32,8 @@ pub const SOMERSAULT_TOLERANCE_DEG: f64 = 20.0;
 pub const TWIST_TOLERANCE_DEG: f64 = 30.0;
 /// ... and the landing orientation within this of the last keyframe's (degrees).
 pub const LANDING_ORIENTATION_TOLERANCE_DEG: f64 = 20.0;
+/// Steps per second in which the root's angles are followed through the flight (turns and keyframe misses).
+pub const ANGLE_STEPS_PER_SECOND: f64 = 100.0;
 /// The take-off pose stands on its surface, and the landing pose touches its surface, within this (m).
 pub const CONTACT_TOLERANCE: f64 = 0.03;
 #[derive(Clone, Debug, Serialize)]
@@ -137,6 +139,9 @@ pub struct KeyframeError {
     pub time: f64,
     /// Rotation angle between the motion's and the keyframe's root orientation (degrees).
     pub root_degrees: f64,
+    /// [somersault, tilt, twist] of the motion minus the keyframe's (degrees), the motion's angles followed from
+    /// take-off: a whole turn missed reads as 360 here while `root_degrees` reads 0.
+    pub root_misses: [f64; 3],
     /// The joint (not the root) furthest from its keyframe rotation, and by how much (degrees).
     pub worst_joint: &'static str,
     pub worst_joint_degrees: f64,
@@ -282,8 +287,9 @@ pub fn check_motion(body: &Body, m: &Move, motion: &Motion<f64>) -> Result<Physi
             });
         }
     }
-    let keyframes = keyframe_errors(m, motion);
-    let turns = turns(m, motion);
+    let followed = followed_root_angles(m, motion);
+    let keyframes = keyframe_errors(m, motion, &followed);
+    let turns = turns(m, &followed);
     let mut verdict = verdict(&residual, &angular_momentum, &contact, &moments, &ranges);
     skill_verdict(&turns, keyframes.last().expect("a move has keyframes"), &mut verdict);
     let report = PhysicsCheck {
@@ -319,19 +325,23 @@ fn direction_word(j: usize, a: usize, side: usize) -> &'static str {
     }
 }
 
-fn keyframe_errors(m: &Move, motion: &Motion<f64>) -> Vec<KeyframeError> {
+fn keyframe_errors(m: &Move, motion: &Motion<f64>, followed: &[[f64; 3]]) -> Vec<KeyframeError> {
     m.keys
         .iter()
         .zip(&motion.times)
+        .zip(&m.spec.keyframes)
+        .zip(followed)
         .enumerate()
-        .map(|(k, (key, &t))| {
+        .map(|(k, (((key, &t), spec), angles))| {
             let joints = motion.joint_states(t);
             let err = |i: usize| rotation_angle_between(&joints[i].q, &key[i]).to_degrees();
             let worst = (1..NSEG).max_by(|&a, &b| err(a).total_cmp(&err(b))).expect("joints exist");
+            let design = [spec.root.somersault, spec.root.tilt, spec.root.twist];
             KeyframeError {
                 keyframe: k + 1,
                 time: t,
                 root_degrees: err(0),
+                root_misses: std::array::from_fn(|a| angles[a] - design[a]),
                 worst_joint: JOINT_NAMES[worst],
                 worst_joint_degrees: err(worst),
             }
@@ -339,21 +349,32 @@ fn keyframe_errors(m: &Move, motion: &Motion<f64>) -> Vec<KeyframeError> {
         .collect()
 }
 
-/// The turns of `motion`: its root's somersault and twist angles followed sample by sample from the first
-/// keyframe's.
-fn turns(m: &Move, motion: &Motion<f64>) -> Turns {
+/// The root's [somersault, tilt, twist] (degrees) at each keyframe time of `motion`, followed continuously from the
+/// first keyframe's design angles in steps of at most 1 / [`ANGLE_STEPS_PER_SECOND`] s, so whole turns count.
+fn followed_root_angles(m: &Move, motion: &Motion<f64>) -> Vec<[f64; 3]> {
+    let first = &m.spec.keyframes[0].root;
+    let mut angles =
+        root_angles(&motion.joint_states(motion.times[0])[0].q, [first.somersault, first.tilt, first.twist]);
+    let mut out = vec![angles];
+    for w in motion.times.windows(2) {
+        let n = ((w[1] - w[0]) * ANGLE_STEPS_PER_SECOND).ceil().max(1.0) as usize;
+        for k in 1..=n {
+            let t = w[0] + (w[1] - w[0]) * k as f64 / n as f64;
+            angles = root_angles(&motion.joint_states(t)[0].q, angles);
+        }
+        out.push(angles);
+    }
+    out
+}
+
+/// The turns of `motion` from its followed root angles, beside the design's.
+fn turns(m: &Move, followed: &[[f64; 3]]) -> Turns {
     let first = &m.spec.keyframes[0].root;
     let last = &m.spec.keyframes[m.spec.keyframes.len() - 1].root;
-    let start = [first.somersault, first.tilt, first.twist];
-    let duration = motion.flight_time();
-    let mut angles = root_angles(&motion.joint_states(0.0)[0].q, start);
-    for k in 1..CHECK_SAMPLES {
-        let t = duration * k as f64 / (CHECK_SAMPLES - 1) as f64;
-        angles = root_angles(&motion.joint_states(t)[0].q, angles);
-    }
+    let (start, end) = (followed[0], followed[followed.len() - 1]);
     Turns {
-        somersault: angles[0] - start[0],
-        twist: angles[2] - start[2],
+        somersault: end[0] - start[0],
+        twist: end[2] - start[2],
         design_somersault: last.somersault - first.somersault,
         design_twist: last.twist - first.twist,
     }

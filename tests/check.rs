@@ -151,7 +151,11 @@ fn a_twist_short_by_a_whole_turn_is_not_the_designed_skill() {
     let mut more = m.clone();
     more.spec.keyframes.last_mut().unwrap().root.twist += 360.0;
     let r = check_motion(&body, &more, &motion).unwrap();
-    assert!(r.keyframes.last().unwrap().root_degrees < 1e-6, "the orientation alone matches");
+    let landing = r.keyframes.last().unwrap();
+    assert!(landing.root_degrees < 1e-6, "the orientation alone matches");
+    let [s, tilt, twist] = landing.root_misses;
+    assert!(s.abs() < 1e-6 && tilt.abs() < 1e-6 && (twist + 360.0).abs() < 1e-6, "{:?}", landing.root_misses);
+    assert!(own.keyframes.iter().all(|k| k.root_misses.iter().all(|x| x.abs() < 1e-6)), "keyframe curves meet them");
     assert!(!r.verdict.skill_kept);
     assert!(r.verdict.reasons.iter().any(|s| s.starts_with("twist: 0.50 turns") && s.contains("design 1.50")));
 }

@@ -50,7 +50,12 @@ fn yes_no(b: bool) -> &'static str {
 
 fn print_text(name: &str, r: &PhysicsCheck) {
     let v = &r.verdict;
-    println!("{name}: obeys Newton's laws: {}; humanly possible: {}", yes_no(v.newton), yes_no(v.humanly_possible));
+    println!(
+        "{name}: obeys Newton's laws: {}; humanly possible: {}; the designed skill kept: {}",
+        yes_no(v.newton),
+        yes_no(v.humanly_possible),
+        yes_no(v.skill_kept)
+    );
     let res = &r.residual;
     println!(
         "  residual root wrench  RMS {:.3} ({:.2e} of body weight), peak force {:.2} N, peak moment {:.2} N m",
@@ -83,6 +88,14 @@ fn print_text(name: &str, r: &PhysicsCheck) {
         println!(
             "  keyframe poses        largest miss {:.1} degrees ({} at keyframe {}), root {:.1} degrees there",
             k.worst_joint_degrees, k.worst_joint, k.keyframe, k.root_degrees
+        );
+    }
+    let miss = |k: &&salto::check::KeyframeError| k.root_misses.iter().map(|x| x * x).sum::<f64>();
+    if let Some(k) = r.keyframes.iter().max_by(|a, b| miss(a).total_cmp(&miss(b))) {
+        let [s, tilt, twist] = k.root_misses;
+        println!(
+            "  keyframe root         largest miss at keyframe {}: somersault {s:+.1}, tilt {tilt:+.1}, twist {twist:+.1} degrees",
+            k.keyframe
         );
     }
     for reason in &v.reasons {
