@@ -7,8 +7,10 @@ use serde::Serialize;
 use crate::capture::Capture;
 use crate::dynamics::kinematics::centre_of_mass;
 use crate::dynamics::{forward_pass, Gravity, Kinematics, MotionSample, Workspace};
+use crate::math::Quat;
 use crate::model::solids::segment_semi_axes;
 use crate::model::{Body, ParameterSet, NSEG, PARENT};
+use crate::motion::angles::root_angles;
 use crate::motion::Motion;
 
 pub use salto_layout::{POSE_FLOATS, SHAPE_FLOATS};
@@ -21,6 +23,9 @@ pub struct ViewData {
     pub poses: Vec<f32>,
     /// samples x 3: the body's centre of mass (world).
     pub com: Vec<f32>,
+    /// samples x 3: the root's [somersault, tilt, twist] (degrees), followed continuously from the first sample, so
+    /// the difference from the first sample counts the turns done so far.
+    pub root_angles: Vec<f32>,
     /// segments x [`SHAPE_FLOATS`].
     pub shapes: Vec<f32>,
     pub keyframe_times: Vec<f64>,
@@ -50,6 +55,13 @@ fn push_poses(body: &Body, s: &MotionSample<f64>, k: &mut Kinematics<f64>, out: 
     }
 }
 
+/// Appends the root's angles of one sample, followed from `near` (the previous sample's), and returns them.
+fn push_root_angles(q: &Quat<f64>, near: [f64; 3], out: &mut Vec<f32>) -> [f64; 3] {
+    let angles = root_angles(q, near);
+    out.extend(angles.map(|v| v as f32));
+    angles
+}
+
 /// The view of a motion sampled at `samples` (>= 2) evenly spaced times.
 pub fn view_data(body: &Body, params: &ParameterSet, motion: &Motion<f64>, samples: usize) -> ViewData {
     let samples = samples.max(2);
@@ -59,18 +71,29 @@ pub fn view_data(body: &Body, params: &ParameterSet, motion: &Motion<f64>, sampl
     let mut k = Kinematics::default();
     let mut poses = Vec::with_capacity(samples * NSEG * POSE_FLOATS);
     let mut com = Vec::with_capacity(samples * 3);
+    let mut angles = Vec::with_capacity(samples * 3);
+    let mut near = [0.0; 3];
     for &t in &times {
         let s = motion.sample(body, t, &mut ws);
         push_poses(body, &s, &mut k, &mut poses);
         let c = centre_of_mass(body, &k)[0];
         com.extend([c.x, c.y, c.z].map(|v| v as f32));
+        near = push_root_angles(&s.joints[0].q, near, &mut angles);
     }
     let mut keyframe_poses = Vec::with_capacity(motion.times.len() * NSEG * POSE_FLOATS);
     for &t in &motion.times {
         let s = motion.sample(body, t, &mut ws);
         push_poses(body, &s, &mut k, &mut keyframe_poses);
     }
-    ViewData { times, poses, com, shapes: shapes(body, params), keyframe_times: motion.times.clone(), keyframe_poses }
+    ViewData {
+        times,
+        poses,
+        com,
+        root_angles: angles,
+        shapes: shapes(body, params),
+        keyframe_times: motion.times.clone(),
+        keyframe_poses,
+    }
 }
 
 /// The view of a capture on our body: its frames (thinned evenly to at most `max_frames`, both ends kept), with the
@@ -100,9 +123,12 @@ pub fn capture_view(
     };
     let mut poses = Vec::with_capacity(frames.len() * NSEG * POSE_FLOATS);
     let mut com = Vec::with_capacity(frames.len() * 3);
+    let mut angles = Vec::with_capacity(frames.len() * 3);
+    let mut near = [0.0; 3];
     for &f in &frames {
         push_poses(body, &pose(f), &mut k, &mut poses);
         com.extend([c.com[f].x, c.com[f].y, c.com[f].z].map(|v| v as f32));
+        near = push_root_angles(&c.poses[f][0], near, &mut angles);
     }
     let shown: Vec<usize> = keyframes.iter().copied().filter(|&f| f >= first && f < n).collect();
     let mut keyframe_poses = Vec::with_capacity(shown.len() * NSEG * POSE_FLOATS);
@@ -113,6 +139,7 @@ pub fn capture_view(
         times: frames.iter().map(|&f| time(f)).collect(),
         poses,
         com,
+        root_angles: angles,
         shapes: shapes(body, params),
         keyframe_times: shown.iter().map(|&f| time(f)).collect(),
         keyframe_poses,

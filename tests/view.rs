@@ -68,3 +68,20 @@ fn every_segment_gets_a_solid_centred_on_its_centre_of_mass() {
         assert!(s[3..].iter().all(|&a| a > 0.01 && a < 0.3), "segment {i} semi-axes {:?}", &s[3..]);
     }
 }
+
+#[test]
+fn the_root_angles_count_the_designed_turns_so_far() {
+    // Followed sample by sample, the angles' change from take-off is the turns done: at landing M3's two back
+    // somersaults and M5's somersault with one and a half twists, as their move files design them (the keyframe
+    // curves pass through every keyframe); half way, part of it.
+    for (id, somersault, twist) in [("M3", -720.0, 0.0), ("M5", 360.0, 540.0)] {
+        let r = evaluate_request(&format!(r#"{{"move": "{id}", "samples": 241}}"#)).unwrap();
+        let a = &r.view.root_angles;
+        assert_eq!(a.len(), 3 * 241);
+        let (first, last) = (&a[..3], &a[a.len() - 3..]);
+        assert!((f64::from(last[0] - first[0]) - somersault).abs() < 0.01, "{id}: {last:?} - {first:?}");
+        assert!((f64::from(last[2] - first[2]) - twist).abs() < 0.01, "{id}: {last:?} - {first:?}");
+        let mid = f64::from(a[3 * 120] - first[0]);
+        assert!(mid.abs() > 0.2 * somersault.abs() && mid.abs() < 0.8 * somersault.abs(), "{id} half way: {mid}");
+    }
+}

@@ -8,6 +8,33 @@ import { allowedShows, shownViews } from "./state.js";
 const TIMELINE_STEPS = 1000;
 const DRAG_SLOP = 3; // px a mark may move and still count as a click
 
+// What the motion on show has done by the fractional sample index f: somersault and twist in turns since take-off
+// (the view's root angles are followed continuously), tilt in degrees, the centre of mass's height in m.
+export function readout(view, f) {
+  const n = view.times.length;
+  const at = Math.max(0, Math.min(n - 1, f));
+  const lo = Math.floor(at);
+  const hi = Math.min(n - 1, lo + 1);
+  const w = at - lo;
+  const value = (arr, k) => arr[3 * lo + k] * (1 - w) + arr[3 * hi + k] * w;
+  const a = view.root_angles;
+  return {
+    somersault: (value(a, 0) - a[0]) / 360,
+    twist: (value(a, 2) - a[2]) / 360,
+    tilt: value(a, 1),
+    height: value(view.com, 1),
+  };
+}
+
+// The readout in words.
+export function readoutText(r) {
+  return t("readout")
+    .replace("{s}", r.somersault.toFixed(2))
+    .replace("{w}", r.twist.toFixed(2))
+    .replace("{tilt}", r.tilt.toFixed(0))
+    .replace("{h}", r.height.toFixed(2));
+}
+
 // The show the store asks for if it is available, else the interpolation.
 export function validShow(s, which) {
   return allowedShows(s)[which] ? which : "before";
@@ -89,7 +116,9 @@ export class Playback {
     $("play").textContent = this.playing ? "❚❚" : "▶";
     $("clock").textContent = `${this.time.toFixed(2)} s`;
     const v = this.view();
-    return v ? (this.time / T) * (v.times.length - 1) : null;
+    const f = v ? (this.time / T) * (v.times.length - 1) : null;
+    $("readout").textContent = v?.root_angles ? readoutText(readout(v, f)) : "";
+    return f;
   }
 
   showRadios(s) {

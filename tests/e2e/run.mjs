@@ -253,6 +253,13 @@ async function runBrowser(label, flags, full) {
       assert.ok(r.residual < 1e-9, `residual ${r.residual}`);
       assert.equal(r.newton, "ok");
       assert.match(r.skill, /kept.*somersault -1\.00 turns \(design -1\.00\)/);
+      // The readout at the playhead counts the turns done so far: none at take-off, one back somersault at landing.
+      await page.evaluate(() => salto.seek(0));
+      await page.waitForFunction(() => /^somersault 0\.00 turns/.test(document.querySelector("#readout").textContent));
+      await page.evaluate(() => salto.seek(100));
+      await page.waitForFunction(() =>
+        /^somersault -1\.00 turns · twist 0\.00/.test(document.querySelector("#readout").textContent),
+      );
       assert.equal(await page.isVisible("#epsilon-box"), false, "epsilon belongs to the classic model only");
       await page.selectOption("#model", "classic");
       await page.waitForFunction(() => salto.doc().options.model === "classic");

@@ -147,3 +147,25 @@ test("a detail is shown in brackets only when there is one", async () => {
   assert.equal(withDetail("WebGPU", ""), "WebGPU");
   assert.equal(withDetail("WebGL2", undefined), "WebGL2");
 });
+
+test("the readout interpolates the turns done, the tilt and the height at the playhead", async () => {
+  const { readout, readoutText } = await import("../../www/playback.js");
+  // Three samples: take-off at a twist of 180 degrees, then half a back somersault and a quarter twist, then one
+  // somersault and half a twist; the centre of mass rises from 1 m to 3 m and comes back.
+  const view = {
+    times: [0, 1, 2],
+    root_angles: Float32Array.from([0, 0, 180, -180, 10, 270, -360, 0, 360]),
+    com: Float32Array.from([0, 1, 0, 0, 3, 0, 0, 1, 0]),
+  };
+  assert.deepEqual(readout(view, 0), { somersault: 0, twist: 0, tilt: 0, height: 1 });
+  const mid = readout(view, 1.5);
+  assert.deepEqual(
+    [mid.somersault, mid.twist, mid.tilt, mid.height].map((x) => Math.round(x * 1000) / 1000),
+    [-0.75, 0.375, 5, 2],
+  );
+  assert.deepEqual(readout(view, 9), readout(view, 2), "past the end reads the landing");
+  assert.equal(
+    readoutText(readout(view, 2)),
+    "somersault -1.00 turns · twist 0.50 turns · tilt 0° · centre of mass 1.00 m high",
+  );
+});
