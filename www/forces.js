@@ -14,7 +14,21 @@ const PLOTS = {
 };
 
 const norm3 = (w, k) => Math.hypot(w[k], w[k + 1], w[k + 2]);
-const series = (result, pick, name) => ({ name, values: result.trajectory.samples.map(pick) });
+// A run's values at the times x: its own samples interpolated linearly (the physical model's flight may last longer
+// or shorter than the keyframes'), null outside its flight.
+export function valuesAt(samples, pick, x) {
+  const v = samples.map(pick);
+  let k = 0;
+  return x.map((t) => {
+    while (k < samples.length - 2 && samples[k + 1].t < t) k++;
+    const [a, b] = [samples[k], samples[k + 1] ?? samples[k]];
+    if (t < a.t - 1e-9 || t > b.t + 1e-9) return null;
+    const w = b.t > a.t ? (t - a.t) / (b.t - a.t) : 0;
+    return v[k] * (1 - w) + v[Math.min(k + 1, v.length - 1)] * w;
+  });
+}
+
+const series = (result, pick, name, x) => ({ name, values: valuesAt(result.trajectory.samples, pick, x) });
 
 // Mean over the samples of a joint's force (k = 0) or moment (k = 3) norm.
 export function meanLoad(result, joint, k) {
@@ -29,7 +43,7 @@ export class ForcesPanel {
     Object.assign(this, { store, joints, extraPlots });
     this.ratios = null; // body B over body A: {force, moment} of the means
     this.plots = {};
-    for (const [k, id] of Object.entries(PLOTS)) this.plots[k] = new Plot($(id), this.labels()[k]);
+    for (const [k, id] of Object.entries(PLOTS)) this.plots[k] = new Plot($(id), { ...this.labels()[k], time: true });
     $("joint").addEventListener("change", () => this.plot());
     $("csv").addEventListener("click", () => this.exportCsv());
     store.subscribe(["before", "after", "compare"], () => this.plot());
@@ -69,18 +83,21 @@ export class ForcesPanel {
     const s = this.store.state;
     if (!s.before) return;
     this.fillJoints(s.before.trajectory.segments);
-    const x = s.before.trajectory.samples.map((p) => p.t);
     const runs = [[s.before, t("before")]];
     if (s.after) runs.push([s.after, t("after")]);
+    const jointRuns = s.compare.before ? this.pairs() : runs;
+    // The times of the longest flight, so every run shows whole.
+    const end = (r) => r.trajectory.samples.at(-1).t;
+    const longest = [...runs, ...jointRuns].reduce((a, b) => (end(b[0]) > end(a[0]) ? b : a))[0];
+    const x = longest.trajectory.samples.map((p) => p.t);
     const draw = (plot, list, pick) =>
       plot.set(
         x,
-        list.map(([r, n]) => series(r, pick, n)),
+        list.map(([r, n]) => series(r, pick, n, x)),
       );
     draw(this.plots.rootForce, runs, (p) => norm3(p.root_wrench, 0));
     draw(this.plots.rootMoment, runs, (p) => norm3(p.root_wrench, 3));
     const j = Number($("joint").value || 1);
-    const jointRuns = s.compare.before ? this.pairs() : runs;
     draw(this.plots.jointForce, jointRuns, (p) => norm3(p.joint_wrenches[j], 0));
     draw(this.plots.jointMoment, jointRuns, (p) => norm3(p.joint_wrenches[j], 3));
     this.showCompareSummary(j);
