@@ -10,6 +10,7 @@ import { ForcesPanel } from "./forces.js";
 import { language, setLanguage, t } from "./i18n.js";
 import { iterationCount, NumbersPanel, statusWords } from "./numbers.js";
 import { Playback } from "./playback.js";
+import { onPlotSeek, setPlayhead } from "./plots.js";
 import { decodeState, defaultState, validEpsilon } from "./share.js";
 import { optimiseOnLoad, persist, Store, shownViews, startingDoc } from "./state.js";
 import { TakeoffPanel } from "./takeoff.js";
@@ -283,6 +284,7 @@ const designOpen = () => !$("panel-design").hidden;
 let last = performance.now();
 function tick(now) {
   const f = page.playback.advance((now - last) / 1000);
+  setPlayhead(page.playback.time);
   last = now;
   const [main, other] = shownViews(store.state);
   if (page.view3d && main && f !== null) {
@@ -400,6 +402,10 @@ async function main() {
     store,
     onSelectKeyframe: (k) => page.panels.design?.select(k),
     onRetime: (_k, time) => page.panels.design?.setTime(time),
+  });
+  onPlotSeek((time) => {
+    page.playback.pause();
+    page.playback.seek(time);
   });
   page.panels.numbers = new NumbersPanel({ store });
   const viewReady = View3D.open($("view")).then(

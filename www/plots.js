@@ -3,15 +3,87 @@
 import uPlot from "../vendor/uPlot.esm.js";
 
 const COLOURS = ["#8ab4ff", "#ff9f43", "#7bed9f", "#ff6b81"];
+const PLAYHEAD_COLOUR = "#ffd166";
+const PLAYHEAD_REDRAW_MS = 50;
+
+// The plots whose x axis is the flight's time: they show the playhead and seek on a click.
+const timePlots = new Set();
+let seekHandler = () => {};
+
+// Every time plot draws its playhead at t (s); redrawn only when it moves.
+export function setPlayhead(t) {
+  for (const p of timePlots) p.setPlayhead(t);
+}
+
+// A click on a time plot calls handler(t) with the time under the pointer.
+export function onPlotSeek(handler) {
+  seekHandler = handler;
+}
+
+// The playhead's time as a share of the plot's x range, or null outside it (for tests and drawing).
+export function playheadShare(x, t) {
+  if (!x?.length || t === null || t === undefined) return null;
+  const [lo, hi] = [x[0], x[x.length - 1]];
+  return hi > lo && t >= lo && t <= hi ? (t - lo) / (hi - lo) : null;
+}
 
 export class Plot {
-  constructor(el, { xLabel, yLabel, log = false, points = false }) {
+  // time: the x axis is the flight's time (playhead, click to seek).
+  constructor(el, { xLabel, yLabel, log = false, points = false, time = false }) {
     this.el = el;
     this.opts = { xLabel, yLabel, log, points };
     this.data = null;
     this.names = [];
     this.chart = null;
+    this.playhead = null;
+    if (time) timePlots.add(this);
     new ResizeObserver(() => this.chart?.setSize(this.size())).observe(el);
+  }
+
+  // Keeps the playhead; redraws at most once per PLAYHEAD_REDRAW_MS and only while the plot is on show (a hidden
+  // tab's plot is drawn with the kept playhead when it is resized into view).
+  setPlayhead(t) {
+    if (this.playhead !== null && Math.abs(t - this.playhead) < 1e-3) return;
+    this.playhead = t;
+    if (!this.chart || !this.el.offsetParent || this.pending) return;
+    // One redraw per interval, after it: the last position of a drag or a seek is always drawn.
+    this.pending = setTimeout(() => {
+      this.pending = null;
+      this.chart?.redraw(false, false);
+    }, PLAYHEAD_REDRAW_MS);
+  }
+
+  // uPlot hooks of a time plot: the playhead line after each draw, and a click that seeks.
+  timeHooks() {
+    if (!timePlots.has(this)) return {};
+    return {
+      draw: [
+        (u) => {
+          const share = playheadShare(this.data?.[0], this.playhead);
+          if (share === null) return;
+          const x = u.valToPos(this.playhead, "x", true);
+          const { ctx } = u;
+          ctx.save();
+          ctx.strokeStyle = PLAYHEAD_COLOUR;
+          ctx.lineWidth = 1.5 * devicePixelRatio;
+          ctx.beginPath();
+          ctx.moveTo(x, u.bbox.top);
+          ctx.lineTo(x, u.bbox.top + u.bbox.height);
+          ctx.stroke();
+          ctx.restore();
+        },
+      ],
+      ready: [
+        (u) => {
+          // The pointer's x in the plotting area, as uPlot tracks it (CSS px from the area's left edge).
+          u.over.addEventListener("click", (e) => {
+            const left = e.clientX - u.over.getBoundingClientRect().left;
+            seekHandler(u.posToVal(left, "x"));
+          });
+          u.over.style.cursor = "pointer";
+        },
+      ],
+    };
   }
 
   // New axis labels (the language changed): the same data drawn again, in the same chart's place.
@@ -51,7 +123,9 @@ export class Plot {
             points: { show: points, size: 6 },
           })),
         ],
-        legend: { live: false },
+        // Hovering shows each curve's value at the pointer's time, with the axis units in the labels.
+        legend: { live: true },
+        hooks: this.timeHooks(),
       },
       this.data,
       this.el,

@@ -260,6 +260,20 @@ async function runBrowser(label, flags, full) {
       await page.waitForFunction(() =>
         /^somersault -1\.00 turns · twist 0\.00/.test(document.querySelector("#readout").textContent),
       );
+      // A click on a plot of time seeks there: the middle of the root moment plot is the middle of the flight.
+      await page.click('#tabs button[data-tab="forces"]');
+      // The plots take their width when the tab shows (a resize observer): measure after that.
+      await page.waitForFunction(() => document.querySelector("#plot-root-moment .u-over")?.clientWidth > 250);
+      const over = page.locator("#plot-root-moment .u-over");
+      const box = await over.boundingBox();
+      await over.click({ position: { x: box.width / 2, y: box.height / 2 } });
+      const seek = await page.evaluate(() => ({
+        time: salto.time(),
+        playing: salto.playing(),
+        T: salto.report("after").keyframe_times_after.at(-1),
+      }));
+      assert.ok(!seek.playing && Math.abs(seek.time - seek.T / 2) < 0.05 * seek.T, JSON.stringify(seek));
+      await page.click('#tabs button[data-tab="numbers"]');
       assert.equal(await page.isVisible("#epsilon-box"), false, "epsilon belongs to the classic model only");
       await page.selectOption("#model", "classic");
       await page.waitForFunction(() => salto.doc().options.model === "classic");

@@ -169,3 +169,25 @@ test("the readout interpolates the turns done, the tilt and the height at the pl
     "somersault -1.00 turns · twist 0.50 turns · tilt 0° · centre of mass 1.00 m high",
   );
 });
+
+test("the playhead sits at its share of a time plot's range, and nowhere outside it", async () => {
+  const { playheadShare } = await import("../../www/plots.js");
+  assert.equal(playheadShare([0, 1, 2], 1.5), 0.75);
+  assert.equal(playheadShare([0.5, 2.5], 0.5), 0);
+  assert.equal(playheadShare([0, 2], 2.1), null);
+  assert.equal(playheadShare([], 1), null);
+  assert.equal(playheadShare([0, 2], null), null);
+});
+
+test("a run is plotted at the shared times, interpolated, and blank past its own flight", async () => {
+  const { valuesAt } = await import("../../www/forces.js");
+  const samples = [0, 1, 2].map((t) => ({ t, y: 10 * t }));
+  assert.deepEqual(
+    valuesAt(samples, (s) => s.y, [0, 0.5, 2, 2.5]),
+    [0, 5, 20, null],
+  );
+  assert.deepEqual(
+    valuesAt(samples, (s) => s.y, [0, 1, 2]),
+    [0, 10, 20],
+  );
+});

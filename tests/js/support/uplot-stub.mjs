@@ -5,5 +5,6 @@ export default class UPlotStub {
     this.data = data;
   }
   setSize() {}
+  redraw() {}
   destroy() {}
 }
