@@ -36,11 +36,11 @@ pub const JACOBIAN_STEP: f64 = 1e-4;
 /// Samples of the keyframe motion averaged for the first guess of the take-off momentum.
 const GUESS_SAMPLES: usize = 51;
 
-/// A flight: at each time, the root's world orientation, angular velocity and acceleration (root axes).
+/// A flight: at each time, the root's world orientation (its rates follow from it, see [`free_motion`]).
 #[derive(Clone, Debug)]
 pub struct Flight {
     pub times: Vec<f64>,
-    pub root: Vec<JointState<f64>>,
+    pub orientations: Vec<Quat<f64>>,
     /// The angular momentum about the centre of mass (world, kg m^2/s), constant in flight.
     pub momentum: Vec3<f64>,
 }
@@ -109,23 +109,11 @@ fn orientations(body: &Body<f64>, motion: &Motion<f64>, times: &[f64], q0: Quat<
     out
 }
 
-/// The flight from `q0` with angular momentum `h`, with the root's rates at every time.
+/// The flight from `q0` with angular momentum `h`.
 pub fn fly(body: &Body<f64>, motion: &Motion<f64>, q0: Quat<f64>, h: Vec3<f64>) -> Flight {
     let times = flight_times(&motion.times);
-    let qs = orientations(body, motion, &times, q0, &h);
-    let mut ws = Workspace::default();
-    let root = times
-        .iter()
-        .zip(&qs)
-        .map(|(&t, &q)| {
-            let mut joints = motion.joint_states(t);
-            joints[0].q = q;
-            joints[0].omega = root_rate_for_momentum(body, joints, &h, &mut ws);
-            joints[0].omega_dot = root_acceleration_for_free_flight(body, joints, &mut ws);
-            joints[0]
-        })
-        .collect();
-    Flight { times, root, momentum: h }
+    let orientations = orientations(body, motion, &times, q0, &h);
+    Flight { times, orientations, momentum: h }
 }
 
 /// The mean angular momentum about the centre of mass of `motion` (world): the first guess for the shooting.
@@ -255,7 +243,8 @@ pub fn free_motion(body: &Body<f64>, motion: &Motion<f64>, flight: Flight) -> Mo
         let times = &flight.times;
         let i = times.partition_point(|&x| x <= t).clamp(1, times.len()) - 1;
         let mut ws = Workspace::default();
-        let q = rk4_step(&body, &joints_only, &flight.momentum, times[i], flight.root[i].q, t - times[i], &mut ws);
+        let q =
+            rk4_step(&body, &joints_only, &flight.momentum, times[i], flight.orientations[i], t - times[i], &mut ws);
         let mut joints = *states;
         joints[0].q = q;
         joints[0].omega = root_rate_for_momentum(&body, joints, &flight.momentum, &mut ws);
