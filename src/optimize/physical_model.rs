@@ -132,9 +132,7 @@ pub fn solve_physical(
         let motion = retimed(m, body, &times_of(m, x), lift)?;
         Some(weighted_misses(&keyframe_misses(body, &motion, &design, &Vec3::new(x[0], x[1], x[2]))))
     };
-    let deadline = started + options.time_budget;
-    let (clock, cancel) = (options.clock.clone(), options.cancel.clone());
-    let stop = move || cancel() || clock() > deadline;
+    let stopper = options.stopper(started + options.time_budget);
     let mut report = |iteration: usize, objective: f64, x: &DVector<f64>| {
         if let Some(motion) = retimed(m, body, &times_of(m, x), lift) {
             let state = MotionState::from_motion(&motion);
@@ -150,7 +148,7 @@ pub fn solve_physical(
             });
         }
     };
-    let fit = levenberg_marquardt(x0, &steps, residual, options.max_iterations, &stop, &mut report);
+    let fit = levenberg_marquardt(x0, &steps, residual, options.max_iterations, &*stopper, &mut report);
     let times = times_of(m, &fit.x);
     let joints = retimed(m, body, &times, lift).expect("the fit keeps its times allowed");
     let h_fit = Vec3::new(fit.x[0], fit.x[1], fit.x[2]);

@@ -123,7 +123,7 @@ pub struct Options {
 
 impl Options {
     /// A stop test for the budget's deadline: cancelled, or out of time.
-    fn stopper(&self, deadline: f64) -> Hook<bool> {
+    pub(crate) fn stopper(&self, deadline: f64) -> Hook<bool> {
         let (clock, cancel) = (self.clock.clone(), self.cancel.clone());
         Arc::new(move || cancel() || clock() > deadline)
     }
