@@ -46,10 +46,15 @@ pub struct PhysicalOutcome {
 
 /// How far to raise the take-off (m) so that the take-off pose's lowest point rests on the surface it leaves.
 fn standing_lift(body: &Body<f64>, m: &Move, start: &Motion<f64>) -> f64 {
+    surfaces(m.takeoff_position().y).0.level - heights(body, start, start.times[0]).0
+}
+
+/// The pose's lowest point and its centre of mass's height (m) at time t of `motion`.
+fn heights(body: &Body<f64>, motion: &Motion<f64>, t: f64) -> (f64, f64) {
     let mut ws = Workspace::default();
-    let s = start.sample(body, start.times[0], &mut ws);
+    let s = motion.sample(body, t, &mut ws);
     forward_pass(body, &s, Gravity::Excluded, &mut ws.kin);
-    surfaces(m.takeoff_position().y).0.level - lowest_point(body, &ws.kin)
+    (lowest_point(body, &ws.kin), centre_of_mass(body, &ws.kin)[0].y)
 }
 
 /// The flight time at which the ballistic centre of mass, leaving `lift` higher than the move says, brings the
@@ -58,11 +63,8 @@ fn standing_lift(body: &Body<f64>, m: &Move, start: &Motion<f64>) -> f64 {
 /// (the landing surface is never reached).
 fn landing_flight_time(body: &Body<f64>, m: &Move, start: &Motion<f64>, lift: f64) -> f64 {
     let t_end = start.flight_time();
-    let mut ws = Workspace::default();
-    let s = start.sample(body, t_end, &mut ws);
-    forward_pass(body, &s, Gravity::Excluded, &mut ws.kin);
-    let [com, _, _] = centre_of_mass(body, &ws.kin);
-    let above = com.y - lowest_point(body, &ws.kin);
+    let (lowest, com) = heights(body, start, t_end);
+    let above = com - lowest;
     let target = surfaces(m.takeoff_position().y).1.level + above;
     let (y0, vy, g) = (start.com_path.s0.y + lift, start.com_path.v0.y, body.gravity.y);
     // g T^2 / 2 + vy T + (y0 - target) = 0 with g < 0: the later root.
