@@ -4,26 +4,13 @@
 // Usage: node scripts/bench-share.mjs [--repeat N]
 
 import { decodeState, defaultState, encodeState, MAX_LINK_CHARS, MAX_STATE_BYTES } from "../www/share.js";
+import { incompressible } from "./lib/random-text.mjs";
 
 const at = process.argv.indexOf("--repeat");
 const repeat = at > 0 ? Number(process.argv[at + 1]) : 9;
 if (!Number.isInteger(repeat) || repeat < 1 || repeat > 1000) {
   console.error("usage: node scripts/bench-share.mjs [--repeat N] (N from 1 to 1000)");
   process.exit(2);
-}
-
-// Characters that deflate cannot shrink much (mulberry32, seeded, so every run sees the same text).
-function incompressible(n) {
-  const alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
-  let a = 2008;
-  const out = new Array(n);
-  for (let i = 0; i < n; i++) {
-    a = (a + 0x6d2b79f5) | 0;
-    let t = Math.imul(a ^ (a >>> 15), 1 | a);
-    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
-    out[i] = alphabet[((t ^ (t >>> 14)) >>> 0) % 62];
-  }
-  return out.join("");
 }
 
 function withNote(note) {

@@ -2,6 +2,7 @@
 
 import assert from "node:assert/strict";
 import { test } from "node:test";
+import { incompressible } from "../../scripts/lib/random-text.mjs";
 import {
   decodeState,
   defaultState,
@@ -62,20 +63,6 @@ test("random input never throws", async () => {
     assert.ok(r.state !== undefined || typeof r.error === "string");
   }
 });
-
-// Characters that deflate cannot shrink much (mulberry32, seeded, so every run sees the same text).
-function incompressible(n) {
-  const alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
-  let a = 2008;
-  const out = new Array(n);
-  for (let i = 0; i < n; i++) {
-    a = (a + 0x6d2b79f5) | 0;
-    let t = Math.imul(a ^ (a >>> 15), 1 | a);
-    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
-    out[i] = alphabet[((t ^ (t >>> 14)) >>> 0) % 62];
-  }
-  return out.join("");
-}
 
 test("the largest state makes a link within the length limit, and a longer link is refused unread", async () => {
   const base = JSON.stringify({ ...defaultState(), custom: { note: "" } }).length;
