@@ -169,7 +169,7 @@ pub fn evaluate_request(request_json: &str) -> Result<EvalResponse, String> {
         report: eval_report(&p.m, &p.body, &motion)?,
         check: check_motion(&p.body, &p.m, &motion)?,
         trajectory: export_trajectory(&p.m.spec.id, &p.body, &motion, p.samples),
-        view: view_data(&p.body, &p.params, &motion, p.samples),
+        view: view_data(&p.body, &motion, p.samples),
     })
 }
 
@@ -214,7 +214,7 @@ pub fn optimize_request_motion(
     let response = OptimizeResponse {
         check: check_motion(&p.body, &p.m, &r.after)?,
         trajectory: export_trajectory(&p.m.spec.id, &p.body, &r.after, p.samples),
-        view: view_data(&p.body, &p.params, &r.after, p.samples),
+        view: view_data(&p.body, &r.after, p.samples),
         report: r.report,
     };
     Ok((response, r.after))
@@ -288,7 +288,7 @@ pub fn import_bvh(text: &str, options: &ImportOptions) -> Result<ImportResponse,
     let id = options.id.clone().unwrap_or_else(|| "capture".into());
     let name = options.name.clone().unwrap_or_else(|| "Imported capture".into());
     let (m, report) = move_from_capture(&capture, &frames, body.gravity, &id, &name)?;
-    let capture_view = capture_view(&body, &params, &capture, &frames, MAX_CAPTURE_VIEW_FRAMES);
+    let capture_view = capture_view(&body, &capture, &frames, MAX_CAPTURE_VIEW_FRAMES);
     Ok(ImportResponse { spec: m.spec, report, capture_view })
 }
 
@@ -305,7 +305,7 @@ pub fn progress_json(s: &Progress<MotionState>, p: &Prepared, with_view: bool) -
         "elapsed": s.elapsed,
     });
     if with_view {
-        let view = view_data(&p.body, &p.params, &s.state.motion(), PROGRESS_VIEW_SAMPLES);
+        let view = view_data(&p.body, &s.state.motion(), PROGRESS_VIEW_SAMPLES);
         v["view"] = serde_json::to_value(view).unwrap_or(serde_json::Value::Null);
     }
     v.to_string()

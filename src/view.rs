@@ -8,8 +8,7 @@ use crate::capture::Capture;
 use crate::dynamics::kinematics::centre_of_mass;
 use crate::dynamics::{forward_pass, Gravity, Kinematics, MotionSample, Workspace};
 use crate::math::Quat;
-use crate::model::solids::segment_semi_axes;
-use crate::model::{Body, ParameterSet, NSEG, PARENT};
+use crate::model::{Body, NSEG, PARENT};
 use crate::motion::angles::root_angles;
 use crate::motion::Motion;
 
@@ -33,9 +32,9 @@ pub struct ViewData {
     pub keyframe_poses: Vec<f32>,
 }
 
-fn shapes(body: &Body, params: &ParameterSet) -> Vec<f32> {
+fn shapes(body: &Body) -> Vec<f32> {
     let mut out = Vec::with_capacity(NSEG * SHAPE_FLOATS);
-    for (i, axes) in segment_semi_axes(params).iter().enumerate() {
+    for (i, axes) in body.solids.iter().enumerate() {
         out.extend(body.com[i].iter().chain(axes.iter()).map(|&v| v as f32));
     }
     out
@@ -63,7 +62,7 @@ fn push_root_angles(q: &Quat<f64>, near: [f64; 3], out: &mut Vec<f32>) -> [f64; 
 }
 
 /// The view of a motion sampled at `samples` (>= 2) evenly spaced times.
-pub fn view_data(body: &Body, params: &ParameterSet, motion: &Motion<f64>, samples: usize) -> ViewData {
+pub fn view_data(body: &Body, motion: &Motion<f64>, samples: usize) -> ViewData {
     let samples = samples.max(2);
     let (t0, t1) = (motion.times[0], motion.flight_time());
     let times: Vec<f64> = (0..samples).map(|k| t0 + (t1 - t0) * k as f64 / (samples - 1) as f64).collect();
@@ -90,7 +89,7 @@ pub fn view_data(body: &Body, params: &ParameterSet, motion: &Motion<f64>, sampl
         poses,
         com,
         root_angles: angles,
-        shapes: shapes(body, params),
+        shapes: shapes(body),
         keyframe_times: motion.times.clone(),
         keyframe_poses,
     }
@@ -98,13 +97,7 @@ pub fn view_data(body: &Body, params: &ParameterSet, motion: &Motion<f64>, sampl
 
 /// The view of a capture on our body: its frames (thinned evenly to at most `max_frames`, both ends kept), with the
 /// chosen keyframe frames as ghosts. Times count from the first keyframe.
-pub fn capture_view(
-    body: &Body,
-    params: &ParameterSet,
-    c: &Capture,
-    keyframes: &[usize],
-    max_frames: usize,
-) -> ViewData {
+pub fn capture_view(body: &Body, c: &Capture, keyframes: &[usize], max_frames: usize) -> ViewData {
     let n = c.frame_count();
     let first = keyframes.first().copied().unwrap_or(0).min(n - 1);
     let last = keyframes.last().copied().unwrap_or(n - 1).min(n - 1);
@@ -140,7 +133,7 @@ pub fn capture_view(
         poses,
         com,
         root_angles: angles,
-        shapes: shapes(body, params),
+        shapes: shapes(body),
         keyframe_times: shown.iter().map(|&f| time(f)).collect(),
         keyframe_poses,
     }

@@ -21,7 +21,8 @@ pub struct Body<T: Real = f64> {
     pub spatial_inertia: [Inertia<T>; NSEG],
     pub gravity: Vec3<T>,
     pub total_mass: T,
-    /// Semi-axes of each segment's solid ([`super::solids`]), segment axes: the body's outline, for contact.
+    /// Semi-axes of each segment's solid ([`super::solids`]), segment axes: the body's outline, as the page draws it
+    /// and as contact with the bed is measured.
     pub solids: [[f64; 3]; NSEG],
 }
 
