@@ -53,20 +53,35 @@ fn a_layout_somersault_meets_every_keyframe_with_newton_exact() {
 #[test]
 fn a_twisting_somersault_lands_with_its_somersault_and_twist() {
     // Landing in the last keyframe's orientation does not say how many turns were made on the way: follow the
-    // somersault and twist angles continuously through the flight and compare with the design (M4: one front
-    // somersault, half a twist).
+    // somersault and twist angles continuously through the flight and compare with the design (M5: one front
+    // somersault, one and a half twists; its arms move alike, so the twist must come from the take-off momentum).
     let params = ParameterSet::default();
     let body = Body::new(&params).unwrap();
-    let m = library_move("M4").unwrap();
+    let m = library_move("M5").unwrap();
     let r = optimize_move(&m, &body, ModelChoice::Physical, &options(), &mut |_| {}).unwrap();
     assert_eq!(r.report.status, "converged");
     let t_end = r.after.flight_time();
     let mut angles = root_angles(&r.after.joint_states(0.0)[0].q, [0.0; 3]);
-    for k in 1..=400 {
-        angles = root_angles(&r.after.joint_states(t_end * k as f64 / 400.0)[0].q, angles);
+    for k in 1..=800 {
+        angles = root_angles(&r.after.joint_states(t_end * k as f64 / 800.0)[0].q, angles);
     }
     let [somersault, tilt, twist] = angles;
-    assert!((somersault - 360.0).abs() < 1.0 && tilt.abs() < 1.0 && (twist - 180.0).abs() < 1.0, "{angles:?}");
+    assert!((somersault - 360.0).abs() < 1.0 && tilt.abs() < 1.0 && (twist - 540.0).abs() < 1.0, "{angles:?}");
     let check = check_motion(&body, &m, &r.after).unwrap();
     assert!(check.residual.wrench_rms_over_weight < 1e-9 && check.angular_momentum.change_percent < 1e-6);
+}
+
+#[test]
+fn a_double_somersault_with_a_rudolph_keeps_its_skill() {
+    // M7's keyframes twist with no tilt to twist from, and the mean momentum of its keyframe motion lies in the
+    // basin of a flight that twists the wrong way. The twist the skill needs must come from the take-off momentum
+    // (a contact twist); where the landing cannot be met exactly the status says so, but the turns stay the design's.
+    let body = Body::new(&ParameterSet::default()).unwrap();
+    let m = library_move("M7").unwrap();
+    let r = optimize_move(&m, &body, ModelChoice::Physical, &options(), &mut |_| {}).unwrap();
+    let check = check_motion(&body, &m, &r.after).unwrap();
+    assert!(check.verdict.newton && check.verdict.skill_kept, "{:?} {:?}", check.turns, check.verdict.reasons);
+    if r.report.status != "converged" {
+        assert_eq!(r.report.status, "infeasible", "stationary but not landed");
+    }
 }

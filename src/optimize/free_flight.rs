@@ -14,7 +14,7 @@ use nalgebra::{DVector, Matrix3};
 
 use super::least_squares::levenberg_marquardt;
 
-use crate::math::{Quat, Vec3};
+use crate::math::{rotation_matrix, Quat, Vec3};
 use crate::model::Body;
 use crate::motion::angles::root_angles;
 use crate::motion::trajectory::RootRule;
@@ -29,12 +29,14 @@ pub const LANDING_TOLERANCE: f64 = 1e-8;
 pub const MAX_SHOOTING_STEPS: usize = 40;
 /// The landing's weight against each other keyframe in the fit of the take-off momentum.
 pub const LANDING_WEIGHT: f64 = 10.0;
-/// Landing exactly may change the fitted take-off momentum by at most this share of it.
-pub const MAX_LANDING_CORRECTION: f64 = 0.25;
 /// Central-difference step of the shooting Jacobian (kg m^2/s).
 pub const JACOBIAN_STEP: f64 = 1e-4;
 /// Samples of the keyframe motion averaged for the first guess of the take-off momentum.
 const GUESS_SAMPLES: usize = 51;
+/// The twist scan of the first guess: momentum added along the take-off long axis in this many steps each way ...
+const TWIST_SCAN_STEPS: usize = 15;
+/// ... of this share of the mean momentum each.
+const TWIST_SCAN_STEP: f64 = 0.05;
 
 /// A flight: at each time, the root's world orientation (its rates follow from it, see [`free_motion`]).
 #[derive(Clone, Debug)]
@@ -130,6 +132,23 @@ pub fn mean_momentum(body: &Body<f64>, motion: &Motion<f64>) -> Vec3<f64> {
     sum / GUESS_SAMPLES as f64
 }
 
+/// The take-off momentum to start the fit from: the keyframe motion's mean momentum `h0` plus the momentum along
+/// the take-off body's long axis (a contact twist) that makes the flight pass nearest the design. The misses are
+/// far from convex in that component: each whole twist more or less is its own basin, and the mean momentum of
+/// keyframes that twist without the tilt a twist needs lies in the wrong one. So the component is scanned in steps
+/// of [`TWIST_SCAN_STEP`] of |h0|, [`TWIST_SCAN_STEPS`] each way, and the best start kept.
+pub fn twisting_start(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]], h0: Vec3<f64>) -> Vec3<f64> {
+    let q0 = motion.joint_states(motion.times[0])[0].q;
+    let long_axis = rotation_matrix(&q0) * Vec3::y();
+    let cost = |h: &Vec3<f64>| weighted_misses(&keyframe_misses(body, motion, design, h)).norm_squared();
+    let n = TWIST_SCAN_STEPS as i32;
+    (-n..=n)
+        .map(|k| h0 + long_axis * (k as f64 * TWIST_SCAN_STEP * h0.norm()))
+        .map(|h| (cost(&h), h))
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .map_or(h0, |(_, h)| h)
+}
+
 /// The design's root angles at each keyframe, [somersault, tilt, twist] in degrees as the move file gives them
 /// (whole turns included).
 pub fn design_angles(m: &Move) -> Vec<[f64; 3]> {
@@ -173,8 +192,9 @@ pub fn weighted_misses(misses: &[Vec3<f64>]) -> DVector<f64> {
 /// landing weighted: from the keyframe motion's mean momentum it finds the flight nearest the design, whatever the
 /// landing. Then [`land`] from there.
 pub fn shoot(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]]) -> Shot {
+    let h0 = twisting_start(body, motion, design, mean_momentum(body, motion));
     let fit = levenberg_marquardt(
-        DVector::from_column_slice(mean_momentum(body, motion).as_slice()),
+        DVector::from_column_slice(h0.as_slice()),
         &[JACOBIAN_STEP; 3],
         |x| Some(weighted_misses(&keyframe_misses(body, motion, design, &Vec3::new(x[0], x[1], x[2])))),
         MAX_SHOOTING_STEPS,
@@ -189,13 +209,14 @@ pub fn shoot(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]]) -> Sho
     Shot { flight, status, iterations: fit.iterations + landing_iterations, landing_miss: miss }
 }
 
-/// Newton's method on the landing alone from the momentum `h_fit`: the momentum, whether it lands within
-/// [`LANDING_TOLERANCE`] with a momentum within [`MAX_LANDING_CORRECTION`] of `h_fit` (a flight that lands only
-/// by a much larger spin is not the designed skill; then `h_fit` is returned), and the steps taken.
+/// Newton's method on the landing alone from the momentum `h_fit`: the momentum (`h_fit` where it does not land),
+/// whether it lands within [`LANDING_TOLERANCE`], and the steps taken. However far the landed momentum lies from
+/// `h_fit`, the skill is the designed one: the angles are followed continuously from take-off, so landing in the
+/// last keyframe's angles means the designed somersaults and twists, whole turns included.
 pub fn land(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]], h_fit: Vec3<f64>) -> (Vec3<f64>, bool, usize) {
     let landing_miss = |h: &Vec3<f64>| *keyframe_misses(body, motion, design, h).last().expect("two keyframes or more");
     match newton(h_fit, landing_miss) {
-        (h, true, it) if (h - h_fit).norm() <= MAX_LANDING_CORRECTION * h_fit.norm().max(1.0) => (h, true, it),
+        (h, true, it) => (h, true, it),
         (_, _, it) => (h_fit, false, it),
     }
 }

@@ -9,7 +9,8 @@
 use nalgebra::DVector;
 
 use super::free_flight::{
-    design_angles, fly, free_motion, keyframe_misses, land, mean_momentum, weighted_misses, JACOBIAN_STEP,
+    design_angles, fly, free_motion, keyframe_misses, land, mean_momentum, twisting_start, weighted_misses,
+    JACOBIAN_STEP,
 };
 use super::least_squares::{levenberg_marquardt, FitEnd};
 use super::sqp::{Options, Progress, Status};
@@ -116,14 +117,14 @@ pub fn solve_physical(
     let start = Motion::interpolate(m, body)?;
     let lift = standing_lift(body, m, &start);
     let m = &scaled(m, landing_flight_time(body, m, &start, lift));
-    if retimed(m, body, &m.times, lift).is_none() {
+    let Some(joints0) = retimed(m, body, &m.times, lift) else {
         return Err(format!(
             "move '{}': its keyframes do not fit a flight of {:.3} s, the time from standing take-off to landing",
             m.id(),
             m.flight_time()
         ));
-    }
-    let h0 = mean_momentum(body, &start);
+    };
+    let h0 = twisting_start(body, &joints0, &design, mean_momentum(body, &start));
     let n = m.times.len();
     let mut x0 = DVector::zeros(3 + n - 2);
     x0.as_mut_slice()[..3].copy_from_slice(h0.as_slice());
