@@ -85,3 +85,17 @@ fn a_double_somersault_with_a_rudolph_keeps_its_skill() {
         assert_eq!(r.report.status, "infeasible", "stationary but not landed");
     }
 }
+
+#[test]
+fn retimed_keyframes_keep_the_joints_in_their_ranges() {
+    // Moving M4's keyframe times to fit its twist lets the curves between them swing the knees past straight
+    // unless the fit holds every joint to its range of motion.
+    let body = Body::new(&ParameterSet::default()).unwrap();
+    let m = library_move("M4").unwrap();
+    let r = optimize_move(&m, &body, ModelChoice::Physical, &options(), &mut |_| {}).unwrap();
+    assert_eq!(r.report.status, "converged");
+    let check = check_motion(&body, &m, &r.after).unwrap();
+    let outside: Vec<_> = check.joint_ranges.iter().filter(|j| j.excess > 0.0).collect();
+    assert!(outside.is_empty(), "{outside:?}");
+    assert!(check.verdict.humanly_possible && check.verdict.skill_kept, "{:?}", check.verdict.reasons);
+}

@@ -17,9 +17,37 @@ use super::sqp::{Options, Progress, Status};
 use super::state::MotionState;
 use crate::dynamics::{centre_of_mass, forward_pass, Gravity, Workspace};
 use crate::math::Vec3;
-use crate::model::Body;
+use crate::model::capacity::joint_capacity;
+use crate::model::{Body, NSEG};
+use crate::motion::angles::joint_angles;
 use crate::motion::contact::{lowest_point, surfaces};
 use crate::motion::{Motion, Move, MIN_KEYFRAME_GAP};
+
+/// Samples per second of flight at which the joints' range of motion is held.
+const RANGE_SAMPLES_PER_SECOND: f64 = 50.0;
+/// Weight of a joint's excursion past its range (rad, at each sample) against a keyframe's orientation missed.
+const RANGE_WEIGHT: f64 = 3.0;
+
+/// Each joint's excursion past its range of motion (rad, per axis, at samples of the flight), weighted
+/// [`RANGE_WEIGHT`]: the keyframe curves between retimed keyframes can overshoot a hinge past straight.
+fn range_excursions(motion: &Motion<f64>) -> impl Iterator<Item = f64> + '_ {
+    let t_end = motion.flight_time();
+    let n = (t_end * RANGE_SAMPLES_PER_SECOND).ceil() as usize;
+    let mut near = [[0.0; 3]; NSEG];
+    (0..=n).flat_map(move |k| {
+        let states = motion.joint_states(t_end * k as f64 / n as f64);
+        let mut out = [0.0; 3 * (NSEG - 1)];
+        for j in 1..NSEG {
+            near[j] = joint_angles(j, &states[j].q, near[j]);
+            let range = joint_capacity(j).expect("every joint has a range").range;
+            for a in 0..3 {
+                let [lo, hi] = range[a];
+                out[3 * (j - 1) + a] = RANGE_WEIGHT * (lo - near[j][a]).max(near[j][a] - hi).max(0.0).to_radians();
+            }
+        }
+        out
+    })
+}
 
 /// Difference step of a keyframe time (s).
 const TIME_STEP: f64 = 1e-5;
@@ -131,9 +159,11 @@ pub fn solve_physical(
     x0.as_mut_slice()[3..].copy_from_slice(&m.times[1..n - 1]);
     let mut steps = vec![JACOBIAN_STEP; 3];
     steps.resize(x0.len(), TIME_STEP);
+    let range_len = range_excursions(&joints0).count();
     let residual = |x: &DVector<f64>| {
         let motion = retimed(m, body, &times_of(m, x), lift)?;
-        Some(weighted_misses(&keyframe_misses(body, &motion, &design, &Vec3::new(x[0], x[1], x[2]))))
+        let misses = weighted_misses(&keyframe_misses(body, &motion, &design, &Vec3::new(x[0], x[1], x[2])));
+        Some(DVector::from_iterator(misses.len() + range_len, misses.iter().copied().chain(range_excursions(&motion))))
     };
     let stopper = options.stopper(started + options.time_budget);
     let mut report = |iteration: usize, objective: f64, x: &DVector<f64>| {
