@@ -26,12 +26,14 @@ fn written_motion_reads_back_to_the_same_rotations_and_root_path() {
     let bvh = parse(&text).unwrap();
     let frames = bvh.frame_count();
     let dt = bvh.frame_time;
-    assert!(((frames - 1) as f64 * dt - motion.flight_time()).abs() < 1e-12, "frames span the flight");
+    // Exactly the asked rate (2.04 s at 60 fps is 122.4 frame times: the last frame 0.4 of one before landing).
+    assert_eq!(dt, 1.0 / 60.0);
+    let last = (frames - 1) as f64 * dt;
+    assert!(last <= motion.flight_time() && motion.flight_time() - last < dt, "frames span the flight");
     let mut ws = salto::dynamics::Workspace::default();
     let mut worst: f64 = 0.0;
     for f in 0..frames {
-        let t = if f + 1 == frames { motion.flight_time() } else { f as f64 * dt };
-        let s = motion.sample(&body, t, &mut ws);
+        let s = motion.sample(&body, f as f64 * dt, &mut ws);
         let row = &bvh.values[f * bvh.channel_count..(f + 1) * bvh.channel_count];
         let root = Vec3::new(row[0], row[1], row[2]) / BVH_UNITS_PER_METRE;
         assert!((root - s.root_position).norm() < 1e-12, "frame {f}: root position");

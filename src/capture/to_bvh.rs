@@ -51,31 +51,34 @@ pub fn skeleton(params: &ParameterSet, body: &Body) -> Vec<Joint> {
         .collect()
 }
 
-/// Frame count and frame time for a flight at about `fps` frames per second, ending exactly at landing.
+/// Frame count and frame time for a flight at `fps` frames per second: the frame time is exactly 1 / fps (so a clip
+/// plays at its real speed beside a video of the same rate), frames from take-off on, the last within one frame
+/// time of landing (at it when the flight time is a whole number of frames).
 pub fn frame_grid(flight_time: f64, fps: f64) -> Result<(usize, f64), String> {
     let (lo, hi) = BVH_FPS_RANGE;
     if !(fps.is_finite() && (lo..=hi).contains(&fps)) {
         return Err(format!("frame rate must be from {lo} to {hi} frames per second, got {fps}"));
     }
-    let frames = (flight_time * fps).round() + 1.0;
+    // The slack keeps a flight of a whole number of frames (2.04 s at 100 fps) from losing its landing frame to
+    // rounding.
+    let frames = (flight_time * fps + 1e-9).floor() + 1.0;
     if !(frames.is_finite() && frames <= crate::bvh::MAX_FRAMES as f64) {
         return Err(format!(
             "{flight_time} s at {fps} frames per second would be {frames} frames; a BVH file has at most {}",
             crate::bvh::MAX_FRAMES
         ));
     }
-    let steps = (frames as usize - 1).max(1);
-    Ok((steps + 1, flight_time / steps as f64))
+    Ok((frames as usize, 1.0 / fps))
 }
 
-/// The motion as a BVH file at about `fps` frames per second.
+/// The motion as a BVH file at `fps` frames per second.
 pub fn motion_to_bvh(params: &ParameterSet, body: &Body, motion: &Motion<f64>, fps: f64) -> Result<String, String> {
     let (frames, dt) = frame_grid(motion.flight_time(), fps)?;
     let mut ws = Workspace::default();
     let mut near = [[0.0; 3]; NSEG];
     let rows: Vec<Vec<f64>> = (0..frames)
         .map(|f| {
-            let t = if f + 1 == frames { motion.flight_time() } else { motion.times[0] + f as f64 * dt };
+            let t = motion.times[0] + f as f64 * dt;
             let s = motion.sample(body, t, &mut ws);
             let p = s.root_position * BVH_UNITS_PER_METRE;
             let mut row = vec![p.x, p.y, p.z];
