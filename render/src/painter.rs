@@ -219,7 +219,8 @@ impl Painter {
         uniform[16..19].copy_from_slice(&orbit.eye().to_array());
         uniform[20..24].copy_from_slice(&LIGHT);
         queue.write_buffer(&self.camera_buffer, 0, bytes(&uniform));
-        let data = [scene.opaque_spheres(), scene.opaque_boxes(), scene.ghost_spheres(), scene.translucent_boxes()];
+        let data =
+            [scene.opaque_spheres(), scene.opaque_boxes(), scene.translucent_spheres(), scene.translucent_boxes()];
         for (layer, d) in self.layers.iter_mut().zip(&data) {
             layer.upload(device, queue, d);
         }

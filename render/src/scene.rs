@@ -21,6 +21,26 @@ const GHOST_COLOUR: [f32; 4] = [0.92, 0.94, 1.0, 0.16];
 const PATH_COLOUR: [f32; 4] = [1.0, 0.78, 0.15, 1.0];
 const SUIT: [[f32; 4]; 2] = [[0.16, 0.36, 0.78, 1.0], [0.85, 0.36, 0.12, 1.0]];
 const SKIN: [f32; 4] = [0.93, 0.74, 0.60, 1.0];
+/// What makes front and back read at a glance: a light chest panel on the suit's front (the back stays the suit's
+/// colour), dark eyes on the head's front and white shoes.
+const CHEST: [f32; 4] = [0.98, 0.86, 0.25, 1.0];
+const EYES: [f32; 4] = [0.08, 0.08, 0.1, 1.0];
+const SHOES: [f32; 4] = [0.96, 0.96, 0.96, 1.0];
+/// The soft shadow on the surface below each athlete: darkest and smallest when it stands on it.
+const SHADOW_COLOUR: [f32; 3] = [0.03, 0.03, 0.05];
+const SHADOW_ALPHA: f32 = 0.45;
+const SHADOW_RADIUS: f32 = 0.32;
+/// Per metre of height the shadow grows by this much (m) and fades as 1 / (1 + FADE h).
+const SHADOW_GROWTH: f32 = 0.06;
+const SHADOW_FADE: f32 = 0.25;
+/// Height of the surface a shadow falls on (m): the bed and the water below the platform are both at y = 0.
+const SURFACE: f32 = 0.0;
+/// Segments by the core's tree order (`SEGMENT_NAMES`).
+const THORAX: usize = 8;
+/// The trunk's segments whose front carries the chest panel: abdomen and thorax.
+const TRUNK_FRONT: [usize; 2] = [0, THORAX];
+const HEAD: usize = 9;
+const FEET: [usize; 2] = [4, 7];
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Environment {
@@ -77,11 +97,19 @@ pub struct Scene {
     /// points x 3.
     pub path: Vec<f32>,
     pub environment: Environment,
+    /// Whether the surroundings (bed and frame, or platform and water) and the shadows are drawn.
+    pub surroundings: bool,
 }
 
 impl Default for Scene {
     fn default() -> Self {
-        Self { athletes: [None, None], ghosts: Vec::new(), path: Vec::new(), environment: Environment::Trampoline }
+        Self {
+            athletes: [None, None],
+            ghosts: Vec::new(),
+            path: Vec::new(),
+            environment: Environment::Trampoline,
+            surroundings: true,
+        }
     }
 }
 
@@ -97,12 +125,49 @@ fn clothed(segment: usize) -> bool {
     matches!(segment, 0 | 1 | 8)
 }
 
+/// A segment's solid as drawn: its centre, rotation and semi-axes in the world.
+fn solid(shape: &[f32], pose: &[f32]) -> (Vec3, Quat, Vec3) {
+    let rotation = Quat::from_xyzw(pose[R + 1], pose[R + 2], pose[R + 3], pose[R]).normalize();
+    let centre = Vec3::from_slice(&pose[O..O + 3]) + rotation * Vec3::from_slice(&shape[..3]);
+    (centre, rotation, Vec3::from_slice(&shape[A..A + 3]))
+}
+
 /// Ellipsoid instances of one body in the given poses.
 fn push_body(out: &mut Vec<f32>, shapes: &[f32], poses: &[f32], colour: impl Fn(usize) -> [f32; 4]) {
     for (i, (shape, pose)) in shapes.chunks_exact(SHAPE_FLOATS).zip(poses.chunks_exact(POSE_FLOATS)).enumerate() {
-        let rotation = Quat::from_xyzw(pose[R + 1], pose[R + 2], pose[R + 3], pose[R]).normalize();
-        let centre = Vec3::from_slice(&pose[O..O + 3]) + rotation * Vec3::from_slice(&shape[..3]);
-        push(out, centre, rotation, Vec3::from_slice(&shape[A..A + 3]), colour(i));
+        let (centre, rotation, axes) = solid(shape, pose);
+        push(out, centre, rotation, axes, colour(i));
+    }
+}
+
+/// The markers that tell the athlete's front from the back: a chest panel on the thorax's front (+z, the
+/// direction the body faces) and two eyes on the head's.
+fn push_markers(out: &mut Vec<f32>, a: &Athlete) {
+    let segment = |i: usize| {
+        (i < a.segments()).then(|| solid(&a.shapes[i * SHAPE_FLOATS..][..SHAPE_FLOATS], &a.poses[i * POSE_FLOATS..]))
+    };
+    for trunk in TRUNK_FRONT {
+        if let Some((c, r, ax)) = segment(trunk) {
+            let at = c + r * Vec3::new(0.0, 0.0, 0.72 * ax.z);
+            push(out, at, r, Vec3::new(0.7 * ax.x, 0.72 * ax.y, 0.36 * ax.z), CHEST);
+        }
+    }
+    if let Some((c, r, ax)) = segment(HEAD) {
+        for side in [-1.0, 1.0] {
+            let at = c + r * Vec3::new(side * 0.38 * ax.x, 0.12 * ax.y, 0.86 * ax.z);
+            push(out, at, r, Vec3::splat(0.2 * ax.x.min(ax.z)), EYES);
+        }
+    }
+}
+
+/// The colour of segment `i` of the athlete in `slot`.
+fn body_colour(slot: usize, i: usize) -> [f32; 4] {
+    if clothed(i) {
+        SUIT[slot]
+    } else if FEET.contains(&i) {
+        SHOES
+    } else {
+        SKIN
     }
 }
 
@@ -112,7 +177,8 @@ impl Scene {
         let mut out = Vec::new();
         for (slot, a) in self.athletes.iter().enumerate() {
             if let Some(a) = a {
-                push_body(&mut out, &a.shapes, &a.poses, |i| if clothed(i) { SUIT[slot] } else { SKIN });
+                push_body(&mut out, &a.shapes, &a.poses, |i| body_colour(slot, i));
+                push_markers(&mut out, a);
             }
         }
         for p in self.path.chunks_exact(3) {
@@ -121,9 +187,20 @@ impl Scene {
         out
     }
 
-    /// Faint keyframe poses.
-    pub fn ghost_spheres(&self) -> Vec<f32> {
+    /// Translucent ellipsoids: the shadows on the surface and the faint keyframe poses.
+    pub fn translucent_spheres(&self) -> Vec<f32> {
         let mut out = Vec::new();
+        if self.surroundings {
+            for a in self.athletes.iter().flatten() {
+                let root = Vec3::from_slice(&a.poses[O..O + 3]);
+                let height = (root.y - SURFACE).max(0.0);
+                let radius = SHADOW_RADIUS + SHADOW_GROWTH * height;
+                let [r, g, b] = SHADOW_COLOUR;
+                let alpha = SHADOW_ALPHA / (1.0 + SHADOW_FADE * height);
+                let at = Vec3::new(root.x, SURFACE + 0.004, root.z);
+                push(&mut out, at, Quat::IDENTITY, Vec3::new(radius, 0.002, radius), [r, g, b, alpha]);
+            }
+        }
         if let Some(a) = &self.athletes[0] {
             let stride = a.segments() * POSE_FLOATS;
             for pose in self.ghosts.chunks_exact(stride) {
@@ -136,6 +213,9 @@ impl Scene {
     /// Opaque boxes of the surroundings.
     pub fn opaque_boxes(&self) -> Vec<f32> {
         let mut out = Vec::new();
+        if !self.surroundings {
+            return out;
+        }
         let id = Quat::IDENTITY;
         match self.environment {
             Environment::Trampoline => {
@@ -179,7 +259,7 @@ impl Scene {
     /// Translucent boxes: the water's surface.
     pub fn translucent_boxes(&self) -> Vec<f32> {
         let mut out = Vec::new();
-        if self.environment == Environment::Dive {
+        if self.surroundings && self.environment == Environment::Dive {
             push(
                 &mut out,
                 Vec3::new(0.0, -2.0, 0.0),
@@ -217,7 +297,8 @@ mod tests {
         let (shapes, poses) = two_segments();
         let scene = Scene { athletes: [Some(Athlete::new(&shapes, &poses).unwrap()), None], ..Scene::default() };
         let inst = scene.opaque_spheres();
-        assert_eq!(inst.len(), 2 * INSTANCE_FLOATS);
+        // Two solids, and the chest panel on the front of the first (the abdomen's place in the tree).
+        assert_eq!(inst.len(), 3 * INSTANCE_FLOATS);
         let second = &inst[INSTANCE_FLOATS..];
         assert!((second[0] - 0.2).abs() < 1e-6 && (second[1] - 1.0).abs() < 1e-6 && second[2].abs() < 1e-6);
         assert_eq!(&second[7..10], &[0.05, 0.2, 0.05]);
@@ -228,7 +309,8 @@ mod tests {
         let (shapes, poses) = two_segments();
         let mut scene = Scene { athletes: [Some(Athlete::new(&shapes, &poses).unwrap()), None], ..Scene::default() };
         scene.ghosts = [poses.clone(), poses.clone(), poses.clone()].concat();
-        assert_eq!(scene.ghost_spheres().len(), 3 * 2 * INSTANCE_FLOATS);
+        // Three ghosts of two segments, and the athlete's shadow.
+        assert_eq!(scene.translucent_spheres().len(), (3 * 2 + 1) * INSTANCE_FLOATS);
         assert!(Athlete::new(&shapes, &poses[..13]).unwrap_err().contains("poses"));
         assert!(Athlete::new(&shapes[..5], &poses).unwrap_err().contains("shapes"));
         assert!(Athlete::new(&shapes, &[f32::NAN; 14]).is_err());
@@ -241,5 +323,57 @@ mod tests {
         assert!(scene.translucent_boxes().is_empty());
         scene.environment = Environment::Dive;
         assert_eq!(scene.translucent_boxes().len(), INSTANCE_FLOATS);
+    }
+
+    /// The default body standing upright, facing +z, its root `lift` m above the bed.
+    fn standing(lift: f32) -> Athlete {
+        let v = salto::api::evaluate_request(r#"{"move":"M1","samples":2}"#).expect("M1 evaluates").view;
+        let n = v.shapes.len() / SHAPE_FLOATS;
+        let mut poses = v.poses[..n * POSE_FLOATS].to_vec();
+        for p in poses.chunks_exact_mut(POSE_FLOATS) {
+            p[O + 1] += lift;
+        }
+        Athlete::new(&v.shapes, &poses).unwrap()
+    }
+
+    fn instances(data: &[f32]) -> impl Iterator<Item = &[f32]> {
+        data.chunks_exact(INSTANCE_FLOATS)
+    }
+
+    #[test]
+    fn the_chest_and_eyes_sit_on_the_front_and_the_shoes_on_the_feet() {
+        let a = standing(0.0);
+        let scene = Scene { athletes: [Some(a.clone()), None], ..Scene::default() };
+        let inst = scene.opaque_spheres();
+        let colour_of = |c: [f32; 4]| instances(&inst).filter(move |i| i[10..14] == c).collect::<Vec<_>>();
+        let facing = |segment: usize| {
+            let (centre, rotation, _) =
+                solid(&a.shapes[segment * SHAPE_FLOATS..][..SHAPE_FLOATS], &a.poses[segment * POSE_FLOATS..]);
+            (centre, rotation * Vec3::Z)
+        };
+        for (colour, segments, count) in [(CHEST, &TRUNK_FRONT[..], 2), (EYES, &[HEAD][..], 2)] {
+            let markers = colour_of(colour);
+            assert_eq!(markers.len(), count);
+            for (k, m) in markers.into_iter().enumerate() {
+                let (centre, forward) = facing(segments[k.min(segments.len() - 1)]);
+                // In front of the segment's centre, along the way it faces, not behind it.
+                assert!((Vec3::from_slice(&m[..3]) - centre).dot(forward) > 0.05, "{m:?}");
+            }
+        }
+        assert_eq!(colour_of(SHOES).len(), FEET.len());
+    }
+
+    #[test]
+    fn the_shadow_lies_on_the_surface_and_fades_with_height() {
+        let shadow = |lift: f32| {
+            let scene = Scene { athletes: [Some(standing(lift)), None], ..Scene::default() };
+            scene.translucent_spheres()[..INSTANCE_FLOATS].to_vec()
+        };
+        let (low, high) = (shadow(0.0), shadow(4.0));
+        assert!(low[1] > SURFACE && low[1] < SURFACE + 0.01 && high[1] == low[1]);
+        assert!(high[7] > low[7], "a higher athlete casts a wider shadow");
+        assert!(high[13] < low[13], "and a fainter one");
+        let bare = Scene { athletes: [Some(standing(0.0)), None], surroundings: false, ..Scene::default() };
+        assert!(bare.translucent_spheres().is_empty() && bare.opaque_boxes().is_empty());
     }
 }

@@ -80,6 +80,11 @@ impl Renderer {
         self.scene.path = points.to_vec();
     }
 
+    /// Whether the bed, platform, water and shadows are drawn.
+    pub fn set_surroundings(&mut self, shown: bool) {
+        self.scene.surroundings = shown;
+    }
+
     /// "trampoline" or "dive".
     pub fn set_scene(&mut self, name: &str) -> Result<(), JsError> {
         self.scene.environment = Environment::parse(name).map_err(|e| JsError::new(&e))?;

@@ -202,3 +202,21 @@ fn the_athlete_is_drawn_where_the_camera_projects_it() {
     // Without an athlete, the sky above the trampoline is the clear colour.
     assert!(is_background(pixel(&without, WIDTH / 2, 2)), "the sky is not the clear colour");
 }
+
+#[test]
+fn the_chest_shows_from_the_front_and_not_from_the_back() {
+    let Some(mut gpu) = open() else { return };
+    // M1's take-off pose: upright, facing +z, the way the eye looks from at yaw pi/2.
+    let v = salto::api::evaluate_request(r#"{"move":"M1","samples":2}"#).expect("M1 evaluates").view;
+    let n = v.shapes.len() / SHAPE_FLOATS;
+    let athlete = Athlete::new(&v.shapes, &v.poses[..n * POSE_FLOATS]).expect("valid athlete");
+    let scene = Scene { athletes: [Some(athlete), None], surroundings: false, ..Scene::default() };
+    let mut chest_pixels = |yaw: f32| {
+        let img = gpu.render(&scene, &Orbit::new(yaw, 0.1, 2.6, scene.focus())).expect("renders");
+        // The chest panel's yellow: bright red and green, blue well under green (the skin's is 0.8 of its green).
+        img.chunks_exact(4).filter(|p| p[0] > 120 && p[1] > 95 && u16::from(p[2]) * 2 < u16::from(p[1])).count()
+    };
+    let (front, back) = (chest_pixels(std::f32::consts::FRAC_PI_2), chest_pixels(-std::f32::consts::FRAC_PI_2));
+    eprintln!("chest pixels: front {front}, back {back}");
+    assert!(front > 150 && back < front / 20, "front {front}, back {back}");
+}
