@@ -14,7 +14,7 @@ import { onPlotSeek, setPlayhead } from "./plots.js";
 import { decodeState, defaultState, validEpsilon } from "./share.js";
 import { optimiseOnLoad, persist, Store, shownViews, startingDoc } from "./state.js";
 import { TakeoffPanel } from "./takeoff.js";
-import { View3D } from "./view3d.js";
+import { LAYERS, View3D } from "./view3d.js";
 
 const LANGUAGE_KEY = "salto.language";
 const SAMPLES = 121; // samples of a motion sent to the page (plots and playback)
@@ -265,6 +265,13 @@ function wireTopBar() {
   }
   for (const b of document.querySelectorAll("#views button")) {
     b.addEventListener("click", () => page.view3d?.preset(b.dataset.view));
+  }
+  for (const box of document.querySelectorAll("#layers input")) {
+    box.checked = LAYERS[box.dataset.layer];
+    box.addEventListener("change", () => {
+      page.view3d?.setLayer(box.dataset.layer, box.checked);
+      if (box.dataset.layer === "follow" && !box.checked) page.view3d?.frame(shownViews(store.state)[0]);
+    });
   }
   store.subscribe(["running"], (s) => {
     $("optimize").disabled = s.running;

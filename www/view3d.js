@@ -9,6 +9,11 @@ let ROT = 0;
 let SHAPE = 0;
 const PRESETS = { side: [0, 0.12], front: [Math.PI / 2, 0.12], top: [0, 1.5] };
 const SIDE_BY_SIDE = 1.2; // m between the two athletes shown side by side
+// Camera distance (m) while it follows the athlete: a standing athlete fills about half the view's height (the
+// vertical field of view is the renderer's 0.75 rad), a tucked one more than a third.
+const FOLLOW_DISTANCE = 4;
+// What the view draws besides the athlete, and whether the camera follows it; the page's toggles start so.
+export const LAYERS = { follow: true, ghosts: false, path: true, floor: true };
 const CLICK_SLOP = 4; // px a press may move and still count as a click
 const PICK_RADIUS = 40; // px from a segment's centre within which a click picks it
 
@@ -38,6 +43,15 @@ export function poseAt(view, f) {
     for (let k = ROT; k < ROT + 4; k++) out[s * POSE + k] /= norm;
   }
   return out;
+}
+
+// Centre of mass at sample position `f`, lerped between samples.
+export function comAt(view, f) {
+  const n = view.com.length / 3;
+  const i = Math.max(0, Math.min(n - 1, Math.floor(f)));
+  const j = Math.min(n - 1, i + 1);
+  const a = Math.max(0, Math.min(1, f - i));
+  return [0, 1, 2].map((k) => view.com[3 * i + k] * (1 - a) + view.com[3 * j + k] * a);
 }
 
 // Rotation of vector v by the unit quaternion q = [w, x, y, z].
@@ -81,6 +95,7 @@ export class View3D {
     this.target = [0, 2.5, 0];
     this.frames = 0;
     this.drawMs = 0;
+    this.layers = { ...LAYERS };
     this.listen();
     new ResizeObserver(() => this.fit()).observe(canvas);
     this.fit();
@@ -162,8 +177,19 @@ export class View3D {
     [this.yaw, this.pitch] = PRESETS[name];
   }
 
-  // Frames the whole centre-of-mass path.
+  // Turns a layer (follow, ghosts, path, floor) on or off. Following starts close to the athlete.
+  setLayer(name, on) {
+    this.layers[name] = on;
+    if (name === "follow" && on) this.distance = FOLLOW_DISTANCE;
+    this.r.set_surroundings(this.layers.floor);
+  }
+
+  // Frames the motion: close to the athlete while following it, else the whole centre-of-mass path.
   frame(view) {
+    if (this.layers.follow) {
+      this.distance = FOLLOW_DISTANCE;
+      return;
+    }
     const lo = [Infinity, Infinity, Infinity];
     const hi = [-Infinity, -Infinity, -Infinity];
     for (let i = 0; i < view.com.length; i += 3) {
@@ -182,9 +208,10 @@ export class View3D {
   }
 
   // main: the view shown; other: a second motion drawn beside it (or null); f: fractional sample index.
-  draw(main, other, f, ghosts = true) {
+  draw(main, other, f) {
     if (!main) return;
     const start = performance.now();
+    if (this.layers.follow) this.target = comAt(main, f);
     const a = poseAt(main, f);
     if (other) {
       // Apart across the line of sight, whatever the view.
@@ -203,9 +230,9 @@ export class View3D {
       this.drawn = { poses: a, shapes: main.shapes };
       this.r.set_athlete(0, main.shapes, a);
       this.r.clear_athlete(1);
-      this.r.set_ghosts(ghosts ? main.keyframe_poses : new Float32Array(0));
+      this.r.set_ghosts(this.layers.ghosts ? main.keyframe_poses : new Float32Array(0));
     }
-    this.r.set_path(main.com);
+    this.r.set_path(this.layers.path ? main.com : new Float32Array(0));
     const [tx, ty, tz] = this.target;
     this.r.set_camera(this.yaw, this.pitch, this.distance, tx, ty, tz);
     this.r.render();

@@ -45,6 +45,26 @@ function athletePixels(png) {
   return n;
 }
 
+// Rows of the picture that hold the athlete: its skin, its suit's blue and its shoes' white, from the top of its
+// highest such row to the bottom of its lowest, as a share of the picture's height (the floor is grey, the path
+// yellow: neither counts).
+function athleteHeightShare(png) {
+  const { width, height, rgba } = decodePng(png);
+  let [top, bottom] = [height, -1];
+  for (let y = 0; y < height; y++) {
+    let n = 0;
+    for (let x = 0; x < width; x++) {
+      const i = 4 * (y * width + x);
+      const [r, g, b] = [rgba[i], rgba[i + 1], rgba[i + 2]];
+      const skin = r > 80 && r > g && g > b && b / r > 0.4 && b / r < 0.85;
+      const suit = b > 90 && b > r + 50;
+      if (skin || suit) n++;
+    }
+    if (n >= 2) [top, bottom] = [Math.min(top, y), y];
+  }
+  return bottom < 0 ? 0 : (bottom - top + 1) / height;
+}
+
 // Statuses of a finished optimisation that count as a result (every constraint met).
 const SOLVED = ["converged", "stalled"];
 
@@ -127,6 +147,42 @@ async function runBrowser(label, flags, full) {
         `     main thread per frame drawn: ${((ms1 - ms0) / Math.max(1, frames1 - frames0)).toFixed(2)} ms (60 Hz allows 16.7)`,
       );
       assert.ok(n > 300, `only ${n} athlete-coloured pixels`);
+    });
+    await check(`${label}: the camera follows the athlete, large, and the view's layers switch`, async () => {
+      // Paused at three instants of the flight: the athlete stays in view and fills at least a third of its height.
+      for (const share of [0, 0.5, 0.9]) {
+        await page.evaluate((s) => salto.seek(s * salto.spec().flight_time), share);
+        await page.waitForTimeout(200);
+        const shot = await page.locator("#view").screenshot({ path: `${OUT}/${label}-follow-${share}.png` });
+        const tall = athleteHeightShare(shot);
+        console.log(
+          `     at ${share} of the flight the athlete spans ${(100 * tall).toFixed(0)} % of the view's height`,
+        );
+        assert.ok(tall >= 1 / 3, `the athlete spans ${tall} of the view's height at ${share} of the flight`);
+      }
+      // Grey floor pixels go when the floor is switched off, and come back.
+      const grey = async (name) => {
+        await page.waitForTimeout(200);
+        const shot = await page.locator("#view").screenshot({ path: `${OUT}/${label}-${name}.png` });
+        const { width, height, rgba } = decodePng(shot);
+        let n = 0;
+        // The lower half, below the view's buttons: the floor's light grey there.
+        for (let y = Math.floor(height / 2); y < height; y++) {
+          for (let x = 0; x < width; x++) {
+            const i = 4 * (y * width + x);
+            const [r, g, b] = [rgba[i], rgba[i + 1], rgba[i + 2]];
+            n += r > 110 && r < 215 && Math.abs(r - g) < 14 && b >= r && b - r < 40 ? 1 : 0;
+          }
+        }
+        return n;
+      };
+      await page.evaluate(() => salto.seek(0));
+      const before = await grey("floor-on");
+      await page.click('#layers input[data-layer="floor"]');
+      const off = await grey("floor-off");
+      await page.click('#layers input[data-layer="floor"]');
+      console.log(`     floor pixels: ${before} shown, ${off} hidden`);
+      assert.ok(before > 2000 && off < before / 20, `floor pixels ${before} shown, ${off} hidden`);
     });
     await check(`${label}: the page runs under its Content-Security-Policy`, async () => {
       const policy = (await page.request.get(BASE)).headers()["content-security-policy"] ?? "";
