@@ -278,6 +278,20 @@ function wireTopBar() {
     $("cancel").disabled = !s.running;
     for (const id of TOP_CONTROLS) $(id).disabled = s.running;
   });
+  // Undo and redo from the keyboard, wherever the focus is but in a text field (which keeps its own undo).
+  document.addEventListener("keydown", (e) => {
+    if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
+    const el = document.activeElement;
+    if (el?.tagName === "TEXTAREA" || (el?.tagName === "INPUT" && !["range", "checkbox", "radio"].includes(el.type)))
+      return;
+    const key = e.key.toLowerCase();
+    const editor = page.panels.design;
+    if (!editor || store.get("running")) return;
+    if (key === "z" && !e.shiftKey) editor.undoStep();
+    else if ((key === "z" && e.shiftKey) || key === "y") editor.redoStep();
+    else return;
+    e.preventDefault();
+  });
   window.addEventListener("hashchange", async () => {
     const d = await decodeState(location.hash);
     if (d.error) message(`${t("link_error")}: ${d.error}; ${t("default_state")}`);

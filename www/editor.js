@@ -18,6 +18,9 @@ const JOINT_RANGE = [-180, 180];
 const clone = (x) => structuredClone(x);
 
 const DEGREES_PER_PX = 0.5; // the 3-D drag handle's gain
+// A gesture on an angle (a slider drag, a held arrow key, typing) ends this long after its last change: the whole
+// gesture is one undo step.
+const GESTURE_QUIET_MS = 600;
 // Controls that wait while an optimisation runs.
 const CONTROLS = ["kf-add", "kf-dup", "kf-del", "kf-time", "design-load"];
 
@@ -57,8 +60,8 @@ export class Editor {
     $("kf-add").addEventListener("click", () => this.insert(true));
     $("kf-dup").addEventListener("click", () => this.insert(false));
     $("kf-del").addEventListener("click", () => this.remove());
-    $("undo").addEventListener("click", () => this.step(this.undo, this.redo));
-    $("redo").addEventListener("click", () => this.step(this.redo, this.undo));
+    $("undo").addEventListener("click", () => this.undoStep());
+    $("redo").addEventListener("click", () => this.redoStep());
     $("design-save").addEventListener("click", () => this.save());
     $("design-load").addEventListener("click", () => this.load());
     $("design-delete").addEventListener("click", () => this.forget());
@@ -75,7 +78,8 @@ export class Editor {
       };
       range.addEventListener("input", live(range));
       num.addEventListener("input", live(num));
-      for (const el of [range, num]) el.addEventListener("change", () => this.commitDrag());
+      // A held arrow key sends a change per step: the gesture ends only when the changes stop.
+      for (const el of [range, num]) el.addEventListener("change", () => this.endGestureSoon());
       box.appendChild(row);
     }
     this.listDesigns();
@@ -94,7 +98,8 @@ export class Editor {
   }
 
   refresh() {
-    const spec = this.getSpec();
+    // The latest design asked for: while the core computes one, keys and drags already build on the next.
+    const spec = this.pending?.spec ?? this.getSpec();
     if (!spec) return;
     const running = this.store.get("running");
     setDisabled(CONTROLS, running);
@@ -137,6 +142,7 @@ export class Editor {
 
   // Sends a design to the core, coalescing edits that arrive while one is computed (a slider drag).
   async submit(spec, undoFrom) {
+    if (undoFrom) this.commitDrag(); // an open gesture is its own step, before this one
     if (this.busy) {
       this.pending = { spec, undoFrom };
       return;
@@ -169,7 +175,7 @@ export class Editor {
   // Several angles of the selected joint at once ({index: degrees}), as one submission.
   setAngles(values) {
     if (!Object.values(values).every(Number.isFinite)) return this.problem(t("angle_number"));
-    const spec = clone(this.getSpec());
+    const spec = clone(this.pending?.spec ?? this.getSpec());
     const key = spec.keyframes[this.k];
     for (const [a, value] of Object.entries(values)) {
       if (this.joint === "root") key.root[ROOT_LABELS[a]] = value;
@@ -209,7 +215,13 @@ export class Editor {
     else this.dragStart = null;
   }
 
+  endGestureSoon() {
+    clearTimeout(this.gestureTimer);
+    this.gestureTimer = setTimeout(() => this.commitDrag(), GESTURE_QUIET_MS);
+  }
+
   commitDrag() {
+    clearTimeout(this.gestureTimer);
     if (this.dragStart) {
       this.undo.push(this.dragStart);
       this.redo = [];
@@ -259,6 +271,17 @@ export class Editor {
     this.submit(spec, clone(old));
   }
 
+  // A gesture still open is the step to undo; it is committed before the stacks are read.
+  undoStep() {
+    this.commitDrag();
+    return this.step(this.undo, this.redo);
+  }
+
+  redoStep() {
+    this.commitDrag();
+    return this.step(this.redo, this.undo);
+  }
+
   async step(from, to) {
     if (!from.length) return;
     const spec = from.pop();
@@ -302,6 +325,7 @@ export class Editor {
 
   // A whole new design (a saved one, an imported capture), one undo step; returns the core's problem or null.
   async replace(spec) {
+    this.commitDrag();
     const old = clone(this.getSpec());
     const problem = await this.apply(spec);
     if (problem) this.problem(problem);

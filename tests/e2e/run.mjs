@@ -445,6 +445,21 @@ async function runBrowser(label, flags, full) {
         await page.waitForFunction((o) => salto.report("before").objective === o, original);
         await page.click("#redo");
         await page.waitForFunction((o) => salto.report("before").objective === o, edited.o);
+        // A held arrow key on the knee's slider: every step lands, and the whole hold is one undo step (Ctrl+Z).
+        await page.selectOption("#kf", "2");
+        await page.selectOption("#joint-edit", "knee_r");
+        const slider = page.locator("#angles .angle").first().locator('input[type="range"]');
+        await slider.focus();
+        for (let i = 0; i < 30; i++) await page.keyboard.press("ArrowRight");
+        await page.waitForFunction(() => salto.spec().keyframes[2].joints.knee_r[0] === 50 && !salto.editorBusy());
+        assert.equal(await slider.inputValue(), "50", "the slider shows every step");
+        await page.keyboard.press("Control+z");
+        await page.waitForFunction((o) => salto.report("before").objective === o, edited.o);
+        assert.equal(await page.evaluate(() => salto.spec().keyframes[2].joints.knee_r[0]), 20, "one undo, 30 steps");
+        await page.keyboard.press("Control+Shift+z");
+        await page.waitForFunction(() => salto.spec().keyframes[2].joints.knee_r[0] === 50);
+        await page.keyboard.press("Control+z");
+        await page.waitForFunction((o) => salto.report("before").objective === o, edited.o);
         await page.fill("#design-name", "knee test");
         await page.click("#design-save");
         assert.ok(
