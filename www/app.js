@@ -198,7 +198,7 @@ async function optimise() {
 // ---------- the top bar ----------
 function showTopBar() {
   const doc = store.get("doc");
-  $("move").value = doc.custom ? "" : doc.move;
+  showMovePick(doc);
   $("model").value = doc.options.model;
   $("epsilon").value = doc.options.epsilon;
   $("epsilon-box").hidden = doc.options.model !== "classic";
@@ -211,9 +211,18 @@ function fillMoves() {
     const name = language() === "zh" && m.name_zh ? m.name_zh : m.name;
     sel.add(new Option(`${m.id} · ${name} (${m.keyframes} ${t("keyframes")})`, m.id));
   }
-  sel.add(new Option("—", ""));
-  sel.options[sel.options.length - 1].hidden = true;
-  const doc = store.get("doc");
+  // An edited or imported move: its own entry, named after the move it came from, picked only by editing.
+  const edited = new Option("", "");
+  edited.hidden = true;
+  sel.add(edited);
+  showMovePick(store.get("doc"));
+}
+
+// The picker shows the move on show: a shipped one by its entry, an edited one as "M5 (edited)".
+function showMovePick(doc) {
+  const sel = $("move");
+  const edited = sel.options[sel.options.length - 1];
+  if (edited) edited.textContent = `${doc.custom?.id || doc.move} (${t("edited")})`;
   sel.value = doc.custom ? "" : doc.move;
 }
 

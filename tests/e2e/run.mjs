@@ -460,6 +460,7 @@ async function runBrowser(label, flags, full) {
         await page.waitForFunction(() => salto.spec().keyframes[2].joints.knee_r[0] === 50);
         await page.keyboard.press("Control+z");
         await page.waitForFunction((o) => salto.report("before").objective === o, edited.o);
+        assert.match(await page.$eval("#move", (el) => el.selectedOptions[0].textContent), /^M2 \(edited\)$/);
         await page.fill("#design-name", "knee test");
         await page.click("#design-save");
         assert.ok(
