@@ -147,10 +147,20 @@ async function optimise() {
   if (o.model === "classic") extra.epsilon = o.epsilon;
   store.set({ running: true, history: [], status: "optimising" });
   const started = performance.now();
+  // Said at once and counted up until the solver's first iteration reports (the physical model's first takes
+  // seconds: it scans the take-off spin before it iterates).
+  const waiting = () =>
+    progressLine(
+      `${t("optimising")} · ${t(`model_${o.model}`)} · ${((performance.now() - started) / 1000).toFixed(1)} s`,
+    );
+  waiting();
+  const ticker = setInterval(waiting, 250);
+  const stopTicker = () => clearInterval(ticker);
   try {
     const optimizeRequest = request(extra);
     store.set({ optimizeRequest });
     const r = await core.call("optimize", optimizeRequest, (p) => {
+      stopTicker();
       const patch = { history: [...store.get("history"), p] };
       if (p.view) patch.live = p.view;
       if (store.get("show") === "before" && (patch.live ?? store.get("live"))) patch.show = "after";
@@ -191,6 +201,7 @@ async function optimise() {
     });
     store.set({ live: null, status: e.cancelled ? "cancelled" : "failed", show: "before" });
   } finally {
+    stopTicker();
     store.set({ running: false });
   }
 }
