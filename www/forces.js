@@ -6,6 +6,9 @@ import { t } from "./i18n.js";
 import { download, Plot } from "./plots.js";
 
 // The panel's plots and the elements they draw in.
+// The least y range of the force and moment plots (N, N m): about 3 % of a 70 kg athlete's weight, so a residual
+// far below what matters (the physical model's 1e-13 N) is drawn as the flat line it is.
+const MIN_SPAN = { force: 20, moment: 20 };
 const PLOTS = {
   rootForce: "plot-root-force",
   rootMoment: "plot-root-moment",
@@ -54,8 +57,8 @@ export class ForcesPanel {
   }
 
   labels() {
-    const force = { xLabel: t("time_s"), yLabel: t("force_n") };
-    const moment = { xLabel: t("time_s"), yLabel: t("moment_nm") };
+    const force = { xLabel: t("time_s"), yLabel: t("force_n"), minSpan: MIN_SPAN.force };
+    const moment = { xLabel: t("time_s"), yLabel: t("moment_nm"), minSpan: MIN_SPAN.moment };
     return { rootForce: force, rootMoment: moment, jointForce: force, jointMoment: moment };
   }
 

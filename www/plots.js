@@ -27,11 +27,24 @@ export function playheadShare(x, t) {
   return hi > lo && t >= lo && t <= hi ? (t - lo) / (hi - lo) : null;
 }
 
+// The y range of a linear plot: the data's, zero included, and at least minSpan tall (centred on the data), so a
+// curve near zero is drawn flat near zero instead of blown up to fill the plot.
+export function yRange(min, max, minSpan = 0) {
+  let [lo, hi] = [Math.min(min, 0), Math.max(max, 0)];
+  if (!(hi - lo >= minSpan)) {
+    const mid = (min + max) / 2;
+    [lo, hi] = [Math.min(lo, mid - minSpan / 2), Math.max(hi, mid + minSpan / 2)];
+    if (hi - lo < minSpan) hi = lo + minSpan;
+  }
+  const pad = 0.05 * (hi - lo);
+  return [lo - (lo < 0 ? pad : 0), hi + (hi > 0 ? pad : 0)];
+}
+
 export class Plot {
-  // time: the x axis is the flight's time (playhead, click to seek).
-  constructor(el, { xLabel, yLabel, log = false, points = false, time = false }) {
+  // time: the x axis is the flight's time (playhead, click to seek); minSpan: the least y range shown.
+  constructor(el, { xLabel, yLabel, log = false, points = false, time = false, minSpan = 0 }) {
     this.el = el;
-    this.opts = { xLabel, yLabel, log, points };
+    this.opts = { xLabel, yLabel, log, points, minSpan };
     this.data = null;
     this.names = [];
     this.chart = null;
@@ -105,11 +118,14 @@ export class Plot {
     this.data = [x, ...series.map((s) => s.values)];
     this.names = series.map((s) => s.name);
     this.chart?.destroy();
-    const { xLabel, yLabel, log, points } = this.opts;
+    const { xLabel, yLabel, log, points, minSpan } = this.opts;
     this.chart = new uPlot(
       {
         ...this.size(),
-        scales: { x: { time: false }, y: log ? { distr: 3 } : {} },
+        scales: {
+          x: { time: false },
+          y: log ? { distr: 3 } : { range: (_u, min, max) => yRange(min, max, minSpan) },
+        },
         axes: [
           { label: xLabel, stroke: "#aab" },
           { label: yLabel, stroke: "#aab", size: 60 },

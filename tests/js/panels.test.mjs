@@ -170,6 +170,16 @@ test("the readout interpolates the turns done, the tilt and the height at the pl
   );
 });
 
+test("a near-zero curve keeps a y range of at least the least span; a large one keeps its own", async () => {
+  const { yRange } = await import("../../www/plots.js");
+  const [lo, hi] = yRange(1e-13, 2e-13, 20);
+  assert.ok(hi - lo >= 20 && lo <= 0 && hi >= 2e-13, `${lo} ${hi}`);
+  const [a, b] = yRange(-300, 500, 20);
+  assert.ok(a <= -300 && b >= 500 && b - a < 1.2 * 800, `${a} ${b}`);
+  const [c, d] = yRange(100, 105, 20);
+  assert.ok(c <= 0 && d >= 105, "zero stays in view, so a curve's size reads against it");
+});
+
 test("the playhead sits at its share of a time plot's range, and nowhere outside it", async () => {
   const { playheadShare } = await import("../../www/plots.js");
   assert.equal(playheadShare([0, 1, 2], 1.5), 0.75);
