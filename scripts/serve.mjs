@@ -21,13 +21,15 @@ const TYPES = {
 };
 
 // What the page may load and run: its own files, its wasm modules (compiled by the browser, hence
-// 'wasm-unsafe-eval'), data: and blob: images (the favicon, exports); no inline script, no plugins, no framing.
+// 'wasm-unsafe-eval'), data: and blob: images (the favicon, exports), blob: media (a video the page recorded, a
+// local video opened beside the model); no inline script, no plugins, no framing.
 export const CONTENT_SECURITY_POLICY = [
   "default-src 'self'",
   "script-src 'self' 'wasm-unsafe-eval'",
   "worker-src 'self'",
   "style-src 'self'",
   "img-src 'self' data: blob:",
+  "media-src 'self' blob:",
   "object-src 'none'",
   "base-uri 'none'",
   "form-action 'none'",

@@ -10,7 +10,8 @@ import { ForcesPanel } from "./forces.js";
 import { language, setLanguage, t } from "./i18n.js";
 import { iterationCount, NumbersPanel, statusWords } from "./numbers.js";
 import { Playback } from "./playback.js";
-import { onPlotSeek, setPlayhead } from "./plots.js";
+import { downloadBlob, onPlotSeek, setPlayhead } from "./plots.js";
+import { recordCanvas, videoExtension, videoType } from "./recorder.js";
 import { decodeState, defaultState, validEpsilon } from "./share.js";
 import { optimiseOnLoad, persist, Store, shownViews, startingDoc } from "./state.js";
 import { TakeoffPanel } from "./takeoff.js";
@@ -319,6 +320,64 @@ function wireTopBar() {
   });
 }
 
+// ---------- stills and videos of the view ----------
+function exportStatus(text) {
+  $("export-status").textContent = text;
+}
+
+async function savePng() {
+  if (!page.view3d) return exportStatus(t("no_view"));
+  const name = `${store.get("spec")?.id ?? "salto"}-${page.playback.time.toFixed(2)}s.png`;
+  page.lastStill = await page.view3d.still();
+  downloadBlob(name, page.lastStill);
+  exportStatus(`${t("png_saved")}: ${name}`);
+}
+
+// Plays the motion on show once from take-off, loop off, while the canvas is recorded; the playback's state
+// (time, loop, playing) comes back afterwards.
+async function recordVideo() {
+  const type = videoType();
+  if (!type) return exportStatus(t("video_unsupported"));
+  if (!page.view3d || page.recording) return exportStatus(page.view3d ? "" : t("no_view"));
+  const pb = page.playback;
+  const kept = { time: pb.time, playing: pb.playing, loop: $("loop").checked };
+  $("loop").checked = false;
+  pb.seek(0);
+  pb.playing = true;
+  page.recording = new AbortController();
+  $("video-cancel").hidden = false;
+  $("export-video").disabled = true;
+  const started = performance.now();
+  try {
+    const blob = await recordCanvas(page.view3d.canvas, {
+      type,
+      signal: page.recording.signal,
+      progress: () => ({ share: pb.time / pb.duration(), done: !pb.playing }),
+      onProgress: (share) => exportStatus(`${t("recording")}: ${Math.round(100 * share)} %`),
+    });
+    page.lastVideo = blob;
+    const name = `${store.get("spec")?.id ?? "salto"}.${videoExtension(type)}`;
+    downloadBlob(name, blob);
+    const seconds = ((performance.now() - started) / 1000).toFixed(1);
+    exportStatus(`${t("video_saved")}: ${name}, ${(blob.size / 1e6).toFixed(2)} MB, ${seconds} s`);
+  } catch (e) {
+    exportStatus(e.name === "AbortError" ? t("video_cancelled") : `${e.message || e}`);
+  } finally {
+    page.recording = null;
+    $("video-cancel").hidden = true;
+    $("export-video").disabled = false;
+    $("loop").checked = kept.loop;
+    pb.seek(kept.time);
+    pb.playing = kept.playing;
+  }
+}
+
+function wireExports() {
+  $("export-png").addEventListener("click", () => savePng());
+  $("export-video").addEventListener("click", () => recordVideo());
+  $("video-cancel").addEventListener("click", () => page.recording?.abort());
+}
+
 // ---------- the 3-D view: drawing, joint picking and the drag handle ----------
 const designOpen = () => !$("panel-design").hidden;
 
@@ -430,6 +489,10 @@ function testFacade() {
     },
     pause: () => page.playback.pause(),
     killWorker: (reason) => core.restart(reason),
+    // The last video and still the page made, as object URLs (null before any).
+    lastVideoUrl: () => (page.lastVideo ? URL.createObjectURL(page.lastVideo) : null),
+    lastStillUrl: () => (page.lastStill ? URL.createObjectURL(page.lastStill) : null),
+    recording: () => !!page.recording,
   };
 }
 
@@ -439,6 +502,7 @@ async function main() {
   store.set({ language: language() });
   wireTopBar();
   wireHandle();
+  wireExports();
   page.playback = new Playback({
     store,
     onSelectKeyframe: (k) => page.panels.design?.select(k),

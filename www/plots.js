@@ -161,8 +161,13 @@ export class Plot {
 }
 
 export function download(name, text, type = "text/csv") {
+  downloadBlob(name, new Blob([text], { type }));
+}
+
+// Saves a file the page made (the browser's download, nothing leaves the machine).
+export function downloadBlob(name, blob) {
   const a = document.createElement("a");
-  a.href = URL.createObjectURL(new Blob([text], { type }));
+  a.href = URL.createObjectURL(blob);
   a.download = name;
   a.click();
   setTimeout(() => URL.revokeObjectURL(a.href), 1000);

@@ -177,6 +177,14 @@ export class View3D {
     [this.yaw, this.pitch] = PRESETS[name];
   }
 
+  // The next frame drawn, as a PNG.
+  still() {
+    return new Promise((resolve, reject) => {
+      this.onDrawn = (canvas) =>
+        canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error("the canvas gave no picture"))), "image/png");
+    });
+  }
+
   // Turns a layer (follow, ghosts, path, floor) on or off. Following starts close to the athlete.
   setLayer(name, on) {
     this.layers[name] = on;
@@ -236,6 +244,10 @@ export class View3D {
     const [tx, ty, tz] = this.target;
     this.r.set_camera(this.yaw, this.pitch, this.distance, tx, ty, tz);
     this.r.render();
+    // A still is read in the task that drew it, while the canvas still holds the frame.
+    const still = this.onDrawn;
+    this.onDrawn = null;
+    still?.(this.canvas);
     this.frames++;
     // Main-thread time spent drawing (poses, uploads, command encoding; the GPU's own work runs elsewhere).
     this.drawMs += performance.now() - start;

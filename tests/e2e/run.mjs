@@ -617,6 +617,48 @@ async function runBrowser(label, flags, full) {
       },
     );
 
+    await check(`${label}: the view leaves as a PNG and as a video of the motion`, async () => {
+      await page.click('#tabs button[data-tab="capture"]');
+      await page.click("#export-png");
+      await page.waitForFunction(() => salto.lastStillUrl() !== null);
+      const still = await page.evaluate(async () => {
+        const img = new Image();
+        img.src = salto.lastStillUrl();
+        await img.decode();
+        const c = document.getElementById("view");
+        return { w: img.naturalWidth, h: img.naturalHeight, cw: c.width, ch: c.height };
+      });
+      assert.deepEqual([still.w, still.h], [still.cw, still.ch], "the picture is the canvas's size");
+      const flight = await page.evaluate(() => salto.spec().flight_time);
+      const t0 = Date.now();
+      await page.click("#export-video");
+      await page.waitForFunction(() => !salto.recording() && salto.lastVideoUrl() !== null, null, { timeout: 60_000 });
+      const seconds = (Date.now() - t0) / 1000;
+      // A recorded WebM names no duration until it is read to its end: seek far, and the browser finds it.
+      const video = await page.evaluate(async () => {
+        const v = document.createElement("video");
+        v.muted = true;
+        v.src = salto.lastVideoUrl();
+        await new Promise((r, e) => {
+          v.onloadedmetadata = r;
+          v.onerror = () => e(new Error(`the video does not load: ${v.error?.message}`));
+        });
+        if (!Number.isFinite(v.duration)) {
+          v.currentTime = 1e6;
+          await new Promise((r) => {
+            v.ondurationchange = () => Number.isFinite(v.duration) && r();
+          });
+        }
+        const c = document.getElementById("view");
+        return { w: v.videoWidth, h: v.videoHeight, duration: v.duration, cw: c.width, ch: c.height };
+      });
+      console.log(
+        `     video ${video.w}x${video.h}, ${video.duration.toFixed(2)} s of a ${flight.toFixed(2)} s flight, made in ${seconds.toFixed(1)} s`,
+      );
+      assert.deepEqual([video.w, video.h], [video.cw, video.ch], "the video is the canvas's size");
+      assert.ok(video.duration > 0.5 * flight && video.duration < flight + 2, `duration ${video.duration} s`);
+      assert.match(await page.$eval("#export-status", (el) => el.textContent), /video saved/);
+    });
     await check(`${label}: keyboard and phone width`, async () => {
       await page.click("#stage", { position: { x: 5, y: 5 } });
       const playing = await page.evaluate(() => salto.playing());

@@ -201,3 +201,16 @@ test("a run is plotted at the shared times, interpolated, and blank past its own
     [0, 10, 20],
   );
 });
+
+test("a video is recorded as MP4 where the browser can, else WebM, and refused where it records neither", async () => {
+  const { videoType, videoExtension } = await import("../../www/recorder.js");
+  const only =
+    (...types) =>
+    (type) =>
+      types.includes(type);
+  assert.equal(videoType(only("video/webm;codecs=vp8", "video/mp4")), "video/mp4");
+  assert.equal(videoType(only("video/webm;codecs=vp8", "video/webm")), "video/webm;codecs=vp8");
+  assert.equal(videoType(only()), null);
+  assert.equal(videoExtension("video/mp4;codecs=avc1"), "mp4");
+  assert.equal(videoExtension("video/webm;codecs=vp9"), "webm");
+});
