@@ -325,15 +325,12 @@ mod tests {
         assert_eq!(scene.translucent_boxes().len(), INSTANCE_FLOATS);
     }
 
-    /// The default body standing upright, facing +z, its root `lift` m above the bed.
+    /// Fourteen segments, unrotated (facing +z), stacked up the y axis from `lift` m above the bed.
     fn standing(lift: f32) -> Athlete {
-        let v = salto::api::evaluate_request(r#"{"move":"M1","samples":2}"#).expect("M1 evaluates").view;
-        let n = v.shapes.len() / SHAPE_FLOATS;
-        let mut poses = v.poses[..n * POSE_FLOATS].to_vec();
-        for p in poses.chunks_exact_mut(POSE_FLOATS) {
-            p[O + 1] += lift;
-        }
-        Athlete::new(&v.shapes, &poses).unwrap()
+        let n = 14;
+        let shapes: Vec<f32> = (0..n).flat_map(|_| [0.0, 0.0, 0.0, 0.12, 0.1, 0.08]).collect();
+        let poses: Vec<f32> = (0..n).flat_map(|i| [0.0, lift + 0.1 * i as f32, 0.0, 1.0, 0.0, 0.0, 0.0]).collect();
+        Athlete::new(&shapes, &poses).unwrap()
     }
 
     fn instances(data: &[f32]) -> impl Iterator<Item = &[f32]> {
