@@ -153,8 +153,75 @@ pub struct Verdict {
     pub humanly_possible: bool,
     /// The designed skill: its somersault and twist, and its landing orientation (see the tolerances above).
     pub skill_kept: bool,
-    /// Each failed criterion, naming the joint or quantity and its numbers.
+    /// Each failed criterion, naming the joint or quantity and its numbers, in English ...
     pub reasons: Vec<String>,
+    /// ... and the same as data, for a reader that words them in its own language (the page).
+    pub findings: Vec<Finding>,
+}
+
+/// One failed criterion of the check, with the numbers that decided it.
+#[derive(Clone, Debug, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Finding {
+    /// The root wrench's RMS (N and N m mixed) and its share of body weight against the limit; the peak force (N)
+    /// and its share of body weight, the peak moment (N m), and when the wrench peaks (s).
+    Residual {
+        rms: f64,
+        over_weight: f64,
+        limit: f64,
+        force_peak: f64,
+        force_over_weight: f64,
+        moment_peak: f64,
+        time: f64,
+    },
+    /// The angular momentum's change from take-off to landing against the limit (%).
+    Momentum { change_percent: f64, limit_percent: f64 },
+    /// A joint moment (N m, its direction in anatomical words) past the strength envelope's limit (N m).
+    JointMoment { joint: &'static str, direction: &'static str, moment: f64, time: f64, ratio: f64, limit: f64 },
+    /// A joint axis's angles (degrees) past its range of motion by `excess`.
+    JointRange { joint: &'static str, axis: &'static str, least: f64, greatest: f64, excess: f64, range: [f64; 2] },
+    /// The lowest point's clearance above (positive) or below the surface at take-off or landing (m).
+    Contact { when: &'static str, surface: &'static str, clearance: f64, limit: f64 },
+    /// Somersault or twist done from take-off to landing against the design (degrees).
+    Turns { what: &'static str, done: f64, design: f64, tolerance: f64 },
+    /// The landing orientation's distance from the last keyframe's (degrees).
+    LandingOrientation { degrees: f64, tolerance: f64 },
+}
+
+impl Finding {
+    /// The finding in English words with its numbers.
+    pub fn describe(&self) -> String {
+        match *self {
+            Finding::Residual { rms, over_weight, limit, force_peak, moment_peak, time, .. } => format!(
+                "residual root wrench: RMS {rms:.3} ({over_weight:.2e} of body weight, at most {limit:.0e}), peak force \
+                 {force_peak:.1} N, peak moment {moment_peak:.1} N m at {time:.2} s"
+            ),
+            Finding::Momentum { change_percent, limit_percent } => format!(
+                "angular momentum about the centre of mass changes by {change_percent:.2} % from take-off to landing \
+                 (at most {limit_percent:.1} %)"
+            ),
+            Finding::JointMoment { joint, direction, moment, time, ratio, limit } => format!(
+                "{joint}: {direction} moment {:.0} N m at {time:.2} s, {ratio:.1} times its limit {limit:.0} N m",
+                moment.abs()
+            ),
+            Finding::JointRange { joint, axis, least, greatest, excess, range } => format!(
+                "{joint} {axis}: {least:.1} to {greatest:.1} degrees, {excess:.1} degrees outside its range {:.0} to {:.0}",
+                range[0], range[1]
+            ),
+            Finding::Contact { when, surface, clearance, limit } => {
+                let side = if clearance > 0.0 { "above" } else { "below" };
+                format!("{when}: the body's lowest point is {:.2} m {side} the {surface} (within {limit} m)", clearance.abs())
+            }
+            Finding::Turns { what, done, design, tolerance } => format!(
+                "{what}: {:.2} turns from take-off to landing, the design {:.2} (within {tolerance:.0} degrees)",
+                done / 360.0,
+                design / 360.0
+            ),
+            Finding::LandingOrientation { degrees, tolerance } => format!(
+                "landing: the body's orientation is {degrees:.0} degrees from the last keyframe's (within {tolerance:.0})"
+            ),
+        }
+    }
 }
 
 /// Running extremes of one joint axis's angle.
@@ -290,7 +357,7 @@ pub fn check_motion(body: &Body, m: &Move, motion: &Motion<f64>) -> Result<Physi
     let followed = followed_root_angles(m, motion);
     let keyframes = keyframe_errors(m, motion, &followed);
     let turns = turns(m, &followed);
-    let mut verdict = verdict(&residual, &angular_momentum, &contact, &moments, &ranges);
+    let mut verdict = verdict(&residual, &angular_momentum, &contact, &moments, &ranges, weight);
     skill_verdict(&turns, keyframes.last().expect("a move has keyframes"), &mut verdict);
     let report = PhysicsCheck {
         flight_time: duration,
@@ -382,27 +449,24 @@ fn turns(m: &Move, followed: &[[f64; 3]]) -> Turns {
 
 /// Adds the skill's verdict and its reasons.
 fn skill_verdict(turns: &Turns, landing: &KeyframeError, v: &mut Verdict) {
-    v.skill_kept = true;
+    let mut found = vec![];
     for (what, done, design, tolerance) in [
         ("somersault", turns.somersault, turns.design_somersault, SOMERSAULT_TOLERANCE_DEG),
         ("twist", turns.twist, turns.design_twist, TWIST_TOLERANCE_DEG),
     ] {
         if (done - design).abs() > tolerance {
-            v.skill_kept = false;
-            v.reasons.push(format!(
-                "{what}: {:.2} turns from take-off to landing, the design {:.2} (within {tolerance:.0} degrees)",
-                done / 360.0,
-                design / 360.0
-            ));
+            found.push(Finding::Turns { what, done, design, tolerance });
         }
     }
     if landing.root_degrees > LANDING_ORIENTATION_TOLERANCE_DEG {
-        v.skill_kept = false;
-        v.reasons.push(format!(
-            "landing: the body's orientation is {:.0} degrees from the last keyframe's (within {:.0})",
-            landing.root_degrees, LANDING_ORIENTATION_TOLERANCE_DEG
-        ));
+        found.push(Finding::LandingOrientation {
+            degrees: landing.root_degrees,
+            tolerance: LANDING_ORIENTATION_TOLERANCE_DEG,
+        });
     }
+    v.skill_kept = found.is_empty();
+    v.reasons.extend(found.iter().map(Finding::describe));
+    v.findings.extend(found);
 }
 
 fn verdict(
@@ -411,61 +475,62 @@ fn verdict(
     contact: &Contact,
     moments: &[JointMoment],
     ranges: &[JointRange],
+    weight: f64,
 ) -> Verdict {
-    let mut reasons = vec![];
-    let mut newton = true;
+    let mut newton_findings = vec![];
     if residual.wrench_rms_over_weight > RESIDUAL_TOLERANCE {
-        newton = false;
-        reasons.push(format!(
-            "residual root wrench: RMS {:.3} ({:.2e} of body weight, at most {RESIDUAL_TOLERANCE:.0e}), peak force \
-             {:.1} N, peak moment {:.1} N m at {:.2} s",
-            residual.wrench_rms,
-            residual.wrench_rms_over_weight,
-            residual.force_peak,
-            residual.moment_peak,
-            residual.peak_time
-        ));
+        newton_findings.push(Finding::Residual {
+            rms: residual.wrench_rms,
+            over_weight: residual.wrench_rms_over_weight,
+            limit: RESIDUAL_TOLERANCE,
+            force_peak: residual.force_peak,
+            force_over_weight: residual.force_peak / weight,
+            moment_peak: residual.moment_peak,
+            time: residual.peak_time,
+        });
     }
     if momentum.change_percent > 100.0 * MOMENTUM_TOLERANCE {
-        newton = false;
-        reasons.push(format!(
-            "angular momentum about the centre of mass changes by {:.2} % from take-off to landing (at most {:.1} %)",
-            momentum.change_percent,
-            100.0 * MOMENTUM_TOLERANCE
-        ));
+        newton_findings.push(Finding::Momentum {
+            change_percent: momentum.change_percent,
+            limit_percent: 100.0 * MOMENTUM_TOLERANCE,
+        });
     }
-    let mut human = true;
+    let mut human_findings = vec![];
     for j in moments.iter().filter(|j| j.ratio > 1.0) {
-        human = false;
-        reasons.push(format!(
-            "{}: {} moment {:.0} N m at {:.2} s, {:.1} times its limit {:.0} N m",
-            j.joint,
-            j.direction,
-            j.moment.abs(),
-            j.time,
-            j.ratio,
-            j.limit
-        ));
+        human_findings.push(Finding::JointMoment {
+            joint: j.joint,
+            direction: j.direction,
+            moment: j.moment,
+            time: j.time,
+            ratio: j.ratio,
+            limit: j.limit,
+        });
     }
     for r in ranges.iter().filter(|r| r.excess > 0.0) {
-        human = false;
-        reasons.push(format!(
-            "{} {}: {:.1} to {:.1} degrees, {:.1} degrees outside its range {:.0} to {:.0}",
-            r.joint, r.axis, r.least, r.greatest, r.excess, r.range[0], r.range[1]
-        ));
+        human_findings.push(Finding::JointRange {
+            joint: r.joint,
+            axis: r.axis,
+            least: r.least,
+            greatest: r.greatest,
+            excess: r.excess,
+            range: r.range,
+        });
     }
     for (when, surface, clearance) in [
         ("take-off", contact.takeoff_surface, contact.takeoff_clearance),
         ("landing", contact.landing_surface, contact.landing_clearance),
     ] {
         if clearance.abs() > CONTACT_TOLERANCE {
-            human = false;
-            let side = if clearance > 0.0 { "above" } else { "below" };
-            reasons.push(format!(
-                "{when}: the body's lowest point is {:.2} m {side} the {surface} (within {CONTACT_TOLERANCE} m)",
-                clearance.abs()
-            ));
+            human_findings.push(Finding::Contact { when, surface, clearance, limit: CONTACT_TOLERANCE });
         }
     }
-    Verdict { newton, humanly_possible: human, skill_kept: true, reasons }
+    let (newton, humanly_possible) = (newton_findings.is_empty(), human_findings.is_empty());
+    let findings: Vec<Finding> = newton_findings.into_iter().chain(human_findings).collect();
+    Verdict {
+        newton,
+        humanly_possible,
+        skill_kept: true,
+        reasons: findings.iter().map(Finding::describe).collect(),
+        findings,
+    }
 }
