@@ -2,9 +2,11 @@
 // stature and mass, and body B to compare. An impossible value is refused next to its field (the worker's check
 // names segment and field) and the last valid body stays in use.
 import { $, problem, setDisabled } from "./dom.js";
-import { t } from "./i18n.js";
+import { partName, t } from "./i18n.js";
 
 const FIELDS = ["mass", "inertia0", "inertia1", "inertia2", "length"];
+// Each field's words for its accessible name (the column heads are short).
+const FIELD_WORDS = ["mass_kg", "inertia_x", "inertia_y", "inertia_z", "length_m"];
 const CONTROLS = ["preset-paper", "preset-thigh", "scale", "compare-thigh", "compare-copy", "compare-clear"];
 
 // The parameter set with the table's values; an empty or non-numeric field becomes a string (NaN is not JSON) so
@@ -32,7 +34,7 @@ export class BodyPanel {
     );
     $("compare-copy").addEventListener("click", () => this.actions.setCompare(structuredClone(store.get("params"))));
     $("compare-clear").addEventListener("click", () => this.actions.setCompare(null));
-    store.subscribe(["body"], (s) => this.showParams(s.body));
+    store.subscribe(["body", "language"], (s) => s.body && this.showParams(s.body));
     store.subscribe(["compare", "language"], () => this.showCompareStatus());
     store.subscribe(["running"], (s) => setDisabled(CONTROLS, s.running));
   }
@@ -46,7 +48,7 @@ export class BodyPanel {
     for (const s of checked.params.segments) {
       const tr = body.insertRow();
       tr.dataset.segment = s.name;
-      tr.insertCell().textContent = s.name;
+      tr.insertCell().textContent = partName(s.name);
       const values = [s.mass, ...s.inertia, s.length];
       FIELDS.forEach((f, k) => {
         const input = document.createElement("input");
@@ -54,6 +56,7 @@ export class BodyPanel {
         input.step = "any";
         input.value = values[k];
         input.dataset.field = f;
+        input.setAttribute("aria-label", `${partName(s.name)}: ${t(FIELD_WORDS[k])}`);
         input.addEventListener("change", () => this.edit());
         tr.insertCell().appendChild(input);
       });

@@ -2,7 +2,7 @@
 // are suggested or picked by hand from the capture's frames; any motion leaves as BVH, the move as JSON.
 
 import { $, problem, setDisabled } from "./dom.js";
-import { t } from "./i18n.js";
+import { partName, t } from "./i18n.js";
 import { download } from "./plots.js";
 
 // Controls that wait while an optimisation runs.
@@ -21,6 +21,8 @@ export class CapturePanel {
     this.result = null; // {move, report, capture_view}
     this.wire();
     store.subscribe(["running"], (s) => setDisabled(CONTROLS, s.running));
+    // The status in the page's language: the import's report, or the last word said.
+    store.subscribe(["language"], () => (this.result ? this.show() : this.status(this.statusKey)));
   }
 
   getSpec() {
@@ -96,14 +98,14 @@ export class CapturePanel {
       return this.problem(`${t("joint_map")}: ${e.message}`);
     }
     if (keyframes?.some((f) => !Number.isInteger(f) || f < 0)) return this.problem(t("frames_whole"));
-    $("capture-status").textContent = t("importing");
+    this.status("importing");
     // The import runs in the worker like an optimisation: the page's Cancel stops it.
     this.store.set({ running: true });
     let r;
     try {
       r = await this.core.call("import_bvh", { text: this.text, options });
     } catch (e) {
-      $("capture-status").textContent = e.cancelled ? t("import_cancelled") : "";
+      this.status(e.cancelled ? "import_cancelled" : null);
       return e.cancelled ? this.problem("") : this.problem(`${this.fileName}: ${e.message}`);
     } finally {
       this.store.set({ running: false });
@@ -116,6 +118,12 @@ export class CapturePanel {
     this.onImported?.(r);
   }
 
+  // A word (by its key) in the status line, or none.
+  status(key) {
+    this.statusKey = key;
+    $("capture-status").textContent = key ? t(key) : "";
+  }
+
   show() {
     const rep = this.result.report;
     $("capture-frames").value = rep.keyframe_frames.join(", ");
@@ -126,7 +134,7 @@ export class CapturePanel {
     ];
     $("capture-status").textContent = lines.join("\n");
     $("capture-mapping").textContent = Object.entries(rep.mapping)
-      .map(([s, j]) => `${s} ← ${j}`)
+      .map(([s, j]) => `${partName(s)} ← ${j}`)
       .join("\n");
   }
 

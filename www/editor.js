@@ -2,7 +2,7 @@
 // move format), move, add, duplicate and delete keyframes, undo and redo, and keep named designs in localStorage.
 // Every edit goes to the worker; a design the core refuses shows its message here and the last valid one stays.
 import { $, problem, setDisabled } from "./dom.js";
-import { t } from "./i18n.js";
+import { partName, t } from "./i18n.js";
 
 const DESIGNS_KEY = "salto.designs.v1";
 const ROOT_LABELS = ["somersault", "tilt", "twist"];
@@ -50,7 +50,7 @@ export class Editor {
 
   build() {
     const sel = $("joint-edit");
-    for (const j of this.joints) sel.add(new Option(j, j));
+    for (const j of this.joints) sel.add(new Option(partName(j), j));
     sel.addEventListener("change", () => {
       this.joint = sel.value;
       this.refresh();
@@ -116,6 +116,7 @@ export class Editor {
     $("kf-time").disabled = ends || running;
     $("kf-time").title = ends ? t("ends_fixed") : "";
     const angles = this.angles(key);
+    for (const o of $("joint-edit").options) o.textContent = partName(o.value);
     const rows = $("angles").querySelectorAll(".angle");
     rows.forEach((row, a) => {
       const [range, num] = row.querySelectorAll("input");
@@ -123,7 +124,9 @@ export class Editor {
       range.min = lo;
       range.max = hi;
       range.value = num.value = Math.round(angles[a] * 1000) / 1000;
-      row.querySelector("span").textContent = t(this.joint === "root" ? ROOT_LABELS[a] : JOINT_LABELS[a]);
+      const label = t(this.joint === "root" ? ROOT_LABELS[a] : JOINT_LABELS[a]);
+      row.querySelector("span").textContent = label;
+      for (const input of [range, num]) input.setAttribute("aria-label", `${partName(this.joint)}: ${label}`);
     });
     $("undo").disabled = !this.undo.length;
     $("redo").disabled = !this.redo.length;

@@ -2,7 +2,7 @@
 // force and moment (bodies A and B on the same axes when B is set, with the B/A ratios of their means), and all
 // plotted data as one CSV.
 import { $ } from "./dom.js";
-import { t } from "./i18n.js";
+import { partName, t } from "./i18n.js";
 import { download, Plot } from "./plots.js";
 
 // The panel's plots and the elements they draw in.
@@ -62,12 +62,16 @@ export class ForcesPanel {
     return { rootForce: force, rootMoment: moment, jointForce: force, jointMoment: moment };
   }
 
+  // The joint picker, in the page's language; the joint picked stays picked.
   fillJoints(segments) {
     const joint = $("joint");
-    if (joint.options.length) return;
+    const picked = joint.value;
+    joint.innerHTML = "";
     segments.forEach((s, i) => {
-      if (i > 0) joint.add(new Option(`${this.joints[i] ?? s.name} (${s.parent} → ${s.name})`, String(i)));
+      const name = `${partName(this.joints[i] ?? s.name)} (${partName(s.parent)} → ${partName(s.name)})`;
+      if (i > 0) joint.add(new Option(name, String(i)));
     });
+    if (picked) joint.value = picked;
   }
 
   // Bodies A and B, interpolated and (when both ran) optimised.

@@ -1,7 +1,7 @@
 // The Numbers panel: the report before and after optimising, the physics check of the motion on show, the
 // objective per iteration and the keyframe times before and after.
 import { $, fmt } from "./dom.js";
-import { t } from "./i18n.js";
+import { partName, t } from "./i18n.js";
 import { Plot } from "./plots.js";
 
 // The solver's status in words: what it promises (the core's names: optimize::run::status_name).
@@ -43,6 +43,72 @@ function turnsText(turns) {
     .replace("{dt}", n(turns.design_twist));
 }
 
+// A word the core names ("flexion", "bed", "take-off") in the page's language.
+const word = (w) => {
+  const key = `word_${w}`;
+  const out = t(key);
+  return out === key ? w : out;
+};
+
+// Fills a template's {name} slots.
+const fill = (template, values) => template.replace(/\{(\w+)\}/g, (m, k) => (k in values ? String(values[k]) : m));
+
+// One finding of the physics check (the core's verdict.findings) in the page's words, every number with its unit.
+export function findingText(f) {
+  const pct = (x) => (100 * x).toFixed(x < 0.01 ? 2 : 1);
+  switch (f.kind) {
+    case "residual":
+      return fill(t("finding_residual"), {
+        force: f.force_peak.toFixed(1),
+        forcePct: pct(f.force_over_weight),
+        moment: f.moment_peak.toFixed(1),
+        time: f.time.toFixed(2),
+        rmsPct: pct(f.over_weight),
+        limitPct: pct(f.limit),
+      });
+    case "momentum":
+      return fill(t("finding_momentum"), { change: f.change_percent.toFixed(1), limit: f.limit_percent.toFixed(1) });
+    case "joint_moment":
+      return fill(t("finding_joint_moment"), {
+        joint: partName(f.joint),
+        direction: word(f.direction),
+        moment: Math.abs(f.moment).toFixed(0),
+        time: f.time.toFixed(2),
+        ratio: f.ratio.toFixed(1),
+        limit: f.limit.toFixed(0),
+      });
+    case "joint_range":
+      return fill(t("finding_joint_range"), {
+        joint: partName(f.joint),
+        axis: word(f.axis),
+        least: f.least.toFixed(1),
+        greatest: f.greatest.toFixed(1),
+        excess: f.excess.toFixed(1),
+        lo: f.range[0].toFixed(0),
+        hi: f.range[1].toFixed(0),
+      });
+    case "contact":
+      return fill(t("finding_contact"), {
+        when: word(f.when),
+        surface: word(f.surface),
+        side: word(f.clearance > 0 ? "above" : "below"),
+        clearance: Math.abs(f.clearance).toFixed(2),
+        limit: f.limit,
+      });
+    case "turns":
+      return fill(t("finding_turns"), {
+        what: word(f.what),
+        done: (f.done / 360).toFixed(2),
+        design: (f.design / 360).toFixed(2),
+        tolerance: f.tolerance.toFixed(0),
+      });
+    case "landing_orientation":
+      return fill(t("finding_landing"), { degrees: f.degrees.toFixed(0), tolerance: f.tolerance.toFixed(0) });
+    default:
+      return f.kind;
+  }
+}
+
 // Reasons shown before the rest are folded into a count.
 const SHOWN_REASONS = 6;
 
@@ -64,8 +130,8 @@ export function verdictLines(check) {
       text: `${t(v.skill_kept ? "skill_yes" : "skill_no")}: ${turnsText(check.turns)}`,
     },
   ];
-  const reasons = v.reasons.slice(0, SHOWN_REASONS);
-  return { lines, reasons, hidden: v.reasons.length - reasons.length };
+  const reasons = v.findings.slice(0, SHOWN_REASONS).map(findingText);
+  return { lines, reasons, hidden: v.findings.length - reasons.length };
 }
 
 export class NumbersPanel {
@@ -77,7 +143,7 @@ export class NumbersPanel {
     };
     store.subscribe(["before", "after", "language"], () => this.showReport());
     store.subscribe(["before", "after", "language"], () => this.showVerdict());
-    store.subscribe(["before", "after"], () => this.plotTimes());
+    store.subscribe(["before", "after", "language"], () => this.plotTimes());
     store.subscribe(["history"], () => this.plotObjective());
     store.subscribe(["language"], () => {
       for (const [k, p] of Object.entries(this.plots)) p.relabel(this.labels()[k]);

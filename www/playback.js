@@ -65,7 +65,7 @@ export class Playback {
       }
     });
     store.subscribe(["show", "before", "after", "live", "compare", "capture"], (s) => this.showRadios(s));
-    store.subscribe(["show", "before", "after", "capture", "running"], () => this.showMarks());
+    store.subscribe(["show", "before", "after", "capture", "running", "language"], () => this.showMarks());
   }
 
   view() {

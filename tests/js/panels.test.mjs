@@ -65,7 +65,7 @@ test("the physics check reads as three verdicts with the numbers that decide the
       newton: false,
       humanly_possible: true,
       skill_kept: false,
-      reasons: Array.from({ length: 9 }, (_, i) => `reason ${i}`),
+      findings: Array.from({ length: 9 }, (_, i) => ({ kind: "momentum", change_percent: i, limit_percent: 0.1 })),
     },
   };
   const { lines, reasons, hidden } = verdictLines(check);
@@ -86,8 +86,45 @@ test("the physics check reads as three verdicts with the numbers that decide the
     /^Does not obey Newton's laws in flight: .* 7\.557 \(1\.10 % of body weight\), .* 8\.77 %$/,
   );
   assert.equal(reasons.length + hidden, 9);
-  assert.ok(hidden > 0 && reasons[0] === "reason 0");
+  assert.ok(hidden > 0 && reasons[0].includes("changes by 0.0 %"), reasons[0]);
   assert.deepEqual(verdictLines(undefined).lines, []);
+});
+
+test("each finding of the check is worded with its joint, direction and numbers, in either language", async () => {
+  const { findingText } = await import("../../www/numbers.js");
+  const { setLanguage } = await import("../../www/i18n.js");
+  const hip = {
+    kind: "joint_moment",
+    joint: "hip_r",
+    direction: "extension",
+    moment: -378.2,
+    time: 0.02,
+    ratio: 1.51,
+    limit: 250,
+  };
+  assert.equal(
+    findingText(hip),
+    "right hip: extension needs 378 N m at 0.02 s, 1.5× what a strong athlete has (250 N m)",
+  );
+  const knee = {
+    kind: "joint_range",
+    joint: "knee_l",
+    axis: "flexion",
+    least: -20,
+    greatest: 10,
+    excess: 15,
+    range: [-5, 150],
+  };
+  assert.match(findingText(knee), /^left knee flexion: -20\.0° to 10\.0°, 15\.0° past its range -5° to 150°$/);
+  const bed = { kind: "contact", when: "take-off", surface: "bed", clearance: -0.07, limit: 0.03 };
+  assert.equal(findingText(bed), "take-off: the lowest point is 0.07 m below the bed (at most 0.03 m)");
+  setLanguage("zh");
+  try {
+    assert.match(findingText(hip), /^右髋：伸需要 378 N·m/);
+    assert.ok(!/[A-Za-z]{3,}/.test(findingText(bed)), findingText(bed));
+  } finally {
+    setLanguage("en");
+  }
 });
 
 test("a joint's mean load is the mean of its force or moment norm over the samples", () => {
@@ -213,4 +250,28 @@ test("a video is recorded as MP4 where the browser can, else WebM, and refused w
   assert.equal(videoType(only()), null);
   assert.equal(videoExtension("video/mp4;codecs=avc1"), "mp4");
   assert.equal(videoExtension("video/webm;codecs=vp9"), "webm");
+});
+
+test("every word of the page exists in English and Chinese, and every key the page names exists", async () => {
+  const { WORDS } = await import("../../www/i18n.js");
+  const { readFileSync } = await import("node:fs");
+  const [en, zh] = [Object.keys(WORDS.en), Object.keys(WORDS.zh)];
+  assert.deepEqual(
+    en.filter((k) => !(k in WORDS.zh)),
+    [],
+    "English keys without Chinese",
+  );
+  assert.deepEqual(
+    zh.filter((k) => !(k in WORDS.en)),
+    [],
+    "Chinese keys without English",
+  );
+  const html = readFileSync(new URL("../../index.html", import.meta.url), "utf8");
+  const named = [...html.matchAll(/data-i18n(?:-placeholder|-title|-label)?="([^"]+)"/g)].map((m) => m[1]);
+  assert.ok(named.length > 50);
+  assert.deepEqual(
+    named.filter((k) => !(k in WORDS.en)),
+    [],
+    "keys index.html names that have no words",
+  );
 });
