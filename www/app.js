@@ -278,12 +278,29 @@ function wireTopBar() {
     fillMoves();
     store.set({ language: language() });
   });
-  for (const b of document.querySelectorAll("#tabs button")) {
-    b.addEventListener("click", () => {
-      for (const x of document.querySelectorAll("#tabs button")) x.classList.toggle("active", x === b);
-      for (const p of document.querySelectorAll(".panel")) p.hidden = p.id !== `panel-${b.dataset.tab}`;
+  const tabs = [...document.querySelectorAll("#tabs button")];
+  const openTab = (b) => {
+    for (const x of tabs) {
+      x.classList.toggle("active", x === b);
+      x.setAttribute("aria-selected", String(x === b));
+      x.tabIndex = x === b ? 0 : -1;
+    }
+    for (const p of document.querySelectorAll(".panel")) p.hidden = p.id !== `panel-${b.dataset.tab}`;
+  };
+  for (const b of tabs) {
+    b.addEventListener("click", () => openTab(b));
+    // The tab list's keys: left and right move between tabs (and open the one reached), Home and End to the ends.
+    b.addEventListener("keydown", (e) => {
+      const i = tabs.indexOf(b);
+      const to = { ArrowRight: i + 1, ArrowLeft: i - 1, Home: 0, End: tabs.length - 1 }[e.key];
+      if (to === undefined) return;
+      e.preventDefault();
+      const next = tabs[(to + tabs.length) % tabs.length];
+      openTab(next);
+      next.focus();
     });
   }
+  openTab(tabs.find((b) => b.classList.contains("active")) ?? tabs[0]);
   for (const b of document.querySelectorAll("#views button")) {
     b.addEventListener("click", () => page.view3d?.preset(b.dataset.view));
   }
@@ -321,8 +338,10 @@ function wireTopBar() {
 }
 
 // ---------- stills and videos of the view ----------
-function exportStatus(text) {
-  $("export-status").textContent = text;
+// The export line says `words()`, again whenever the language changes.
+function exportStatus(words) {
+  page.exportWords = typeof words === "function" ? words : () => words;
+  $("export-status").textContent = page.exportWords();
 }
 
 async function savePng() {
@@ -330,15 +349,15 @@ async function savePng() {
   const name = `${store.get("spec")?.id ?? "salto"}-${page.playback.time.toFixed(2)}s.png`;
   page.lastStill = await page.view3d.still();
   downloadBlob(name, page.lastStill);
-  exportStatus(`${t("png_saved")}: ${name}`);
+  exportStatus(() => `${t("png_saved")}: ${name}`);
 }
 
 // Plays the motion on show once from take-off, loop off, while the canvas is recorded; the playback's state
 // (time, loop, playing) comes back afterwards.
 async function recordVideo() {
   const type = videoType();
-  if (!type) return exportStatus(t("video_unsupported"));
-  if (!page.view3d || page.recording) return exportStatus(page.view3d ? "" : t("no_view"));
+  if (!type) return exportStatus(() => t("video_unsupported"));
+  if (!page.view3d || page.recording) return exportStatus(() => (page.view3d ? "" : t("no_view")));
   const pb = page.playback;
   const kept = { time: pb.time, playing: pb.playing, loop: $("loop").checked };
   $("loop").checked = false;
@@ -353,15 +372,15 @@ async function recordVideo() {
       type,
       signal: page.recording.signal,
       progress: () => ({ share: pb.time / pb.duration(), done: !pb.playing }),
-      onProgress: (share) => exportStatus(`${t("recording")}: ${Math.round(100 * share)} %`),
+      onProgress: (share) => exportStatus(() => `${t("recording")}: ${Math.round(100 * share)} %`),
     });
     page.lastVideo = blob;
     const name = `${store.get("spec")?.id ?? "salto"}.${videoExtension(type)}`;
     downloadBlob(name, blob);
     const seconds = ((performance.now() - started) / 1000).toFixed(1);
-    exportStatus(`${t("video_saved")}: ${name}, ${(blob.size / 1e6).toFixed(2)} MB, ${seconds} s`);
+    exportStatus(() => `${t("video_saved")}: ${name}, ${(blob.size / 1e6).toFixed(2)} MB, ${seconds} s`);
   } catch (e) {
-    exportStatus(e.name === "AbortError" ? t("video_cancelled") : `${e.message || e}`);
+    exportStatus(() => (e.name === "AbortError" ? t("video_cancelled") : `${e.message || e}`));
   } finally {
     page.recording = null;
     $("video-cancel").hidden = true;
@@ -373,6 +392,7 @@ async function recordVideo() {
 }
 
 function wireExports() {
+  store.subscribe(["language"], () => page.exportWords && exportStatus(page.exportWords));
   $("export-png").addEventListener("click", () => savePng());
   $("export-video").addEventListener("click", () => recordVideo());
   $("video-cancel").addEventListener("click", () => page.recording?.abort());
@@ -482,6 +502,7 @@ function testFacade() {
       return { x: b.left + c.x, y: b.top + c.y };
     },
     playing: () => page.playback.playing,
+    camera: () => ({ yaw: page.view3d.yaw, pitch: page.view3d.pitch, distance: page.view3d.distance }),
     time: () => page.playback.time,
     seek: (time) => {
       page.playback.pause();

@@ -16,6 +16,8 @@ const FOLLOW_DISTANCE = 4;
 export const LAYERS = { follow: true, ghosts: false, path: true, floor: true };
 const CLICK_SLOP = 4; // px a press may move and still count as a click
 const PICK_RADIUS = 40; // px from a segment's centre within which a click picks it
+const KEY_TURN = 0.1; // rad of orbit per arrow key press on the view
+const KEY_ZOOM = 1.15; // distance factor per + or - press
 
 // Pose of every segment at sample position `f` (fractional index): positions lerped, rotations nlerped.
 export function poseAt(view, f) {
@@ -132,6 +134,18 @@ export class View3D {
         const segment = this.pick(e.clientX, e.clientY);
         if (segment >= 0) this.onPick(segment);
       }
+    });
+    // The keyboard's orbit and zoom, while the view has the focus (the playback's keys act elsewhere).
+    this.canvas.addEventListener("keydown", (e) => {
+      const turn = { ArrowLeft: [1, 0], ArrowRight: [-1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] }[e.key];
+      const zoom = { "+": 1 / KEY_ZOOM, "=": 1 / KEY_ZOOM, "-": KEY_ZOOM, _: KEY_ZOOM }[e.key];
+      if (!turn && !zoom) return;
+      e.preventDefault();
+      e.stopPropagation();
+      if (turn) {
+        this.yaw += turn[0] * KEY_TURN;
+        this.pitch = Math.max(-1.5, Math.min(1.5, this.pitch + turn[1] * KEY_TURN));
+      } else this.distance = Math.max(1.5, Math.min(60, this.distance * zoom));
     });
     this.canvas.addEventListener(
       "wheel",

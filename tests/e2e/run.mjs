@@ -6,6 +6,7 @@ import assert from "node:assert/strict";
 import { mkdirSync, readFileSync } from "node:fs";
 import { chromium } from "playwright-core";
 import { serve } from "../../scripts/serve.mjs";
+import { audit } from "./audit.mjs";
 import { decodePng } from "./png.mjs";
 
 const OUT = "artifacts/e2e";
@@ -659,17 +660,75 @@ async function runBrowser(label, flags, full) {
       assert.ok(video.duration > 0.5 * flight && video.duration < flight + 2, `duration ${video.duration} s`);
       assert.match(await page.$eval("#export-status", (el) => el.textContent), /video saved/);
     });
+    await check(`${label}: in Chinese no visible word stays English, the verdict's reasons included`, async () => {
+      await page.selectOption("#move", "M2");
+      await page.waitForFunction(() => salto.report("before")?.move === "M2");
+      await page.click("#lang");
+      await page.waitForTimeout(300); // the readout is rewritten on the next frames
+      try {
+        const leftovers = await page.evaluate(() => {
+          // Names that are the same in every language: products, formats, units, the adapter's own name.
+          const same =
+            /\b(WebGPU|WebGL2|Salto|BVH|JSON|CSV|PNG|MP4|WebM|English|fps|ms|kg|Ix|Iy|Iz|bvh|thigh_l|LThigh|CMU|Mixamo)\b/g;
+          const out = [];
+          for (const tab of document.querySelectorAll("#tabs button")) {
+            tab.click();
+            const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+            for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+              const el = n.parentElement;
+              // Not translated: the adapter's name, a file's own joint names (translate="no"), file names.
+              if (!el.getBoundingClientRect().width || el.closest("[translate=no], [hidden]")) continue;
+              const text = n.textContent.trim().replace(/[\w.-]+\.(mp4|webm|png|bvh|json|csv)\b/g, "");
+              if (/[A-Za-z]{3,}/.test(text.replace(same, ""))) out.push(`${tab.dataset.tab}: ${text.slice(0, 80)}`);
+            }
+            for (const el of document.querySelectorAll("[aria-label], [title], [placeholder]")) {
+              for (const a of ["aria-label", "title", "placeholder"]) {
+                const v = el.getAttribute(a)?.replace(same, "");
+                if (v && /[A-Za-z]{3,}/.test(v)) out.push(`${a}: ${v.slice(0, 60)}`);
+              }
+            }
+          }
+          document.querySelector("#tabs button").click();
+          return [...new Set(out)];
+        });
+        assert.deepEqual(leftovers, [], "English left on the Chinese page");
+        // The verdict's reasons are worded by the page, in Chinese.
+        const reasons = await page.$$eval("#verdict li", (els) => els.map((e) => e.textContent));
+        assert.ok(reasons.length > 0, "M2's keyframe motion fails the check with reasons");
+      } finally {
+        await page.click("#lang");
+      }
+    });
     await check(`${label}: keyboard and phone width`, async () => {
-      await page.click("#stage", { position: { x: 5, y: 5 } });
+      await page.click("#clock");
       const playing = await page.evaluate(() => salto.playing());
       await page.keyboard.press("Space");
       assert.equal(await page.evaluate(() => salto.playing()), !playing);
       const t0 = await page.evaluate(() => salto.time());
       await page.keyboard.press("ArrowRight");
       assert.ok((await page.evaluate(() => salto.time())) !== t0);
+      // The view orbits and zooms from the keyboard while it has the focus (and the playback keeps its time).
+      await page.focus("#view");
+      const [cam0, time0] = await page.evaluate(() => [salto.camera(), salto.time()]);
+      await page.keyboard.press("ArrowLeft");
+      await page.keyboard.press("ArrowUp");
+      await page.keyboard.press("+");
+      const [cam1, time1] = await page.evaluate(() => [salto.camera(), salto.time()]);
+      assert.ok(
+        cam1.yaw > cam0.yaw && cam1.pitch > cam0.pitch && cam1.distance < cam0.distance,
+        JSON.stringify([cam0, cam1]),
+      );
+      assert.equal(time1, time0, "the arrow keys on the view orbit it, they do not step the playback");
+      // Every control named, the tabs as tabs, text at 4.5:1 or more.
+      const desk = await page.evaluate(audit);
+      assert.deepEqual(desk.unnamed, [], "controls without an accessible name");
+      assert.deepEqual(desk.tabRoles, { list: "tablist", tabs: true, panels: true });
+      assert.deepEqual(desk.lowContrast, [], "text under 4.5:1");
       const phone = await openPage(browser, BASE, { width: 390, height: 844 });
       try {
         await ready(phone);
+        const small = (await phone.evaluate(audit)).small;
+        assert.deepEqual(small, [], "touch targets under 44 px at phone width");
         const overflow = await phone.evaluate(() => document.scrollingElement.scrollWidth - window.innerWidth);
         await phone.screenshot({ path: `${OUT}/${label}-phone.png`, fullPage: true });
         assert.ok(overflow <= 1, `the page is ${overflow} px wider than a phone`);
