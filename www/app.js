@@ -3,6 +3,7 @@
 // physics runs in the worker (worker.js); this thread only draws and edits.
 import { BodyPanel } from "./body.js";
 import { CapturePanel } from "./capture.js";
+import { Clip, FRAME_STEP } from "./clip.js";
 import { Core } from "./core.js";
 import { $, withDetail } from "./dom.js";
 import { Editor } from "./editor.js";
@@ -391,6 +392,45 @@ async function recordVideo() {
   }
 }
 
+// ---------- the athlete's own video beside the model ----------
+function showClipOffset() {
+  $("clip-offset").value = page.clip.offset.toFixed(3);
+}
+
+function wireClip() {
+  page.clip = new Clip($("clip"));
+  $("clip-file").addEventListener("change", async () => {
+    const file = $("clip-file").files[0];
+    if (!file) return;
+    try {
+      await page.clip.load(file);
+      $("clip-box").hidden = false;
+      $("stage").classList.add("with-clip");
+      showClipOffset();
+      message("");
+    } catch (e) {
+      message(`${file.name}: ${t("clip_failed")} (${e.message})`);
+    }
+  });
+  const nudge = (frames) => {
+    page.clip.offset = Math.max(0, page.clip.offset + frames * FRAME_STEP);
+    showClipOffset();
+  };
+  $("clip-offset").addEventListener("change", () => {
+    const s = Number($("clip-offset").value);
+    if (Number.isFinite(s) && s >= 0) page.clip.offset = s;
+    showClipOffset();
+  });
+  $("clip-back").addEventListener("click", () => nudge(-1));
+  $("clip-forward").addEventListener("click", () => nudge(1));
+  $("clip-close").addEventListener("click", () => {
+    page.clip.close();
+    $("clip-box").hidden = true;
+    $("stage").classList.remove("with-clip");
+    $("clip-file").value = "";
+  });
+}
+
 function wireExports() {
   store.subscribe(["language"], () => page.exportWords && exportStatus(page.exportWords));
   $("export-png").addEventListener("click", () => savePng());
@@ -405,6 +445,7 @@ let last = performance.now();
 function tick(now) {
   const f = page.playback.advance((now - last) / 1000);
   setPlayhead(page.playback.time);
+  page.clip?.sync(page.playback.time, page.playback.playing, Number($("speed").value));
   last = now;
   const [main, other] = shownViews(store.state);
   if (page.view3d && main && f !== null) {
@@ -512,8 +553,19 @@ function testFacade() {
     killWorker: (reason) => core.restart(reason),
     // The last video and still the page made, as object URLs (null before any).
     lastVideoUrl: () => (page.lastVideo ? URL.createObjectURL(page.lastVideo) : null),
+    lastVideo: () => page.lastVideo ?? null,
     lastStillUrl: () => (page.lastStill ? URL.createObjectURL(page.lastStill) : null),
     recording: () => !!page.recording,
+    clip: () => ({
+      open: page.clip.open,
+      offset: page.clip.offset,
+      time: $("clip").currentTime,
+      paused: $("clip").paused,
+    }),
+    setClipOffset: (s) => {
+      page.clip.offset = s;
+      showClipOffset();
+    },
   };
 }
 
@@ -524,6 +576,7 @@ async function main() {
   wireTopBar();
   wireHandle();
   wireExports();
+  wireClip();
   page.playback = new Playback({
     store,
     onSelectKeyframe: (k) => page.panels.design?.select(k),

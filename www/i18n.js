@@ -87,6 +87,16 @@ export const WORDS = {
     stature: "stature",
     segment: "Segment",
     mass_kg: "Mass kg",
+    label_clip: "The athlete's own video",
+    clip_takeoff: "Take-off in the video at (s)",
+    clip_frame_back: "One frame earlier",
+    clip_frame_forward: "One frame later",
+    clip_close: "Close the video",
+    clip_title: "The athlete's own video beside the model",
+    clip_open: "Open a video",
+    clip_help:
+      "The video stays on this machine: it is never uploaded and never in a share link. Pause both at take-off and press −1 / +1 until the video shows the take-off; from then on they play and scrub together.",
+    clip_failed: "this video cannot be played here",
     finding_residual:
       "force nothing explains: {force} N at most ({forcePct} % of body weight), moment {moment} N m, at {time} s; RMS {rmsPct} % of body weight (at most {limitPct} %)",
     finding_momentum:
@@ -342,6 +352,16 @@ export const WORDS = {
     stature: "身高",
     segment: "环节",
     mass_kg: "质量 kg",
+    label_clip: "运动员本人的视频",
+    clip_takeoff: "视频中的起跳时刻（秒）",
+    clip_frame_back: "提前一帧",
+    clip_frame_forward: "推后一帧",
+    clip_close: "关闭视频",
+    clip_title: "模型旁的运动员本人视频",
+    clip_open: "打开视频",
+    clip_help:
+      "视频只留在本机：不会上传，也不在分享链接中。在起跳时刻暂停两者，按 −1 / +1 直到视频显示起跳；之后两者同步播放与拖动。",
+    clip_failed: "此视频无法在这里播放",
     finding_residual:
       "无从解释的力：最大 {force} N（体重的 {forcePct} %），力矩 {moment} N·m，在 {time} 秒；均方根为体重的 {rmsPct} %（至多 {limitPct} %）",
     finding_momentum: "空中角动量变化了 {change} %，而空中没有什么能改变它（至多 {limit} %）",

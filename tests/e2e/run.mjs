@@ -660,6 +660,46 @@ async function runBrowser(label, flags, full) {
       assert.ok(video.duration > 0.5 * flight && video.duration < flight + 2, `duration ${video.duration} s`);
       assert.match(await page.$eval("#export-status", (el) => el.textContent), /video saved/);
     });
+    await check(
+      `${label}: the athlete's own video plays beside the model, in step, and stays out of links`,
+      async () => {
+        // The clip: the video the page just recorded, opened as a local file.
+        const clip = await page.evaluate(async () => {
+          const blob = salto.lastVideo();
+          const bytes = new Uint8Array(await blob.arrayBuffer());
+          let s = "";
+          for (let i = 0; i < bytes.length; i += 0x8000) s += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+          return { type: blob.type, base64: btoa(s) };
+        });
+        const hash = await page.evaluate(() => location.hash);
+        await page.evaluate(() => salto.pause());
+        await page.setInputFiles("#clip-file", {
+          name: `clip.${clip.type.includes("mp4") ? "mp4" : "webm"}`,
+          mimeType: clip.type,
+          buffer: Buffer.from(clip.base64, "base64"),
+        });
+        await page.waitForFunction(() => salto.clip().open && !document.getElementById("clip-box").hidden);
+        await page.evaluate(() => salto.setClipOffset(0.2));
+        for (const t of [0.5, 1.0, 0.3]) {
+          await page.evaluate((s) => salto.seek(s), t);
+          await page.waitForFunction((s) => Math.abs(salto.clip().time - (0.2 + s)) < 0.03, t, { timeout: 10_000 });
+        }
+        // Playing: both run, the clip within the playing drift of the model.
+        const [frames0, ms0] = await page.evaluate(() => salto.frames());
+        await page.evaluate(() => document.getElementById("play").click());
+        await page.waitForTimeout(800);
+        const s = await page.evaluate(() => ({ model: salto.time(), ...salto.clip(), frames: salto.frames() }));
+        await page.evaluate(() => salto.pause());
+        const perFrame = (s.frames[1] - ms0) / Math.max(1, s.frames[0] - frames0);
+        console.log(
+          `     clip ${s.time.toFixed(3)} s at model ${s.model.toFixed(3)} s; main thread per frame with the clip ${perFrame.toFixed(2)} ms`,
+        );
+        assert.ok(!s.paused && Math.abs(s.time - (0.2 + s.model)) < 0.25, JSON.stringify(s));
+        assert.equal(await page.evaluate(() => location.hash), hash, "the share link does not carry the clip");
+        await page.click("#clip-close");
+        await page.waitForFunction(() => !salto.clip().open);
+      },
+    );
     await check(`${label}: in Chinese no visible word stays English, the verdict's reasons included`, async () => {
       await page.selectOption("#move", "M2");
       await page.waitForFunction(() => salto.report("before")?.move === "M2");

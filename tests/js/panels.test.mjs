@@ -275,3 +275,18 @@ test("every word of the page exists in English and Chinese, and every key the pa
     "keys index.html names that have no words",
   );
 });
+
+test("the clip shows offset + t, seeks only when it drifts, and rests outside its own length", async () => {
+  const { clipStep, clipTime, PAUSED_DRIFT, PLAYING_DRIFT } = await import("../../www/clip.js");
+  assert.equal(clipTime(1.5, 0.5, 10), 2);
+  assert.equal(clipTime(1.5, 9, 10), null, "past the clip's end");
+  const base = { offset: 1.5, t: 0.5, speed: 0.5, duration: 10 };
+  // Paused: any drift over a frame at 60 fps is seeked away.
+  assert.equal(clipStep({ ...base, playing: false, current: 2 + 2 * PAUSED_DRIFT }).seek, 2);
+  assert.equal(clipStep({ ...base, playing: false, current: 2 + PAUSED_DRIFT / 2 }).seek, null);
+  // Playing: the clip runs at the playback's speed and is only corrected past the playing drift.
+  const run = clipStep({ ...base, playing: true, current: 2 + PLAYING_DRIFT / 2 });
+  assert.deepEqual([run.seek, run.play, run.rate], [null, true, 0.5]);
+  assert.equal(clipStep({ ...base, playing: true, current: 2 + 2 * PLAYING_DRIFT }).seek, 2);
+  assert.equal(clipStep({ ...base, t: 9, playing: true, current: 3 }).play, false);
+});
