@@ -9,7 +9,7 @@ use crate::dynamics::kinematics::centre_of_mass;
 use crate::dynamics::{forward_pass, Gravity, Kinematics, MotionSample, Workspace};
 use crate::math::Quat;
 use crate::model::{Body, NSEG, PARENT};
-use crate::motion::angles::root_angles;
+use crate::motion::angles::{joint_angles, root_angles};
 use crate::motion::Motion;
 
 pub use salto_layout::{POSE_FLOATS, SHAPE_FLOATS};
@@ -25,6 +25,9 @@ pub struct ViewData {
     /// samples x 3: the root's [somersault, tilt, twist] (degrees), followed continuously from the first sample, so
     /// the difference from the first sample counts the turns done so far.
     pub root_angles: Vec<f32>,
+    /// samples x segments x 3: each joint's [flexion, abduction, rotation] (degrees, the move format's angles,
+    /// followed continuously); the root's entry repeats its root angles.
+    pub joint_angles: Vec<f32>,
     /// segments x [`SHAPE_FLOATS`].
     pub shapes: Vec<f32>,
     pub keyframe_times: Vec<f64>,
@@ -61,6 +64,15 @@ fn push_root_angles(q: &Quat<f64>, near: [f64; 3], out: &mut Vec<f32>) -> [f64; 
     angles
 }
 
+/// Appends every joint's angles of one sample (the root's from `root`), each followed from `near`.
+fn push_joint_angles(qs: &[Quat<f64>; NSEG], root: [f64; 3], near: &mut [[f64; 3]; NSEG], out: &mut Vec<f32>) {
+    near[0] = root;
+    for i in 1..NSEG {
+        near[i] = joint_angles(i, &qs[i], near[i]);
+    }
+    out.extend(near.iter().flatten().map(|&v| v as f32));
+}
+
 /// The view of a motion sampled at `samples` (>= 2) evenly spaced times.
 pub fn view_data(body: &Body, motion: &Motion<f64>, samples: usize) -> ViewData {
     let samples = samples.max(2);
@@ -71,13 +83,15 @@ pub fn view_data(body: &Body, motion: &Motion<f64>, samples: usize) -> ViewData 
     let mut poses = Vec::with_capacity(samples * NSEG * POSE_FLOATS);
     let mut com = Vec::with_capacity(samples * 3);
     let mut angles = Vec::with_capacity(samples * 3);
-    let mut near = [0.0; 3];
+    let mut joint_angle_values = Vec::with_capacity(samples * NSEG * 3);
+    let (mut near, mut near_joints) = ([0.0; 3], [[0.0; 3]; NSEG]);
     for &t in &times {
         let s = motion.sample(body, t, &mut ws);
         push_poses(body, &s, &mut k, &mut poses);
         let c = centre_of_mass(body, &k)[0];
         com.extend([c.x, c.y, c.z].map(|v| v as f32));
         near = push_root_angles(&s.joints[0].q, near, &mut angles);
+        push_joint_angles(&s.joints.map(|j| j.q), near, &mut near_joints, &mut joint_angle_values);
     }
     let mut keyframe_poses = Vec::with_capacity(motion.times.len() * NSEG * POSE_FLOATS);
     for &t in &motion.times {
@@ -89,6 +103,7 @@ pub fn view_data(body: &Body, motion: &Motion<f64>, samples: usize) -> ViewData 
         poses,
         com,
         root_angles: angles,
+        joint_angles: joint_angle_values,
         shapes: shapes(body),
         keyframe_times: motion.times.clone(),
         keyframe_poses,
@@ -117,11 +132,13 @@ pub fn capture_view(body: &Body, c: &Capture, keyframes: &[usize], max_frames: u
     let mut poses = Vec::with_capacity(frames.len() * NSEG * POSE_FLOATS);
     let mut com = Vec::with_capacity(frames.len() * 3);
     let mut angles = Vec::with_capacity(frames.len() * 3);
-    let mut near = [0.0; 3];
+    let mut joint_angle_values = Vec::with_capacity(frames.len() * NSEG * 3);
+    let (mut near, mut near_joints) = ([0.0; 3], [[0.0; 3]; NSEG]);
     for &f in &frames {
         push_poses(body, &pose(f), &mut k, &mut poses);
         com.extend([c.com[f].x, c.com[f].y, c.com[f].z].map(|v| v as f32));
         near = push_root_angles(&c.poses[f][0], near, &mut angles);
+        push_joint_angles(&c.poses[f], near, &mut near_joints, &mut joint_angle_values);
     }
     let shown: Vec<usize> = keyframes.iter().copied().filter(|&f| f >= first && f < n).collect();
     let mut keyframe_poses = Vec::with_capacity(shown.len() * NSEG * POSE_FLOATS);
@@ -133,6 +150,7 @@ pub fn capture_view(body: &Body, c: &Capture, keyframes: &[usize], max_frames: u
         poses,
         com,
         root_angles: angles,
+        joint_angles: joint_angle_values,
         shapes: shapes(body),
         keyframe_times: shown.iter().map(|&f| time(f)).collect(),
         keyframe_poses,

@@ -85,3 +85,29 @@ fn the_root_angles_count_the_designed_turns_so_far() {
         assert!(mid.abs() > 0.2 * somersault.abs() && mid.abs() < 0.8 * somersault.abs(), "{id} half way: {mid}");
     }
 }
+
+#[test]
+fn the_joint_angles_pass_through_the_keyframes_in_the_move_files_terms() {
+    // M2's first and last keyframes are samples of the view: there every joint's angles (the curves pass through
+    // the keyframes) are the move file's, read back in the same anatomical terms.
+    let m = library_move("M2").unwrap();
+    let r = evaluate_request(r#"{"move": "M2", "samples": 21}"#).unwrap();
+    let a = &r.view.joint_angles;
+    assert_eq!(a.len(), 21 * NSEG * 3);
+    let names = salto::model::JOINT_NAMES;
+    for (sample, key) in [(0, &m.spec.keyframes[0]), (20, m.spec.keyframes.last().unwrap())] {
+        for j in 1..NSEG {
+            let want = key.joints.get(names[j]).copied().unwrap_or([0.0; 3]);
+            let got = &a[(sample * NSEG + j) * 3..][..3];
+            for k in 0..3 {
+                assert!(
+                    (f64::from(got[k]) - want[k]).abs() < 1e-3,
+                    "{} at sample {sample}: {got:?} vs {want:?}",
+                    names[j]
+                );
+            }
+        }
+        let root = &a[sample * NSEG * 3..][..3];
+        assert_eq!(root, &r.view.root_angles[sample * 3..][..3], "the root's entry is its root angles");
+    }
+}

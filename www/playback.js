@@ -2,7 +2,7 @@
 // the keyboard (space, arrows), and which motion the view shows. It owns the playback time; the page draws the
 // frame it says.
 import { $ } from "./dom.js";
-import { t } from "./i18n.js";
+import { partName, t } from "./i18n.js";
 import { allowedShows, shownViews } from "./state.js";
 
 const TIMELINE_STEPS = 1000;
@@ -26,6 +26,25 @@ export function readout(view, f) {
   };
 }
 
+// A joint's [flexion, abduction, rotation] (degrees) at the fractional sample index f of the view.
+export function jointAnglesAt(view, f, joint) {
+  const per = view.joint_angles.length / view.times.length;
+  const n = view.times.length;
+  const at = Math.max(0, Math.min(n - 1, f));
+  const lo = Math.floor(at);
+  const hi = Math.min(n - 1, lo + 1);
+  const w = at - lo;
+  return [0, 1, 2].map(
+    (k) => view.joint_angles[lo * per + 3 * joint + k] * (1 - w) + view.joint_angles[hi * per + 3 * joint + k] * w,
+  );
+}
+
+// A joint's angles in anatomical words: "left knee: flexion 35°, abduction 0°, rotation 2°".
+export function jointText(name, angles) {
+  const words = ["flexion", "abduction", "rotation"].map((a, k) => `${t(`word_${a}`)} ${angles[k].toFixed(0)}°`);
+  return `${partName(name)}: ${words.join(", ")}`;
+}
+
 // The readout in words.
 export function readoutText(r) {
   return t("readout")
@@ -42,8 +61,9 @@ export function validShow(s, which) {
 
 export class Playback {
   // onSelectKeyframe(k): a mark was clicked; onRetime(k, t): an interior mark was dragged to time t.
-  constructor({ store, onSelectKeyframe, onRetime }) {
-    Object.assign(this, { store, onSelectKeyframe, onRetime });
+  // selectedJoint(): {name, index} of the joint whose angles the readout adds, or null.
+  constructor({ store, onSelectKeyframe, onRetime, selectedJoint = () => null }) {
+    Object.assign(this, { store, onSelectKeyframe, onRetime, selectedJoint });
     this.time = 0;
     this.playing = true;
     $("play").addEventListener("click", () => this.toggle());
@@ -117,7 +137,9 @@ export class Playback {
     $("clock").textContent = `${this.time.toFixed(2)} s`;
     const v = this.view();
     const f = v ? (this.time / T) * (v.times.length - 1) : null;
-    $("readout").textContent = v?.root_angles ? readoutText(readout(v, f)) : "";
+    const joint = v?.joint_angles && this.selectedJoint();
+    const jointPart = joint ? ` · ${jointText(joint.name, jointAnglesAt(v, f, joint.index))}` : "";
+    $("readout").textContent = v?.root_angles ? readoutText(readout(v, f)) + jointPart : "";
     return f;
   }
 

@@ -19,7 +19,7 @@ const ready = init();
 // Typed arrays for the pose data, moved (not copied) to the page.
 function packView(view, transfer) {
   const out = { ...view };
-  for (const key of ["poses", "com", "root_angles", "shapes", "keyframe_poses"]) {
+  for (const key of ["poses", "com", "root_angles", "joint_angles", "shapes", "keyframe_poses"]) {
     out[key] = Float32Array.from(view[key]);
     transfer.push(out[key].buffer);
   }

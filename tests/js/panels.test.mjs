@@ -290,3 +290,12 @@ test("the clip shows offset + t, seeks only when it drifts, and rests outside it
   assert.equal(clipStep({ ...base, playing: true, current: 2 + 2 * PLAYING_DRIFT }).seek, 2);
   assert.equal(clipStep({ ...base, t: 9, playing: true, current: 3 }).play, false);
 });
+
+test("the selected joint's angles at the playhead, interpolated and in anatomical words", async () => {
+  const { jointAnglesAt, jointText } = await import("../../www/playback.js");
+  // Two samples of two segments: the second segment's knee goes from 10 to 50 degrees of flexion.
+  const view = { times: [0, 1], joint_angles: [0, 0, 0, 10, 2, -4, 0, 0, 0, 50, 2, -4] };
+  assert.deepEqual(jointAnglesAt(view, 0.5, 1), [30, 2, -4]);
+  assert.deepEqual(jointAnglesAt(view, 7, 1), [50, 2, -4], "past the end reads the landing");
+  assert.equal(jointText("knee_l", [30, 2, -4]), "left knee: flexion 30°, abduction 2°, rotation -4°");
+});
