@@ -74,9 +74,10 @@ fn a_hyperextended_knee_is_flagged_by_name() {
     assert!(r.verdict.reasons.iter().any(|s| s.starts_with("knee_l flexion")), "{:?}", r.verdict.reasons);
     assert!(!r.verdict.humanly_possible);
     // The same as data for the page to word: the joint, the axis and the excess.
-    let found = r.verdict.findings.iter().any(|f| {
-        matches!(f, Finding::JointRange { joint: "knee_l", axis: "flexion", excess, .. } if *excess >= 14.9)
-    });
+    let found =
+        r.verdict.findings.iter().any(
+            |f| matches!(f, Finding::JointRange { joint: "knee_l", axis: "flexion", excess, .. } if *excess >= 14.9),
+        );
     assert!(found && r.verdict.findings.len() == r.verdict.reasons.len(), "{:?}", r.verdict.findings);
     let other = r.joint_ranges.iter().find(|e| e.joint == "knee_r" && e.axis == "flexion").unwrap();
     assert_eq!(other.excess, 0.0, "{other:?}");

@@ -14,7 +14,7 @@ import { Playback } from "./playback.js";
 import { downloadBlob, onPlotSeek, setPlayhead } from "./plots.js";
 import { recordCanvas, videoExtension, videoType } from "./recorder.js";
 import { decodeState, defaultState, validEpsilon } from "./share.js";
-import { optimiseOnLoad, persist, Store, shownViews, startingDoc } from "./state.js";
+import { optimiseOnLoad, persist, Store, shownLabels, shownViews, startingDoc } from "./state.js";
 import { TakeoffPanel } from "./takeoff.js";
 import { LAYERS, View3D } from "./view3d.js";
 
@@ -452,6 +452,7 @@ function tick(now) {
     try {
       page.view3d.draw(main, other, f);
       placeHandle();
+      placeLabels();
       if (page.firstFrameMs === null) {
         page.firstFrameMs = performance.now();
         $("timing").textContent =
@@ -463,6 +464,20 @@ function tick(now) {
     }
   }
   requestAnimationFrame(tick);
+}
+
+// With two figures drawn, each carries its name (before/after, A/B, capture/keyframes) above it.
+function placeLabels() {
+  const points = page.view3d.labelPoints;
+  const names = points && shownLabels(store.get("show"));
+  for (const k of [0, 1]) {
+    const el = $(`figure-label-${k}`);
+    const at = names && page.view3d.screenOf(points[k]);
+    el.hidden = !at || at.depth <= 0 || at.depth >= 1;
+    if (el.hidden) continue;
+    el.textContent = t(names[k]);
+    Object.assign(el.style, { left: `${at.x}px`, top: `${Math.max(at.y, 16)}px` });
+  }
 }
 
 // The ring sits on the selected joint (the proximal joint of the segment it moves) while the Design tab is open.
@@ -581,6 +596,11 @@ async function main() {
     store,
     onSelectKeyframe: (k) => page.panels.design?.select(k),
     onRetime: (_k, time) => page.panels.design?.setTime(time),
+    selectedJoint: () => {
+      const name = page.panels.design?.joint;
+      const index = page.joints?.indexOf(name) ?? -1;
+      return name && name !== "root" && index > 0 ? { name, index } : null;
+    },
   });
   onPlotSeek((time) => {
     page.playback.pause();

@@ -114,6 +114,17 @@ export function allowedShows(s) {
 }
 
 // The view data on show and the one drawn beside it (the interpolation side by side, body B, or null).
+// Words (i18n keys) naming the two figures of a show that draws two, in shownViews's order; null for one figure.
+export function shownLabels(show) {
+  return (
+    {
+      capture: ["label_capture", "label_keyframes"],
+      compare: ["body_a", "body_b_short"],
+      both: ["optimised", "interpolated"],
+    }[show] ?? null
+  );
+}
+
 export function shownViews(s) {
   const optimised = s.live ?? s.after?.view;
   switch (s.show) {

@@ -9,6 +9,7 @@ let ROT = 0;
 let SHAPE = 0;
 const PRESETS = { side: [0, 0.12], front: [Math.PI / 2, 0.12], top: [0, 1.5] };
 const SIDE_BY_SIDE = 1.2; // m between the two athletes shown side by side
+const LABEL_RISE = 1.2; // m above a figure's centre of mass where its label sits
 // Camera distance (m) while it follows the athlete: a standing athlete fills about half the view's height (the
 // vertical field of view is the renderer's 0.75 rad), a tucked one more than a third.
 const FOLLOW_DISTANCE = 4;
@@ -67,6 +68,16 @@ function rotate(q, v) {
     b + w * t[1] + (z * t[0] - x * t[2]),
     c + w * t[2] + (x * t[1] - y * t[0]),
   ];
+}
+
+// Points x 3 moved across the ground by [dx, dz].
+function shiftedPoints(points, [dx, dz]) {
+  const out = Float32Array.from(points);
+  for (let i = 0; i < out.length; i += 3) {
+    out[i] += dx;
+    out[i + 2] += dz;
+  }
+  return out;
 }
 
 function shifted(poses, [dx, dz]) {
@@ -245,16 +256,29 @@ export class View3D {
         right.map((v) => -v),
       );
       this.drawn = { poses: shown, shapes: main.shapes };
+      // Where each figure's label goes: above its centre of mass, shifted as the figure is.
+      const above = (c, [dx, dz]) => [c[0] + dx, c[1] + LABEL_RISE, c[2] + dz];
+      this.labelPoints = [
+        above(
+          comAt(main, f),
+          right.map((v) => -v),
+        ),
+        above(comAt(other, fb), right),
+      ];
       this.r.set_athlete(0, main.shapes, shown);
       this.r.set_athlete(1, other.shapes, shifted(poseAt(other, fb), right));
       this.r.set_ghosts(new Float32Array(0));
     } else {
       this.drawn = { poses: a, shapes: main.shapes };
+      this.labelPoints = null;
+      this.pathShift = null;
       this.r.set_athlete(0, main.shapes, a);
       this.r.clear_athlete(1);
       this.r.set_ghosts(this.layers.ghosts ? main.keyframe_poses : new Float32Array(0));
     }
-    this.r.set_path(this.layers.path ? main.com : new Float32Array(0));
+    // The path goes with the main figure: shifted with it when two are drawn.
+    const path = this.pathShift ? shiftedPoints(main.com, this.pathShift) : main.com;
+    this.r.set_path(this.layers.path ? path : new Float32Array(0));
     const [tx, ty, tz] = this.target;
     this.r.set_camera(this.yaw, this.pitch, this.distance, tx, ty, tz);
     this.r.render();

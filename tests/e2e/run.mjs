@@ -387,6 +387,18 @@ async function runBrowser(label, flags, full) {
       assert.ok(Math.abs(ratios.shoulder_r.force - 1) < 0.1, `shoulder force ratio ${ratios.shoulder_r.force}`);
       await page.waitForTimeout(200);
       await page.locator("#canvas-box").screenshot({ path: `${OUT}/${label}-bodies-a-b.png` });
+      // Each figure says which it is, above it, the two apart.
+      const labels = await page.$$eval(".figure-label", (els) =>
+        els.map((e) => ({ text: e.textContent, hidden: e.hidden, x: e.getBoundingClientRect().x })),
+      );
+      assert.deepEqual(
+        labels.map((l) => [l.text, l.hidden]),
+        [
+          ["A", false],
+          ["B", false],
+        ],
+      );
+      assert.ok(Math.abs(labels[0].x - labels[1].x) > 20, JSON.stringify(labels));
       await page.click('#tabs button[data-tab="body"]');
       await page.click("#compare-clear");
       await page.waitForFunction(() => !salto.compareReport("before") && salto.show() !== "compare");
@@ -462,6 +474,11 @@ async function runBrowser(label, flags, full) {
         await page.keyboard.press("Control+z");
         await page.waitForFunction((o) => salto.report("before").objective === o, edited.o);
         assert.match(await page.$eval("#move", (el) => el.selectedOptions[0].textContent), /^M2 \(edited\)$/);
+        // The readout names the selected joint's angles at the playhead: at keyframe 3, the knee's 20 degrees.
+        await page.evaluate(() => salto.seek(salto.spec().keyframes[2].t));
+        await page.waitForFunction(() =>
+          /· right knee: flexion 20°, abduction 0°, rotation 0°$/.test(document.getElementById("readout").textContent),
+        );
         await page.fill("#design-name", "knee test");
         await page.click("#design-save");
         assert.ok(
