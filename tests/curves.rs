@@ -136,3 +136,26 @@ fn bad_keyframes_are_refused_with_a_reason() {
     assert!(number("are ") > number("at most "), "{e}");
     assert!(fit_curve(&[0.0, 1.0], &[q, exp_rv(&Vec3::new(MAX_KEYFRAME_STEP - 1e-6, 0.0, 0.0))]).is_ok());
 }
+
+#[test]
+fn a_fit_started_from_a_nearby_curve_is_the_same_curve() {
+    use salto::curve::fit_curve_near;
+    use salto::math::rotation_angle_between;
+    // M7's right shoulder through its keyframes, then retimed a little: fitted from scratch and from the first
+    // fit, the two curves pass through the keys and agree control point by control point.
+    let m = salto::motion::library_move("M7").unwrap();
+    let keys: Vec<_> = m.keys.iter().map(|k| k[12]).collect();
+    let first = salto::curve::fit_curve(&m.times, &keys).unwrap();
+    let mut times = m.times.clone();
+    times[3] += 0.01;
+    times[7] -= 0.02;
+    let fresh = salto::curve::fit_curve(&times, &keys).unwrap();
+    let warm = fit_curve_near(&times, &keys, Some(&first)).unwrap();
+    for (a, b) in fresh.controls().iter().zip(warm.controls()) {
+        assert!(rotation_angle_between(a, b) < 1e-9, "{a:?} {b:?}");
+    }
+    // A start with another number of control points is not used.
+    let short = salto::curve::fit_curve(&m.times[..4], &keys[..4]).unwrap();
+    let cold = fit_curve_near(&times, &keys, Some(&short)).unwrap();
+    assert!(rotation_angle_between(&cold.controls()[5], &fresh.controls()[5]) < 1e-9);
+}

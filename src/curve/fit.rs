@@ -84,6 +84,17 @@ pub fn align_signs(keys: &[Quat<f64>]) -> Vec<Quat<f64>> {
 
 /// Fits a curve through the keyframe quaternions `keys` at `times`.
 pub fn fit_curve(times: &[f64], keys: &[Quat<f64>]) -> Result<QuatCurve<f64>, FitError> {
+    fit_curve_near(times, keys, None)
+}
+
+/// [`fit_curve`], starting Newton's method from `near` (a curve through the same keys at nearby times) where it
+/// has the same number of control points: refitting after a small retiming then takes a step or two instead of
+/// several. The curve found is the same to the fit's tolerance.
+pub fn fit_curve_near(
+    times: &[f64],
+    keys: &[Quat<f64>],
+    near: Option<&QuatCurve<f64>>,
+) -> Result<QuatCurve<f64>, FitError> {
     check_times(times)?;
     if keys.len() != times.len() {
         return Err(FitError::BadTimes(format!("{} keyframe times for {} rotations", times.len(), keys.len())));
@@ -106,8 +117,18 @@ pub fn fit_curve(times: &[f64], keys: &[Quat<f64>]) -> Result<QuatCurve<f64>, Fi
     // the solution wraps around at half a turn).
     let dim = 3 * (n + 2);
     let mut x = DVector::<f64>::zeros(dim);
-    for (i, w) in base.windows(2).enumerate() {
-        x.fixed_rows_mut::<3>(3 * (i + 1)).copy_from(&log_rv(&(w[0].conjugate() * w[1])));
+    match near.filter(|c| c.controls().len() == n + 2) {
+        Some(c) => {
+            x.fixed_rows_mut::<3>(0).copy_from(&log_rv(&(base[0].conjugate() * c.controls()[0])));
+            for i in 1..n + 2 {
+                x.fixed_rows_mut::<3>(3 * i).copy_from(&c.increments()[i - 1]);
+            }
+        }
+        None => {
+            for (i, w) in base.windows(2).enumerate() {
+                x.fixed_rows_mut::<3>(3 * (i + 1)).copy_from(&log_rv(&(w[0].conjugate() * w[1])));
+            }
+        }
     }
     let curve_of = |x: &DVector<f64>| {
         let first = base[0] * exp_rv(&x.fixed_rows::<3>(0).into_owned());

@@ -8,7 +8,7 @@ use std::sync::Arc;
 
 use super::com_path::ComPath;
 use super::move_file::Move;
-use crate::curve::{fit_curve, Knots, QuatCurve};
+use crate::curve::{fit_curve_near, Knots, QuatCurve};
 use crate::dynamics::{rest_pass, JointState, MotionSample, Workspace};
 use crate::math::{Quat, Real};
 use crate::model::{Body, JOINT_NAMES, NSEG};
@@ -89,10 +89,16 @@ impl<T: Real> Motion<T> {
 impl Motion<f64> {
     /// The keyframe interpolation of a move: every joint's curve fitted through its keyframes.
     pub fn interpolate(m: &Move, body: &Body<f64>) -> Result<Self, String> {
+        Self::interpolate_near(m, body, None)
+    }
+
+    /// [`Motion::interpolate`], each joint's curve fitted from `near`'s (the same move at nearby keyframe times):
+    /// the same motion, found in fewer Newton steps.
+    pub fn interpolate_near(m: &Move, body: &Body<f64>, near: Option<&Motion<f64>>) -> Result<Self, String> {
         let mut curves = Vec::with_capacity(NSEG);
         for i in 0..NSEG {
             let keys: Vec<Quat<f64>> = m.keys.iter().map(|k| k[i]).collect();
-            let curve = fit_curve(&m.times, &keys)
+            let curve = fit_curve_near(&m.times, &keys, near.map(|n| &n.curves[i]))
                 .map_err(|e| format!("move '{}', joint '{}': {e}", m.id(), JOINT_NAMES[i]))?;
             curves.push(curve);
         }

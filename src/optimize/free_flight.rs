@@ -23,6 +23,10 @@ use crate::motion::{Motion, Move};
 /// Integration steps per second of flight (classic fourth-order Runge-Kutta on the root's quaternion). At 500 the
 /// landing orientation of M1-M7 moves by less than 1e-8 rad when the rate is doubled.
 pub const STEPS_PER_SECOND: f64 = 500.0;
+/// Integration steps per second of the flights the fit of the take-off momentum and keyframe times evaluates: the
+/// misses it sees differ from those at [`STEPS_PER_SECOND`] by at most 3e-5 rad (0.002 degrees) on M1-M7 and the
+/// dive at their mean momentum, far below the degrees it fits. The landing's Newton steps and the motion returned use the full rate.
+pub const FIT_STEPS_PER_SECOND: f64 = 100.0;
 /// Shooting stops when the landing orientation is this close to the target (rad) ...
 pub const LANDING_TOLERANCE: f64 = 1e-8;
 /// ... or after this many Newton steps.
@@ -67,9 +71,14 @@ pub struct Shot {
 
 /// Times from 0 to the flight time in steps of at most 1 / [`STEPS_PER_SECOND`], every keyframe time among them.
 pub fn flight_times(keyframe_times: &[f64]) -> Vec<f64> {
+    flight_times_at(keyframe_times, STEPS_PER_SECOND)
+}
+
+/// [`flight_times`] at `rate` steps per second.
+fn flight_times_at(keyframe_times: &[f64], rate: f64) -> Vec<f64> {
     let mut out = vec![keyframe_times[0]];
     for w in keyframe_times.windows(2) {
-        let n = ((w[1] - w[0]) * STEPS_PER_SECOND).ceil().max(1.0) as usize;
+        let n = ((w[1] - w[0]) * rate).ceil().max(1.0) as usize;
         out.extend((1..n).map(|k| w[0] + (w[1] - w[0]) * k as f64 / n as f64));
         out.push(w[1]);
     }
@@ -140,7 +149,9 @@ pub fn mean_momentum(body: &Body<f64>, motion: &Motion<f64>) -> Vec3<f64> {
 pub fn twisting_start(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]], h0: Vec3<f64>) -> Vec3<f64> {
     let q0 = motion.joint_states(motion.times[0])[0].q;
     let long_axis = rotation_matrix(&q0) * Vec3::y();
-    let cost = |h: &Vec3<f64>| weighted_misses(&keyframe_misses(body, motion, design, h)).norm_squared();
+    let cost = |h: &Vec3<f64>| {
+        weighted_misses(&keyframe_misses_at(body, motion, design, h, FIT_STEPS_PER_SECOND)).norm_squared()
+    };
     let n = TWIST_SCAN_STEPS as i32;
     (-n..=n)
         .map(|k| h0 + long_axis * (k as f64 * TWIST_SCAN_STEP * h0.norm()))
@@ -160,7 +171,18 @@ pub fn design_angles(m: &Move) -> Vec<[f64; 3]> {
 /// followed continuously from take-off, so a twist short by a whole turn misses by a whole turn even where the
 /// orientation itself would match.
 pub fn keyframe_misses(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]], h: &Vec3<f64>) -> Vec<Vec3<f64>> {
-    let times = flight_times(&motion.times);
+    keyframe_misses_at(body, motion, design, h, STEPS_PER_SECOND)
+}
+
+/// [`keyframe_misses`] with the flight integrated at `rate` steps per second.
+pub fn keyframe_misses_at(
+    body: &Body<f64>,
+    motion: &Motion<f64>,
+    design: &[[f64; 3]],
+    h: &Vec3<f64>,
+    rate: f64,
+) -> Vec<Vec3<f64>> {
+    let times = flight_times_at(&motion.times, rate);
     let q0 = motion.joint_states(times[0])[0].q;
     let qs = orientations(body, motion, &times, q0, h);
     let mut angles = root_angles(&q0, design[0]);

@@ -6,11 +6,13 @@
 //! take-off is raised or lowered until the take-off pose stands on its surface (the bed, or the platform), and the
 //! flight lasts until the landing pose reaches its surface (the keyframe times scaled to fit).
 
+use std::cell::RefCell;
+
 use nalgebra::DVector;
 
 use super::free_flight::{
-    design_angles, fly, free_motion, keyframe_misses, land, mean_momentum, twisting_start, weighted_misses,
-    JACOBIAN_STEP,
+    design_angles, fly, free_motion, keyframe_misses, keyframe_misses_at, land, mean_momentum, twisting_start,
+    weighted_misses, FIT_STEPS_PER_SECOND, JACOBIAN_STEP,
 };
 use super::least_squares::{levenberg_marquardt, FitEnd};
 use super::sqp::{Options, Progress, Status};
@@ -48,6 +50,9 @@ fn range_excursions(motion: &Motion<f64>) -> impl Iterator<Item = f64> + '_ {
         out
     })
 }
+
+/// The joints' motion at some keyframe times and its range excursions.
+type Retimed = (Motion<f64>, Vec<f64>);
 
 /// Difference step of a keyframe time (s).
 const TIME_STEP: f64 = 1e-5;
@@ -115,12 +120,23 @@ fn scaled(m: &Move, flight_time: f64) -> Move {
 /// The move with its keyframes at `times`, its joints' curves refitted and its take-off raised by `lift`; `None`
 /// where the times break the move's rules (order, the minimum gap) or a curve cannot be fitted.
 fn retimed(m: &Move, body: &Body<f64>, times: &[f64], lift: f64) -> Option<Motion<f64>> {
+    retimed_near(m, body, times, lift, None)
+}
+
+/// [`retimed`], the curves fitted from `near`'s (the same move at nearby times).
+fn retimed_near(
+    m: &Move,
+    body: &Body<f64>,
+    times: &[f64],
+    lift: f64,
+    near: Option<&Motion<f64>>,
+) -> Option<Motion<f64>> {
     if times.windows(2).any(|w| w[1] - w[0] < MIN_KEYFRAME_GAP) {
         return None;
     }
     let mut moved = m.clone();
     moved.times = times.to_vec();
-    let mut motion = Motion::interpolate(&moved, body).ok()?;
+    let mut motion = Motion::interpolate_near(&moved, body, near).ok()?;
     motion.com_path.s0.y += lift;
     Some(motion)
 }
@@ -159,11 +175,24 @@ pub fn solve_physical(
     x0.as_mut_slice()[3..].copy_from_slice(&m.times[1..n - 1]);
     let mut steps = vec![JACOBIAN_STEP; 3];
     steps.resize(x0.len(), TIME_STEP);
-    let range_len = range_excursions(&joints0).count();
+    // The joints' curves and range excursions of the last times asked for: the momentum's Jacobian columns and
+    // the trial steps that keep the times reuse them instead of refitting the curves (as costly as a flight).
+    let last_retimed: RefCell<Option<(Vec<f64>, Option<Retimed>)>> = RefCell::new(None);
     let residual = |x: &DVector<f64>| {
-        let motion = retimed(m, body, &times_of(m, x), lift)?;
-        let misses = weighted_misses(&keyframe_misses(body, &motion, &design, &Vec3::new(x[0], x[1], x[2])));
-        Some(DVector::from_iterator(misses.len() + range_len, misses.iter().copied().chain(range_excursions(&motion))))
+        let times = times_of(m, x);
+        let mut memo = last_retimed.borrow_mut();
+        if memo.as_ref().is_none_or(|(t, _)| *t != times) {
+            let near = memo.as_ref().and_then(|(_, f)| f.as_ref()).map(|(motion, _)| motion).unwrap_or(&joints0);
+            let fitted = retimed_near(m, body, &times, lift, Some(near)).map(|motion| {
+                let range: Vec<f64> = range_excursions(&motion).collect();
+                (motion, range)
+            });
+            *memo = Some((times, fitted));
+        }
+        let (motion, range) = memo.as_ref().and_then(|(_, f)| f.as_ref())?;
+        let h = Vec3::new(x[0], x[1], x[2]);
+        let misses = weighted_misses(&keyframe_misses_at(body, motion, &design, &h, FIT_STEPS_PER_SECOND));
+        Some(DVector::from_iterator(misses.len() + range.len(), misses.iter().chain(range).copied()))
     };
     let stopper = options.stopper(started + options.time_budget);
     let mut report = |iteration: usize, objective: f64, x: &DVector<f64>| {
