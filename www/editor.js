@@ -17,6 +17,31 @@ const JOINT_RANGE = [-180, 180];
 
 const clone = (x) => structuredClone(x);
 
+// The joint on the other side ("hip_l" -> "hip_r"), or null for a joint on the midline.
+export function mirrorJoint(joint) {
+  const m = /^(.*)_([lr])$/.exec(joint);
+  return m ? `${m[1]}_${m[2] === "l" ? "r" : "l"}` : null;
+}
+
+// The spec with keyframe k's joint angles set ({axis index: degrees}); with `both`, the other side's joint too.
+// Both sides share the anatomical senses (flexion, abduction away from the body, internal rotation), so the
+// mirror image is the same angles.
+export function withAngles(spec, k, joint, values, both = false) {
+  const out = clone(spec);
+  const key = out.keyframes[k];
+  const joints = [joint, ...(both && mirrorJoint(joint) ? [mirrorJoint(joint)] : [])];
+  for (const [a, value] of Object.entries(values)) {
+    if (joint === "root") key.root[ROOT_LABELS[a]] = value;
+    else
+      for (const j of joints) {
+        const v = key.joints[j] ?? [0, 0, 0];
+        v[a] = value;
+        key.joints[j] = v;
+      }
+  }
+  return out;
+}
+
 const DEGREES_PER_PX = 0.5; // the 3-D drag handle's gain
 // A gesture on an angle (a slider drag, a held arrow key, typing) ends this long after its last change: the whole
 // gesture is one undo step.
@@ -178,16 +203,7 @@ export class Editor {
   // Several angles of the selected joint at once ({index: degrees}), as one submission.
   setAngles(values) {
     if (!Object.values(values).every(Number.isFinite)) return this.problem(t("angle_number"));
-    const spec = clone(this.pending?.spec ?? this.getSpec());
-    const key = spec.keyframes[this.k];
-    for (const [a, value] of Object.entries(values)) {
-      if (this.joint === "root") key.root[ROOT_LABELS[a]] = value;
-      else {
-        const v = key.joints[this.joint] ?? [0, 0, 0];
-        v[a] = value;
-        key.joints[this.joint] = v;
-      }
-    }
+    const spec = withAngles(this.pending?.spec ?? this.getSpec(), this.k, this.joint, values, $("symmetric").checked);
     this.submit(spec, null);
   }
 

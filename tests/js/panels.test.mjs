@@ -299,3 +299,17 @@ test("the selected joint's angles at the playhead, interpolated and in anatomica
   assert.deepEqual(jointAnglesAt(view, 7, 1), [50, 2, -4], "past the end reads the landing");
   assert.equal(jointText("knee_l", [30, 2, -4]), "left knee: flexion 30°, abduction 2°, rotation -4°");
 });
+
+test("an edit with both sides alike sets the other side's joint to the same angles, and only a sided joint", async () => {
+  const { mirrorJoint, withAngles } = await import("../../www/editor.js");
+  assert.equal(mirrorJoint("hip_l"), "hip_r");
+  assert.equal(mirrorJoint("shoulder_r"), "shoulder_l");
+  assert.equal(mirrorJoint("neck"), null);
+  const spec = { keyframes: [{ t: 0, root: { somersault: 0, tilt: 0, twist: 0 }, joints: { hip_l: [10, 0, 0] } }] };
+  const both = withAngles(spec, 0, "hip_l", { 0: 45, 1: 5 }, true);
+  assert.deepEqual(both.keyframes[0].joints, { hip_l: [45, 5, 0], hip_r: [45, 5, 0] });
+  const one = withAngles(spec, 0, "hip_l", { 0: 45 }, false);
+  assert.deepEqual(one.keyframes[0].joints, { hip_l: [45, 0, 0] });
+  assert.deepEqual(spec.keyframes[0].joints, { hip_l: [10, 0, 0] }, "the design in use is not changed");
+  assert.equal(withAngles(spec, 0, "root", { 0: 90 }, true).keyframes[0].root.somersault, 90);
+});
