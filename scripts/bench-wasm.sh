@@ -6,6 +6,7 @@ cd "$(dirname "$0")/.."
 cargo build --release --bin salto
 echo "== native (salto table1)"
 target/release/salto table1 2>/dev/null | grep -E '^\| M'
+target/release/salto table1 --model physical 2>/dev/null | grep -E '^\| M'
 echo "== wasm in a dedicated worker"
 CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
 CHROMEDRIVER="$(command -v chromedriver)" \
