@@ -84,6 +84,17 @@ fn a_double_somersault_with_a_rudolph_keeps_its_skill() {
     if r.report.status != "converged" {
         assert_eq!(r.report.status, "infeasible", "stationary but not landed");
     }
+    // M7 never keyframes the lumbar joint: the physical model turns the root and retimes the keyframes, so that
+    // joint stays at rest through the whole flight (no wiggle for a coach to read as technique).
+    let still = |j: usize| m.keys.iter().all(|k| salto::math::rotation_angle_between(&k[j], &m.keys[0][j]) < 1e-12);
+    let unkeyed: Vec<usize> = (1..salto::model::NSEG).filter(|&j| still(j)).collect();
+    assert_eq!(unkeyed, [1], "the lumbar joint alone is never keyframed");
+    let t_end = r.after.flight_time();
+    for k in 0..=200 {
+        let lumbar = r.after.joint_states(t_end * k as f64 / 200.0)[1];
+        let moved = salto::math::rotation_angle_between(&lumbar.q, &m.keys[0][1]);
+        assert!(moved < 1e-9 && lumbar.omega.norm() < 1e-9, "the lumbar joint moves {moved} rad at sample {k}");
+    }
 }
 
 #[test]
