@@ -13,7 +13,7 @@ use crate::finite::ensure_finite;
 use crate::math::{rotation_angle_between, Vec3};
 use crate::model::capacity::{joint_capacity, AXES, STRENGTH_REFERENCE_MASS};
 use crate::model::{Body, JOINT_NAMES, NSEG};
-use crate::motion::angles::{joint_angles, root_angles, signs};
+use crate::motion::angles::{anatomical_moment, joint_angles, root_angles};
 use crate::motion::contact::{lowest_point, surfaces};
 use crate::motion::{Motion, Move};
 use crate::objective::evaluate;
@@ -290,15 +290,14 @@ pub fn check_motion(body: &Body, m: &Move, motion: &Motion<f64>) -> Result<Physi
         }
         for j in 1..NSEG {
             let cap = joint_capacity(j).expect("every joint has an envelope");
-            let sign = signs(j);
             let mv = ws.joint_wrench(j).moment;
             // Components about the flexion (x), abduction (z) and rotation (y) axes, signed as the angles.
-            let along = [sign[0] * mv.x, sign[1] * mv.z, sign[2] * mv.y];
+            let along = anatomical_moment(j, &mv);
             let entry = &mut moments[j - 1];
             entry.peak = entry.peak.max(mv.norm());
             for a in 0..3 {
                 let side = usize::from(along[a] > 0.0);
-                let limit = cap.strength[a][side] * mass_scale;
+                let limit = cap.limit(a, along[a], mass_scale);
                 let ratio = along[a].abs() / limit;
                 if ratio > entry.ratio {
                     entry.axis = AXES[a];

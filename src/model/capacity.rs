@@ -59,6 +59,14 @@ const NECK: JointCapacity = JointCapacity {
 };
 
 /// The envelope of the joint that moves segment `i`; `None` for the root, which is not a joint of the body.
+impl JointCapacity {
+    /// The strength (N m) of axis `a` for a moment component `along` (towards the positive side when > 0), for a
+    /// body of `mass_scale` times the reference mass.
+    pub fn limit(&self, a: usize, along: f64, mass_scale: f64) -> f64 {
+        self.strength[a][usize::from(along > 0.0)] * mass_scale
+    }
+}
+
 pub fn joint_capacity(i: usize) -> Option<&'static JointCapacity> {
     use seg::*;
     const TABLE: [Option<&JointCapacity>; NSEG] = {

@@ -13,8 +13,14 @@
 //! seen from above), composed as q = Rx(somersault) Rz(-tilt) Ry(twist): the somersault about the world's lateral
 //! axis, the twist about the body's long axis (Yeadon's somersault-tilt-twist angles).
 
-use crate::math::{axis_rotation, rotation_matrix, Quat};
+use crate::math::{axis_rotation, rotation_matrix, Quat, Vec3};
 use crate::model::segments::seg;
+
+/// A joint moment (the joint's own axes) as its components towards positive flexion, abduction and rotation.
+pub fn anatomical_moment(joint: usize, moment: &Vec3<f64>) -> [f64; 3] {
+    let sign = signs(joint);
+    [sign[0] * moment.x, sign[1] * moment.z, sign[2] * moment.y]
+}
 
 /// Signs turning anatomical angles into rotations about the segment's x, z, y axes (also the signs that turn a
 /// joint moment's x, z, y components into moments towards positive flexion, abduction, rotation).

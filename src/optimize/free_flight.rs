@@ -122,7 +122,12 @@ fn orientations(body: &Body<f64>, motion: &Motion<f64>, times: &[f64], q0: Quat<
 
 /// The flight from `q0` with angular momentum `h`.
 pub fn fly(body: &Body<f64>, motion: &Motion<f64>, q0: Quat<f64>, h: Vec3<f64>) -> Flight {
-    let times = flight_times(&motion.times);
+    fly_at(body, motion, q0, h, STEPS_PER_SECOND)
+}
+
+/// [`fly`] at `rate` Runge-Kutta steps per second.
+pub fn fly_at(body: &Body<f64>, motion: &Motion<f64>, q0: Quat<f64>, h: Vec3<f64>, rate: f64) -> Flight {
+    let times = flight_times_at(&motion.times, rate);
     let orientations = orientations(body, motion, &times, q0, &h);
     Flight { times, orientations, momentum: h }
 }
@@ -182,13 +187,16 @@ pub fn keyframe_misses_at(
     h: &Vec3<f64>,
     rate: f64,
 ) -> Vec<Vec3<f64>> {
-    let times = flight_times_at(&motion.times, rate);
-    let q0 = motion.joint_states(times[0])[0].q;
-    let qs = orientations(body, motion, &times, q0, h);
-    let mut angles = root_angles(&q0, design[0]);
+    let q0 = motion.joint_states(motion.times[0])[0].q;
+    flight_misses(motion, design, &fly_at(body, motion, q0, *h, rate))
+}
+
+/// [`keyframe_misses`] of a flight of `motion` already flown.
+pub fn flight_misses(motion: &Motion<f64>, design: &[[f64; 3]], flight: &Flight) -> Vec<Vec3<f64>> {
+    let mut angles = root_angles(&flight.orientations[0], design[0]);
     let mut next = 1;
     let mut out = Vec::with_capacity(design.len() - 1);
-    for (t, q) in times.iter().zip(&qs).skip(1) {
+    for (t, q) in flight.times.iter().zip(&flight.orientations).skip(1) {
         angles = root_angles(q, angles);
         if next < design.len() && *t == motion.times[next] {
             out.push(Vec3::from_fn(|i, _| (angles[i] - design[next][i]).to_radians()));
