@@ -14,7 +14,7 @@ const LABEL_RISE = 1.2; // m above a figure's centre of mass where its label sit
 // vertical field of view is the renderer's 0.75 rad), a tucked one more than a third.
 const FOLLOW_DISTANCE = 4;
 // What the view draws besides the athlete, and whether the camera follows it; the page's toggles start so.
-export const LAYERS = { follow: true, ghosts: false, path: true, floor: true };
+export const LAYERS = { follow: true, ghosts: false, path: true, floor: true, mass: false };
 const CLICK_SLOP = 4; // px a press may move and still count as a click
 const PICK_RADIUS = 40; // px from a segment's centre within which a click picks it
 const KEY_TURN = 0.1; // rad of orbit per arrow key press on the view
@@ -109,6 +109,8 @@ export class View3D {
     this.frames = 0;
     this.drawMs = 0;
     this.layers = { ...LAYERS };
+    this.r.set_surroundings(this.layers.floor);
+    this.r.set_mass_view(this.layers.mass);
     this.listen();
     new ResizeObserver(() => this.fit()).observe(canvas);
     this.fit();
@@ -210,11 +212,12 @@ export class View3D {
     });
   }
 
-  // Turns a layer (follow, ghosts, path, floor) on or off. Following starts close to the athlete.
+  // Turns a layer (follow, ghosts, path, floor, mass view) on or off. Following starts close to the athlete.
   setLayer(name, on) {
     this.layers[name] = on;
     if (name === "follow" && on) this.distance = FOLLOW_DISTANCE;
     this.r.set_surroundings(this.layers.floor);
+    this.r.set_mass_view(this.layers.mass);
   }
 
   // Frames the motion: close to the athlete while following it, else the whole centre-of-mass path.

@@ -35,6 +35,13 @@ const SHADOW_GROWTH: f32 = 0.06;
 const SHADOW_FADE: f32 = 0.25;
 /// Height of the surface a shadow falls on (m): the bed and the water below the platform are both at y = 0.
 const SURFACE: f32 = 0.0;
+/// The limbs drawn tapered in the figure view: thighs, shanks, upper arms, forearms (the core's tree order).
+const LIMBS: [usize; 8] = [2, 3, 5, 6, 10, 11, 12, 13];
+/// A tapered limb: two ellipsoids along its solid's long axis, each this share of the solid's length, centred this
+/// share of the semi-axis towards the joint and away from it, the proximal one wider and the distal one narrower.
+const TAPER_LENGTH: f32 = 0.62;
+const TAPER_OFFSET: f32 = 0.4;
+const TAPER_WIDTH: [f32; 2] = [1.15, 0.8];
 /// Segments by the core's tree order (`SEGMENT_NAMES`).
 const THORAX: usize = 8;
 /// The trunk's segments whose front carries the chest panel: abdomen and thorax.
@@ -99,6 +106,9 @@ pub struct Scene {
     pub environment: Environment,
     /// Whether the surroundings (bed and frame, or platform and water) and the shadows are drawn.
     pub surroundings: bool,
+    /// The mass view: each segment as the uniform ellipsoid of its mass and principal moments, as the model has it.
+    /// Otherwise the figure view: the limbs tapered from the joint, easier to read as a body.
+    pub mass_view: bool,
 }
 
 impl Default for Scene {
@@ -109,6 +119,7 @@ impl Default for Scene {
             path: Vec::new(),
             environment: Environment::Trampoline,
             surroundings: true,
+            mass_view: false,
         }
     }
 }
@@ -137,6 +148,34 @@ fn push_body(out: &mut Vec<f32>, shapes: &[f32], poses: &[f32], colour: impl Fn(
     for (i, (shape, pose)) in shapes.chunks_exact(SHAPE_FLOATS).zip(poses.chunks_exact(POSE_FLOATS)).enumerate() {
         let (centre, rotation, axes) = solid(shape, pose);
         push(out, centre, rotation, axes, colour(i));
+    }
+}
+
+/// A limb's solid drawn as two ellipsoids: wider at the joint end (towards the segment's origin), narrower at the
+/// far end, together about as long as the solid.
+fn push_tapered(out: &mut Vec<f32>, shape: &[f32], pose: &[f32], colour: [f32; 4]) {
+    let (centre, rotation, axes) = solid(shape, pose);
+    let origin = Vec3::from_slice(&pose[O..O + 3]);
+    // The long axis (the solid's y) pointing at the joint.
+    let mut along = rotation * Vec3::Y;
+    if along.dot(origin - centre) < 0.0 {
+        along = -along;
+    }
+    for (side, width) in [1.0, -1.0].into_iter().zip(TAPER_WIDTH) {
+        let at = centre + along * (side * TAPER_OFFSET * axes.y);
+        push(out, at, rotation, Vec3::new(width * axes.x, TAPER_LENGTH * axes.y, width * axes.z), colour);
+    }
+}
+
+/// The figure of one body: the limbs tapered, every other segment its solid.
+fn push_figure(out: &mut Vec<f32>, shapes: &[f32], poses: &[f32], colour: impl Fn(usize) -> [f32; 4]) {
+    for (i, (shape, pose)) in shapes.chunks_exact(SHAPE_FLOATS).zip(poses.chunks_exact(POSE_FLOATS)).enumerate() {
+        if LIMBS.contains(&i) {
+            push_tapered(out, shape, pose, colour(i));
+        } else {
+            let (centre, rotation, axes) = solid(shape, pose);
+            push(out, centre, rotation, axes, colour(i));
+        }
     }
 }
 
@@ -177,7 +216,11 @@ impl Scene {
         let mut out = Vec::new();
         for (slot, a) in self.athletes.iter().enumerate() {
             if let Some(a) = a {
-                push_body(&mut out, &a.shapes, &a.poses, |i| body_colour(slot, i));
+                if self.mass_view {
+                    push_body(&mut out, &a.shapes, &a.poses, |i| body_colour(slot, i));
+                } else {
+                    push_figure(&mut out, &a.shapes, &a.poses, |i| body_colour(slot, i));
+                }
                 push_markers(&mut out, a);
             }
         }
@@ -372,5 +415,27 @@ mod tests {
         assert!(high[13] < low[13], "and a fainter one");
         let bare = Scene { athletes: [Some(standing(0.0)), None], surroundings: false, ..Scene::default() };
         assert!(bare.translucent_spheres().is_empty() && bare.opaque_boxes().is_empty());
+    }
+
+    #[test]
+    fn the_figure_tapers_each_limb_from_its_joint_and_the_mass_view_draws_the_solids() {
+        // A thigh hanging from its hip at the origin: its solid's centre 0.2 m below, semi-axes 0.07, 0.2, 0.07.
+        let mut shapes = vec![0.0; 3 * SHAPE_FLOATS];
+        let mut poses = vec![0.0; 3 * POSE_FLOATS];
+        for i in 0..3 {
+            shapes[i * SHAPE_FLOATS..][..SHAPE_FLOATS].copy_from_slice(&[0.0, -0.2, 0.0, 0.07, 0.2, 0.07]);
+            poses[i * POSE_FLOATS + R] = 1.0;
+        }
+        let athlete = Athlete::new(&shapes, &poses).unwrap();
+        let figure = Scene { athletes: [Some(athlete.clone()), None], ..Scene::default() }.opaque_spheres();
+        // Segment 2 is a thigh: two instances after segments 0 and 1 (the markers come after the body).
+        let thigh: Vec<&[f32]> = instances(&figure).skip(2).take(2).collect();
+        let (near, far) = (thigh[0], thigh[1]);
+        assert!(near[1] > far[1], "the wide part is at the hip, above the narrow one");
+        assert!(near[7] > 0.07 && far[7] < 0.07, "wider at the joint, narrower away from it");
+        let mass = Scene { athletes: [Some(athlete), None], mass_view: true, ..Scene::default() }.opaque_spheres();
+        let solid: Vec<&[f32]> = instances(&mass).skip(2).take(1).collect();
+        assert_eq!(&solid[0][7..10], &[0.07, 0.2, 0.07], "the mass view draws the solid itself");
+        assert_eq!(instances(&mass).count() + 1, instances(&figure).count());
     }
 }

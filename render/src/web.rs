@@ -85,6 +85,11 @@ impl Renderer {
         self.scene.surroundings = shown;
     }
 
+    /// The mass view (each segment's inertia ellipsoid) or the figure view (tapered limbs).
+    pub fn set_mass_view(&mut self, on: bool) {
+        self.scene.mass_view = on;
+    }
+
     /// "trampoline" or "dive".
     pub fn set_scene(&mut self, name: &str) -> Result<(), JsError> {
         self.scene.environment = Environment::parse(name).map_err(|e| JsError::new(&e))?;
