@@ -9,7 +9,9 @@ wasm_bindgen_test_configure!(run_in_dedicated_worker);
 #[wasm_bindgen_test]
 fn optimise_every_move_in_a_worker() {
     let no_op = js_sys::Function::new_no_args("");
-    for (model, id) in ["paper", "physical"].iter().flat_map(|m| ["M1", "M2", "M3", "M4", "M5", "M6", "M7"].map(|id| (m, id))) {
+    for (model, id) in
+        ["paper", "physical"].iter().flat_map(|m| ["M1", "M2", "M3", "M4", "M5", "M6", "M7"].map(|id| (m, id)))
+    {
         let request = format!("{{\"move\": \"{id}\", \"samples\": 2, \"model\": \"{model}\"}}");
         let out = salto::web::optimize(&request, &no_op).unwrap();
         let v: serde_json::Value = serde_json::from_str(&out).unwrap();
