@@ -36,7 +36,10 @@ export function audit() {
   };
   const rgb = (c) => (c.match(/[\d.]+/g) ?? []).slice(0, 4).map(Number);
   const luminance = ([r, g, b]) => {
-    const f = (v) => ((v /= 255) <= 0.03928 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4);
+    const f = (c) => {
+      const v = c / 255;
+      return v <= 0.03928 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4;
+    };
     return 0.2126 * f(r) + 0.7152 * f(g) + 0.0722 * f(b);
   };
   // The first opaque background at or above the element.
