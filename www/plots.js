@@ -88,10 +88,15 @@ export class Plot {
       ],
       ready: [
         (u) => {
-          // The pointer's x in the plotting area, as uPlot tracks it (CSS px from the area's left edge).
-          u.over.addEventListener("click", (e) => {
-            const left = e.clientX - u.over.getBoundingClientRect().left;
-            seekHandler(u.posToVal(left, "x"));
+          // A press seeks to the time under the pointer and a drag keeps seeking (the pointer's x in the plotting
+          // area, CSS px from its left edge); uPlot's own drag-to-zoom is off on these plots.
+          const seekAt = (e) => seekHandler(u.posToVal(e.clientX - u.over.getBoundingClientRect().left, "x"));
+          u.over.addEventListener("pointerdown", (e) => {
+            u.over.setPointerCapture?.(e.pointerId);
+            seekAt(e);
+          });
+          u.over.addEventListener("pointermove", (e) => {
+            if (e.buttons & 1) seekAt(e);
           });
           u.over.style.cursor = "pointer";
         },
@@ -141,6 +146,7 @@ export class Plot {
         ],
         // Hovering shows each curve's value at the pointer's time, with the axis units in the labels.
         legend: { live: true },
+        ...(timePlots.has(this) ? { cursor: { drag: { x: false, y: false, setScale: false } } } : {}),
         hooks: this.timeHooks(),
       },
       this.data,

@@ -330,6 +330,13 @@ async function runBrowser(label, flags, full) {
         T: salto.report("after").keyframe_times_after.at(-1),
       }));
       assert.ok(!seek.playing && Math.abs(seek.time - seek.T / 2) < 0.05 * seek.T, JSON.stringify(seek));
+      // A drag keeps seeking: released at three quarters of the plot, the playhead is at three quarters of the flight.
+      await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+      await page.mouse.down();
+      await page.mouse.move(box.x + (3 * box.width) / 4, box.y + box.height / 2, { steps: 6 });
+      await page.mouse.up();
+      const dragged = await page.evaluate(() => salto.time());
+      assert.ok(Math.abs(dragged - (3 * seek.T) / 4) < 0.05 * seek.T, `dragged to ${dragged} of ${seek.T}`);
       await page.click('#tabs button[data-tab="numbers"]');
       assert.equal(await page.isVisible("#epsilon-box"), false, "epsilon belongs to the classic model only");
       await page.selectOption("#model", "classic");
