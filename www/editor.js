@@ -150,7 +150,12 @@ export class Editor {
       range.max = hi;
       range.value = num.value = Math.round(angles[a] * 1000) / 1000;
       const label = t(this.joint === "root" ? ROOT_LABELS[a] : JOINT_LABELS[a]);
-      row.querySelector("span").textContent = label;
+      // The joint's range of motion under its name: the slider stops there.
+      const limits = Object.assign(document.createElement("small"), {
+        className: "muted",
+        textContent: `${lo}° … ${hi}°`,
+      });
+      row.querySelector("span").replaceChildren(label, document.createElement("br"), limits);
       for (const input of [range, num]) input.setAttribute("aria-label", `${partName(this.joint)}: ${label}`);
     });
     $("undo").disabled = !this.undo.length;
