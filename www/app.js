@@ -421,12 +421,14 @@ function wireClip() {
     if (Number.isFinite(s) && s >= 0) page.clip.offset = s;
     showClipOffset();
   });
+  $("clip-over").addEventListener("change", () => $("stage").classList.toggle("clip-over", $("clip-over").checked));
   $("clip-back").addEventListener("click", () => nudge(-1));
   $("clip-forward").addEventListener("click", () => nudge(1));
   $("clip-close").addEventListener("click", () => {
     page.clip.close();
     $("clip-box").hidden = true;
-    $("stage").classList.remove("with-clip");
+    $("stage").classList.remove("with-clip", "clip-over");
+    $("clip-over").checked = false;
     $("clip-file").value = "";
   });
 }

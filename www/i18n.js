@@ -98,6 +98,7 @@ export const WORDS = {
     clip_frame_back: "One frame earlier",
     clip_frame_forward: "One frame later",
     clip_close: "Close the video",
+    clip_over: "Over the view",
     clip_title: "The athlete's own video beside the model",
     clip_open: "Open a video",
     clip_help:
@@ -369,6 +370,7 @@ export const WORDS = {
     clip_frame_back: "提前一帧",
     clip_frame_forward: "推后一帧",
     clip_close: "关闭视频",
+    clip_over: "叠加在视图上",
     clip_title: "模型旁的运动员本人视频",
     clip_open: "打开视频",
     clip_help:

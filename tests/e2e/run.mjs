@@ -720,6 +720,20 @@ async function runBrowser(label, flags, full) {
         );
         assert.ok(!s.paused && Math.abs(s.time - (0.2 + s.model)) < 0.25, JSON.stringify(s));
         assert.equal(await page.evaluate(() => location.hash), hash, "the share link does not carry the clip");
+        // Beside, the clip and the view sit side by side; over, the clip lies on the view.
+        const boxes = () =>
+          page.evaluate(() =>
+            ["#canvas-box", "#clip"].map((q) => document.querySelector(q).getBoundingClientRect().toJSON()),
+          );
+        const [view, beside] = await boxes();
+        assert.ok(beside.left >= view.right - 1, `beside: ${JSON.stringify([view, beside])}`);
+        await page.click("#clip-over");
+        const [view2, over] = await boxes();
+        assert.ok(
+          Math.abs(over.left - view2.left) < 2 && Math.abs(over.top - view2.top) < 2,
+          JSON.stringify([view2, over]),
+        );
+        await page.click("#clip-over");
         await page.click("#clip-close");
         await page.waitForFunction(() => !salto.clip().open);
       },
