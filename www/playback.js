@@ -11,32 +11,30 @@ const DRAG_SLOP = 3; // px a mark may move and still count as a click
 // What the motion on show has done by the fractional sample index f: somersault and twist in turns since take-off
 // (the view's root angles are followed continuously), tilt in degrees, the centre of mass's height in m.
 export function readout(view, f) {
-  const n = view.times.length;
-  const at = Math.max(0, Math.min(n - 1, f));
-  const lo = Math.floor(at);
-  const hi = Math.min(n - 1, lo + 1);
-  const w = at - lo;
-  const value = (arr, k) => arr[3 * lo + k] * (1 - w) + arr[3 * hi + k] * w;
   const a = view.root_angles;
+  const [somersault, tilt, twist] = sampleAt(a, 3, 0, view, f);
   return {
-    somersault: (value(a, 0) - a[0]) / 360,
-    twist: (value(a, 2) - a[2]) / 360,
-    tilt: value(a, 1),
-    height: value(view.com, 1),
+    somersault: (somersault - a[0]) / 360,
+    twist: (twist - a[2]) / 360,
+    tilt,
+    height: sampleAt(view.com, 3, 0, view, f)[1],
   };
+}
+
+// Three floats from offset `at` of each `per`-float sample record of `arr`, lerped at the fractional sample index
+// f of the view (clamped to its samples).
+function sampleAt(arr, per, at, view, f) {
+  const n = view.times.length;
+  const x = Math.max(0, Math.min(n - 1, f));
+  const lo = Math.floor(x);
+  const hi = Math.min(n - 1, lo + 1);
+  const w = x - lo;
+  return [0, 1, 2].map((k) => arr[lo * per + at + k] * (1 - w) + arr[hi * per + at + k] * w);
 }
 
 // A joint's [flexion, abduction, rotation] (degrees) at the fractional sample index f of the view.
 export function jointAnglesAt(view, f, joint) {
-  const per = view.joint_angles.length / view.times.length;
-  const n = view.times.length;
-  const at = Math.max(0, Math.min(n - 1, f));
-  const lo = Math.floor(at);
-  const hi = Math.min(n - 1, lo + 1);
-  const w = at - lo;
-  return [0, 1, 2].map(
-    (k) => view.joint_angles[lo * per + 3 * joint + k] * (1 - w) + view.joint_angles[hi * per + 3 * joint + k] * w,
-  );
+  return sampleAt(view.joint_angles, view.joint_angles.length / view.times.length, 3 * joint, view, f);
 }
 
 // A joint's angles in anatomical words: "left knee: flexion 35°, abduction 0°, rotation 2°".

@@ -70,19 +70,11 @@ function rotate(q, v) {
   ];
 }
 
-// Points x 3 moved across the ground by [dx, dz].
-function shiftedPoints(points, [dx, dz]) {
-  const out = Float32Array.from(points);
-  for (let i = 0; i < out.length; i += 3) {
-    out[i] += dx;
-    out[i + 2] += dz;
-  }
-  return out;
-}
-
-function shifted(poses, [dx, dz]) {
-  const out = Float32Array.from(poses);
-  for (let i = 0; i < out.length; i += POSE) {
+// Records of `stride` floats, each starting with a position, moved across the ground by [dx, dz]: segment poses
+// (stride POSE) or path points (stride 3).
+function shifted(records, [dx, dz], stride = POSE) {
+  const out = Float32Array.from(records);
+  for (let i = 0; i < out.length; i += stride) {
     out[i] += dx;
     out[i + 2] += dz;
   }
@@ -280,7 +272,7 @@ export class View3D {
       this.r.set_ghosts(this.layers.ghosts ? main.keyframe_poses : new Float32Array(0));
     }
     // The path goes with the main figure: shifted with it when two are drawn.
-    const path = this.pathShift ? shiftedPoints(main.com, this.pathShift) : main.com;
+    const path = this.pathShift ? shifted(main.com, this.pathShift, 3) : main.com;
     this.r.set_path(this.layers.path ? path : new Float32Array(0));
     const [tx, ty, tz] = this.target;
     this.r.set_camera(this.yaw, this.pitch, this.distance, tx, ty, tz);
