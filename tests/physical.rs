@@ -69,6 +69,11 @@ fn a_twisting_somersault_lands_with_its_somersault_and_twist() {
     assert!((somersault - 360.0).abs() < 1.0 && tilt.abs() < 1.0 && (twist - 540.0).abs() < 1.0, "{angles:?}");
     let check = check_motion(&body, &m, &r.after).unwrap();
     assert!(check.residual.wrench_rms_over_weight < 1e-9 && check.angular_momentum.change_percent < 1e-6);
+    // M5's keyframe curves alone bend the elbows 9 degrees past straight (straight at two keyframes, then 110
+    // degrees): the joints' stops hold them in range, and nothing else stands in the way of a human doing it.
+    let outside: Vec<_> = check.joint_ranges.iter().filter(|j| j.excess > 0.0).collect();
+    assert!(outside.is_empty(), "{outside:?}");
+    assert!(check.verdict.humanly_possible, "{:?}", check.verdict.reasons);
 }
 
 #[test]

@@ -3,6 +3,7 @@
 pub mod angles;
 pub mod com_path;
 pub mod contact;
+pub mod joint_stops;
 pub mod library;
 pub mod move_file;
 pub mod trajectory;

@@ -7,6 +7,7 @@
 use std::sync::Arc;
 
 use super::com_path::ComPath;
+use super::joint_stops::held_by_stops;
 use super::move_file::Move;
 use crate::curve::{fit_curve_near, Knots, QuatCurve};
 use crate::dynamics::{rest_pass, JointState, MotionSample, Workspace};
@@ -21,6 +22,8 @@ pub struct Motion<T: Real> {
     pub com_path: ComPath<T>,
     /// When set, the root's state comes from this rule instead of its curve.
     pub root_rule: Option<RootRule<T>>,
+    /// When set, every joint's flexion is held inside its range of motion by its end stops ([`held_by_stops`]).
+    pub stops: bool,
 }
 
 /// The root's state at time t given the other joints' states there: a free flight, whose root turns as its
@@ -63,7 +66,7 @@ impl<T: Real> Motion<T> {
     /// A motion from keyframe times and each joint's curve (`times.len() + 2` control points each).
     pub fn new(times: Vec<T>, curves: [QuatCurve<T>; NSEG], com_path: ComPath<T>) -> Self {
         let knots = Knots::from_times(&times);
-        Self { times, knots, curves, com_path, root_rule: None }
+        Self { times, knots, curves, com_path, root_rule: None, stops: false }
     }
 
     pub fn flight_time(&self) -> T {
@@ -73,6 +76,11 @@ impl<T: Real> Motion<T> {
     /// The joints' states at time t.
     pub fn joint_states(&self, t: T) -> [JointState<T>; NSEG] {
         let mut states = curve_states(&self.knots, &self.curves, t);
+        if self.stops {
+            for (j, s) in states.iter_mut().enumerate().skip(1) {
+                *s = held_by_stops(j, s);
+            }
+        }
         if let Some(rule) = &self.root_rule {
             states[0] = (rule.0)(t, &states);
         }

@@ -23,6 +23,7 @@ use crate::model::capacity::joint_capacity;
 use crate::model::{Body, NSEG};
 use crate::motion::angles::joint_angles;
 use crate::motion::contact::{lowest_point, surfaces};
+use crate::motion::trajectory::curve_states;
 use crate::motion::{Motion, Move, MIN_KEYFRAME_GAP};
 
 /// Samples per second of flight at which the joints' range of motion is held.
@@ -31,13 +32,15 @@ const RANGE_SAMPLES_PER_SECOND: f64 = 50.0;
 const RANGE_WEIGHT: f64 = 3.0;
 
 /// Each joint's excursion past its range of motion (rad, per axis, at samples of the flight), weighted
-/// [`RANGE_WEIGHT`]: the keyframe curves between retimed keyframes can overshoot a hinge past straight.
+/// [`RANGE_WEIGHT`], of the keyframe curves before the joints' stops hold them: the curves between retimed
+/// keyframes can overshoot a hinge past straight, and a fit that leaves the stops little to do moves more like the
+/// design.
 fn range_excursions(motion: &Motion<f64>) -> impl Iterator<Item = f64> + '_ {
     let t_end = motion.flight_time();
     let n = (t_end * RANGE_SAMPLES_PER_SECOND).ceil() as usize;
     let mut near = [[0.0; 3]; NSEG];
     (0..=n).flat_map(move |k| {
-        let states = motion.joint_states(t_end * k as f64 / n as f64);
+        let states = curve_states(&motion.knots, &motion.curves, t_end * k as f64 / n as f64);
         let mut out = [0.0; 3 * (NSEG - 1)];
         for j in 1..NSEG {
             near[j] = joint_angles(j, &states[j].q, near[j]);
@@ -117,7 +120,7 @@ fn scaled(m: &Move, flight_time: f64) -> Move {
     out
 }
 
-/// The move with its keyframes at `times`, its joints' curves refitted and its take-off raised by `lift`; `None`
+/// The move with its keyframes at `times`, its joints' curves refitted (their stops on) and its take-off raised by `lift`; `None`
 /// where the times break the move's rules (order, the minimum gap) or a curve cannot be fitted.
 fn retimed(m: &Move, body: &Body<f64>, times: &[f64], lift: f64) -> Option<Motion<f64>> {
     retimed_near(m, body, times, lift, None)
@@ -138,6 +141,7 @@ fn retimed_near(
     moved.times = times.to_vec();
     let mut motion = Motion::interpolate_near(&moved, body, near).ok()?;
     motion.com_path.s0.y += lift;
+    motion.stops = true;
     Some(motion)
 }
 
@@ -158,7 +162,7 @@ pub fn solve_physical(
 ) -> Result<PhysicalOutcome, String> {
     let started = (options.clock)();
     let design = design_angles(m);
-    let start = Motion::interpolate(m, body)?;
+    let start = Motion { stops: true, ..Motion::interpolate(m, body)? };
     let lift = standing_lift(body, m, &start);
     let m = &scaled(m, landing_flight_time(body, m, &start, lift));
     let Some(joints0) = retimed(m, body, &m.times, lift) else {
