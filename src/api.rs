@@ -337,6 +337,8 @@ pub struct ParamsProblem {
     pub segment: Option<String>,
     pub field: String,
     pub message: String,
+    /// The problem as data (`kind`: `not_finite`, `not_positive`, `too_large`, `inertia`, `other`).
+    pub reason: crate::model::params::ParamReason,
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -360,7 +362,12 @@ fn params_outcome(p: Result<ParameterSet, crate::model::ParamError>) -> ParamsRe
             params: None,
             total_mass: None,
             stature: None,
-            problem: Some(ParamsProblem { message: e.to_string(), segment: e.segment, field: e.field }),
+            problem: Some(ParamsProblem {
+                message: e.to_string(),
+                segment: e.segment,
+                field: e.field,
+                reason: e.reason,
+            }),
         },
     }
 }

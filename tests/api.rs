@@ -27,6 +27,15 @@ fn an_impossible_body_comes_back_as_a_problem_naming_segment_and_field() {
     assert_eq!(problem.segment.as_deref(), Some(name.as_str()));
     assert_eq!(problem.field, "mass");
     assert!(problem.message.contains("positive"));
+    // The same problem as data, for the page to word in its language.
+    assert_eq!(
+        serde_json::to_value(&problem.reason).unwrap(),
+        serde_json::json!({"kind": "not_positive", "value": -2.0})
+    );
+    p["segments"][3]["mass"] = serde_json::json!(1e9);
+    let r = params_request(&serde_json::json!({ "params": p }).to_string()).unwrap();
+    let reason = serde_json::to_value(&r.problem.unwrap().reason).unwrap();
+    assert_eq!((reason["kind"].as_str(), reason["unit"].as_str()), (Some("too_large"), Some("kg")));
 }
 
 #[test]

@@ -1,7 +1,7 @@
 // Salto's page: start-up, the top bar (move, model, Optimise, Cancel, share, language), the tabs, and the actions
 // that ask the worker for motions. The panels own their controls and redraw from the state store (state.js); all
 // physics runs in the worker (worker.js); this thread only draws and edits.
-import { BodyPanel } from "./body.js";
+import { BodyPanel, paramProblemText } from "./body.js";
 import { CapturePanel } from "./capture.js";
 import { Clip, FRAME_STEP } from "./clip.js";
 import { Core } from "./core.js";
@@ -74,10 +74,10 @@ async function load(doc) {
   store.set({ doc, capture: null, after: null, live: null, history: [] });
   const spec = doc.custom ?? (await core.call("move_spec", doc.move));
   const body = await core.call("params", doc.params ? { params: doc.params } : { preset: "paper" });
-  if (body.problem) throw new Error(`parameter set: ${body.problem.message}`);
+  if (body.problem) throw new Error(`${t("param_set")}: ${paramProblemText(body.problem)}`);
   if (doc.compare) {
     const b = await core.call("params", { params: doc.compare });
-    if (b.problem) throw new Error(`body B: ${b.problem.message}`);
+    if (b.problem) throw new Error(`${t("body_b")}: ${paramProblemText(b.problem)}`);
     doc.compare = b.params;
   }
   store.set({ spec, body, params: body.params });

@@ -2,11 +2,39 @@
 // stature and mass, and body B to compare. An impossible value is refused next to its field (the worker's check
 // names segment and field) and the last valid body stays in use.
 import { $, problem, setDisabled } from "./dom.js";
-import { partName, t } from "./i18n.js";
+import { fill, partName, t } from "./i18n.js";
 
 const FIELDS = ["mass", "inertia0", "inertia1", "inertia2", "length"];
 // Each field's words for its accessible name (the column heads are short).
 const FIELD_WORDS = ["mass_kg", "inertia_x", "inertia_y", "inertia_z", "length_m"];
+// The worker's field names as the table's input fields.
+const INPUT_OF_FIELD = {
+  "inertia[x]": "inertia0",
+  "inertia[y]": "inertia1",
+  "inertia[z]": "inertia2",
+  inertia: "inertia0",
+};
+
+// A parameter problem in the page's language, from the worker's data (`reason`); a file's structural problem
+// (its format, names, order) keeps the core's own message.
+export function paramProblemText(pr) {
+  const field = t(`param_field_${pr.field}`);
+  const where = pr.segment ? fill(t("param_where"), { segment: partName(pr.segment), field }) : field;
+  const r = pr.reason ?? { kind: "other" };
+  switch (r.kind) {
+    case "not_finite":
+      return fill(t("param_not_finite"), { where });
+    case "not_positive":
+      return fill(t("param_not_positive"), { where, value: r.value });
+    case "too_large":
+      return fill(t("param_too_large"), { where, max: r.max, unit: t(`unit_${r.unit}`), value: r.value });
+    case "inertia":
+      return fill(t("param_inertia"), { where, axis: r.axis });
+    default:
+      return pr.message;
+  }
+}
+
 const CONTROLS = ["preset-paper", "preset-thigh", "scale", "compare-thigh", "compare-copy", "compare-clear"];
 
 // The parameter set with the table's values; an empty or non-numeric field becomes a string (NaN is not JSON) so
@@ -70,14 +98,15 @@ export class BodyPanel {
 
   // Marks the field the worker's check names; the last valid body stays.
   showProblem(pr) {
-    problem("params-problem", pr.message);
+    const text = paramProblemText(pr);
+    problem("params-problem", text);
     for (const i of $("params").querySelectorAll("input")) i.classList.remove("invalid");
     const row = [...$("params").tBodies[0].rows].find((r) => r.dataset.segment === pr.segment);
-    const field = pr.field === "inertia" ? "inertia0" : pr.field;
+    const field = INPUT_OF_FIELD[pr.field] ?? pr.field;
     const input = row?.querySelector(`input[data-field="${field}"]`);
     if (input) {
       input.classList.add("invalid");
-      input.title = pr.message;
+      input.title = text;
     } else if (row) {
       for (const i of row.querySelectorAll("input")) i.classList.add("invalid");
     }

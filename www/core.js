@@ -1,5 +1,7 @@
 // The page's client of the core worker: promises per request, progress callbacks, cancel by termination, and a
 // restart (with a message) when the worker dies.
+import { t } from "./i18n.js";
+
 export class Core {
   constructor(onCrash) {
     this.onCrash = onCrash;
@@ -13,9 +15,10 @@ export class Core {
     this.worker.onmessage = (e) => this.receive(e.data);
     this.worker.onerror = (e) => {
       e.preventDefault();
-      this.restart(`the computation worker stopped: ${e.message || "unknown error"}`);
+      console.error("the computation worker stopped:", e.message);
+      this.restart(t("worker_stopped"));
     };
-    this.worker.onmessageerror = () => this.restart("the computation worker sent a message that could not be read");
+    this.worker.onmessageerror = () => this.restart(t("worker_unreadable"));
   }
 
   receive(msg) {
@@ -27,7 +30,8 @@ export class Core {
     }
     if (msg.crashed) {
       // The core trapped: its memory cannot be trusted, so the worker is replaced (rejecting this call too).
-      this.restart(msg.error);
+      console.error(msg.error);
+      this.restart(t("core_trapped"));
       return;
     }
     this.pending.delete(msg.id);

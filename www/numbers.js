@@ -1,7 +1,7 @@
 // The Numbers panel: the report before and after optimising, the physics check of the motion on show, the
 // objective per iteration and the keyframe times before and after.
 import { $, fmt } from "./dom.js";
-import { partName, t } from "./i18n.js";
+import { fill, partName, t } from "./i18n.js";
 import { Plot } from "./plots.js";
 
 // The solver's status in words: what it promises (the core's names: optimize::run::status_name).
@@ -51,7 +51,6 @@ const word = (w) => {
 };
 
 // Fills a template's {name} slots.
-const fill = (template, values) => template.replace(/\{(\w+)\}/g, (m, k) => (k in values ? String(values[k]) : m));
 
 // One finding of the physics check (the core's verdict.findings) in the page's words, every number with its unit.
 export function findingText(f) {

@@ -1,6 +1,7 @@
 // Share links: the whole page state in the URL fragment, as "#s1." + base64url(deflate-raw(JSON)).
 // Version 1 carries {move, custom, params, options, optimized, compare?}. Decoding never throws: it returns {state} or
 // {error} with a message naming the problem, so a bad link shows the message and the default state.
+import { fill, t } from "./i18n.js";
 
 export const LINK_VERSION = 1;
 const PREFIX = `#s${LINK_VERSION}.`;
@@ -31,7 +32,7 @@ function toBase64Url(bytes) {
 }
 
 function fromBase64Url(text) {
-  if (!/^[A-Za-z0-9_-]*$/.test(text)) throw new Error("the link contains characters that are not base64url");
+  if (!/^[A-Za-z0-9_-]*$/.test(text)) throw new Error(t("link_not_base64"));
   const b = atob(text.replace(/-/g, "+").replace(/_/g, "/") + "===".slice((text.length + 3) % 4));
   const bytes = new Uint8Array(b.length);
   for (let i = 0; i < b.length; i++) bytes[i] = b.charCodeAt(i);
@@ -50,7 +51,7 @@ async function pipe(bytes, stream) {
     total += value.length;
     if (total > MAX_STATE_BYTES) {
       await reader.cancel();
-      throw new TooLarge(`this link's state is larger than ${MAX_STATE_BYTES} bytes, the most a share link may carry`);
+      throw new TooLarge(fill(t("link_too_large"), { max: MAX_STATE_BYTES }));
     }
     chunks.push(value);
   }
@@ -76,22 +77,20 @@ export function validEpsilon(e) {
 }
 
 export function checkState(s) {
-  if (typeof s !== "object" || s === null || Array.isArray(s)) return "the link's state is not an object";
-  if (s.v !== LINK_VERSION) return `the link has version ${s.v}; this page reads version ${LINK_VERSION}`;
-  if (typeof s.move !== "string" || s.move.length === 0 || s.move.length > 64) return "the link names no move";
-  if (s.custom !== null && (typeof s.custom !== "object" || Array.isArray(s.custom)))
-    return "the link's custom move is not an object";
-  if (s.params !== null && (typeof s.params !== "object" || Array.isArray(s.params)))
-    return "the link's parameter set is not an object";
+  if (typeof s !== "object" || s === null || Array.isArray(s)) return t("state_not_object");
+  if (s.v !== LINK_VERSION) return fill(t("state_version"), { version: s.v, ours: LINK_VERSION });
+  if (typeof s.move !== "string" || s.move.length === 0 || s.move.length > 64) return t("state_no_move");
+  if (s.custom !== null && (typeof s.custom !== "object" || Array.isArray(s.custom))) return t("state_custom");
+  if (s.params !== null && (typeof s.params !== "object" || Array.isArray(s.params))) return t("state_params");
   const o = s.options;
-  if (typeof o !== "object" || o === null) return "the link has no options";
+  if (typeof o !== "object" || o === null) return t("state_no_options");
   if (!MODELS.includes(o.model))
-    return `the link's model must be one of ${MODELS.join(", ")}, got ${JSON.stringify(o.model)}`;
-  if (!validEpsilon(o.epsilon)) return "the link's epsilon must be a positive number";
-  if (typeof s.optimized !== "boolean") return "the link's optimised flag must be true or false";
+    return fill(t("state_model"), { models: MODELS.join(", "), got: JSON.stringify(o.model) });
+  if (!validEpsilon(o.epsilon)) return t("state_epsilon");
+  if (typeof s.optimized !== "boolean") return t("state_optimized");
   // Added within version 1 (older links lack it): a second body to compare.
   if (s.compare !== undefined && s.compare !== null && (typeof s.compare !== "object" || Array.isArray(s.compare))) {
-    return "the link's body B is not an object";
+    return t("state_body_b");
   }
   return null;
 }
@@ -100,16 +99,16 @@ export function checkState(s) {
 export async function decodeState(hash) {
   if (!hash || hash === "#") return { state: null };
   if (hash.length > MAX_LINK_CHARS) {
-    return { error: `this link has ${hash.length} characters; a share link has at most ${MAX_LINK_CHARS}` };
+    return { error: fill(t("link_too_long"), { chars: hash.length, max: MAX_LINK_CHARS }) };
   }
   const m = /^#s(\d+)\.(.*)$/s.exec(hash);
-  if (!m) return { error: "this link is not a Salto share link (it should start with #s1.)" };
+  if (!m) return { error: t("link_not_salto") };
   if (Number(m[1]) > LINK_VERSION) {
     return {
-      error: `this link was made by a newer version of Salto (link version ${m[1]}; this page reads version ${LINK_VERSION})`,
+      error: fill(t("link_newer"), { version: m[1], ours: LINK_VERSION }),
     };
   }
-  if (Number(m[1]) !== LINK_VERSION) return { error: `this link has an unknown version (${m[1]})` };
+  if (Number(m[1]) !== LINK_VERSION) return { error: fill(t("link_unknown_version"), { version: m[1] }) };
   let text;
   try {
     text = new TextDecoder("utf-8", { fatal: true }).decode(
@@ -117,13 +116,13 @@ export async function decodeState(hash) {
     );
   } catch (e) {
     if (e instanceof TooLarge) return { error: e.message };
-    return { error: `this share link is damaged or truncated (${e.message || e})` };
+    return { error: fill(t("link_damaged"), { detail: e.message || e }) };
   }
   let state;
   try {
     state = JSON.parse(text);
   } catch {
-    return { error: "this share link is damaged: its state is not valid JSON" };
+    return { error: t("link_not_json") };
   }
   const problem = checkState(state);
   return problem ? { error: problem } : { state };

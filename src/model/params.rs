@@ -47,6 +47,29 @@ pub struct ParamError {
     pub segment: Option<String>,
     pub field: String,
     pub problem: String,
+    /// The problem as data, for a page that words it in its own language.
+    pub reason: ParamReason,
+}
+
+/// What is wrong with a parameter's value; `Other` for a file's structure (its format, names and order), which
+/// only the English message words.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum ParamReason {
+    NotFinite,
+    NotPositive {
+        value: f64,
+    },
+    TooLarge {
+        value: f64,
+        max: f64,
+        unit: &'static str,
+    },
+    /// A principal moment larger than the other two together (`axis` x, y or z).
+    Inertia {
+        axis: char,
+    },
+    Other,
 }
 
 impl fmt::Display for ParamError {
@@ -61,23 +84,28 @@ impl fmt::Display for ParamError {
 impl std::error::Error for ParamError {}
 
 fn err(segment: Option<&str>, field: &str, problem: String) -> ParamError {
-    ParamError { segment: segment.map(str::to_owned), field: field.to_owned(), problem }
+    err_for(segment, field, problem, ParamReason::Other)
+}
+
+fn err_for(segment: Option<&str>, field: &str, problem: String, reason: ParamReason) -> ParamError {
+    ParamError { segment: segment.map(str::to_owned), field: field.to_owned(), problem, reason }
 }
 
 /// Positive, finite and at most `max` (a physically sensible size; `unit` for the message).
-fn sized(segment: Option<&str>, field: &str, x: f64, max: f64, unit: &str) -> Result<(), ParamError> {
+fn sized(segment: Option<&str>, field: &str, x: f64, max: f64, unit: &'static str) -> Result<(), ParamError> {
     positive(segment, field, x)?;
     if x > max {
-        return Err(err(segment, field, format!("must be at most {max} {unit}, got {x}")));
+        let reason = ParamReason::TooLarge { value: x, max, unit };
+        return Err(err_for(segment, field, format!("must be at most {max} {unit}, got {x}"), reason));
     }
     Ok(())
 }
 
 fn positive(segment: Option<&str>, field: &str, x: f64) -> Result<(), ParamError> {
     if !x.is_finite() {
-        Err(err(segment, field, format!("must be a finite number, got {x}")))
+        Err(err_for(segment, field, format!("must be a finite number, got {x}"), ParamReason::NotFinite))
     } else if x <= 0.0 {
-        Err(err(segment, field, format!("must be positive, got {x}")))
+        Err(err_for(segment, field, format!("must be positive, got {x}"), ParamReason::NotPositive { value: x }))
     } else {
         Ok(())
     }
@@ -236,13 +264,14 @@ fn check_triangle_inequality(s: &SegmentParams) -> Result<(), ParamError> {
     let slack = 1e-12 * (a + b + c);
     for (big, x, y, axis) in [(a, b, c, 'x'), (b, a, c, 'y'), (c, a, b, 'z')] {
         if big > x + y + slack {
-            return Err(err(
+            return Err(err_for(
                 Some(&s.name),
                 "inertia",
                 format!(
                     "principal moments [{a}, {b}, {c}] are not physically possible: the {axis} moment exceeds the sum \
                      of the other two (triangle inequality)"
                 ),
+                ParamReason::Inertia { axis },
             ));
         }
     }

@@ -361,7 +361,10 @@ async function runBrowser(label, flags, full) {
       await input.fill("-3");
       await input.press("Enter");
       await page.waitForFunction(() => !document.getElementById("params-problem").hidden);
-      assert.match(await page.$eval("#params-problem", (el) => el.textContent), /thigh_r.*mass.*positive/);
+      assert.match(
+        await page.$eval("#params-problem", (el) => el.textContent),
+        /right thigh, mass: must be more than 0, got -3/,
+      );
       assert.ok(await input.evaluate((el) => el.classList.contains("invalid")));
       assert.equal(await page.evaluate(() => salto.report("before").objective), objective);
       await page.click("#preset-thigh");

@@ -3,6 +3,7 @@ import assert from "node:assert/strict";
 import { test } from "node:test";
 import { Core } from "../../www/core.js";
 import { errorReply } from "../../www/errors.js";
+import { t } from "../../www/i18n.js";
 
 // (module (func (export "trap") unreachable)): a real wasm trap.
 const TRAP = new Uint8Array([
@@ -28,7 +29,7 @@ test("a trap in the core is reported in words and marked for a restart; other er
   });
 });
 
-test("a crashed reply replaces the worker and rejects the call with the readable message", async () => {
+test("a crashed reply replaces the worker and rejects the call with the page's words for it", async () => {
   const workers = [];
   globalThis.Worker = class {
     constructor() {
@@ -44,13 +45,18 @@ test("a crashed reply replaces the worker and rejects the call with the readable
     }
   };
   const crashes = [];
+  const logged = [];
+  const consoleError = console.error;
+  console.error = (...a) => logged.push(a.join(" "));
   const core = new Core((reason) => crashes.push(reason));
   const call = core.call("evaluate", { move: "M1" });
   const [first] = workers;
   first.onmessage({ data: { id: first.sent[0].id, ok: false, crashed: true, error: "internal error (unreachable)" } });
-  await assert.rejects(call, (e) => e.message === "internal error (unreachable)" && !e.cancelled);
+  await assert.rejects(call, (e) => e.message === t("core_trapped") && !e.cancelled);
   assert.equal(first.terminated, true);
   assert.equal(workers.length, 2, "a fresh worker");
-  assert.deepEqual(crashes, ["internal error (unreachable)"]);
+  assert.deepEqual(crashes, [t("core_trapped")]);
+  assert.deepEqual(logged, ["internal error (unreachable)"], "the core's own words go to the console");
+  console.error = consoleError;
   delete globalThis.Worker;
 });

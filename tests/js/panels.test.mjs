@@ -1,7 +1,7 @@
 // The panels' logic that needs no page: report rows, mean joint loads, the body table's values, the take-off.
 import assert from "node:assert/strict";
 import { test } from "node:test";
-import { paramsWithValues } from "../../www/body.js";
+import { paramProblemText, paramsWithValues } from "../../www/body.js";
 import { meanLoad } from "../../www/forces.js";
 import { iterationCount, reportRows, statusWords, verdictLines } from "../../www/numbers.js";
 import { validShow } from "../../www/playback.js";
@@ -122,6 +122,43 @@ test("each finding of the check is worded with its joint, direction and numbers,
   try {
     assert.match(findingText(hip), /^右髋：伸需要 378 N·m/);
     assert.ok(!/[A-Za-z]{3,}/.test(findingText(bed)), findingText(bed));
+  } finally {
+    setLanguage("en");
+  }
+});
+
+test("a parameter problem is worded from the worker's data in the page's language, naming segment and field", async () => {
+  const { setLanguage } = await import("../../www/i18n.js");
+  const negative = {
+    segment: "thigh_r",
+    field: "mass",
+    message: "segment 'thigh_r', mass: must be positive, got -3",
+    reason: { kind: "not_positive", value: -3 },
+  };
+  const heavy = {
+    segment: "shank_l",
+    field: "inertia[y]",
+    message: "x",
+    reason: { kind: "too_large", value: 90, max: 50, unit: "kg m^2" },
+  };
+  const flat = { segment: "head", field: "inertia", message: "x", reason: { kind: "inertia", axis: "z" } };
+  const file = {
+    segment: null,
+    field: "format",
+    message: 'format: expected "salto-params/1", got "x"',
+    reason: { kind: "other" },
+  };
+  assert.equal(paramProblemText(negative), "right thigh, mass: must be more than 0, got -3");
+  assert.equal(paramProblemText(heavy), "left shank, moment of inertia about y: at most 50 kg m², got 90");
+  assert.match(paramProblemText(flat), /^head, moments of inertia: the moment about z is larger/);
+  assert.equal(paramProblemText(file), file.message, "a file's structure keeps the core's words");
+  setLanguage("zh");
+  try {
+    for (const p of [negative, heavy, flat]) {
+      const text = paramProblemText(p);
+      assert.ok(!/[A-Za-z]{3,}/.test(text), text);
+    }
+    assert.equal(paramProblemText(negative), "右大腿，质量：必须大于 0，当前为 -3");
   } finally {
     setLanguage("en");
   }

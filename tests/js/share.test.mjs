@@ -3,6 +3,7 @@
 import assert from "node:assert/strict";
 import { test } from "node:test";
 import { incompressible } from "../../scripts/lib/random-text.mjs";
+import { setLanguage } from "../../www/i18n.js";
 import {
   decodeState,
   defaultState,
@@ -33,6 +34,30 @@ test("truncated, foreign and future links give messages", async () => {
   }
   assert.match((await decodeState(`#s${LINK_VERSION + 1}.abc`)).error, /newer version/);
   assert.equal((await decodeState("")).state, null);
+});
+
+test("a bad link is worded in the page's language", async () => {
+  const hash = await encodeState(defaultState());
+  const wrong = await encodeState({ ...defaultState(), optimized: "yes" });
+  setLanguage("zh");
+  try {
+    for (const bad of [
+      hash.slice(0, hash.length - 6),
+      "#hello",
+      "#s1.!!!",
+      `#s${LINK_VERSION + 1}.abc`,
+      "#s0.abc",
+      wrong,
+    ]) {
+      const { error } = await decodeState(bad);
+      assert.ok(
+        error && !/[A-Za-z]{4,}/.test(error.replace(/Salto|base64url|JSON|true|false/g, "")),
+        `${bad}: ${error}`,
+      );
+    }
+  } finally {
+    setLanguage("en");
+  }
 });
 
 test("a well-formed link with a wrong state is refused by field", async () => {
