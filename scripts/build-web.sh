@@ -22,6 +22,7 @@ done
 cp index.html dist.tmp/
 cp www/*.js www/*.css dist.tmp/www/
 cp node_modules/uplot/dist/uPlot.esm.js node_modules/uplot/dist/uPlot.min.css node_modules/uplot/LICENSE dist.tmp/vendor/
+node scripts/preloads.mjs dist.tmp
 rm -rf dist && mv dist.tmp dist
 
 for module in salto salto_render; do

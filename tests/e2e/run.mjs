@@ -4,7 +4,7 @@
 
 import assert from "node:assert/strict";
 import { mkdirSync, readFileSync } from "node:fs";
-import { chromium } from "playwright-core";
+import { launch, WEBGPU_FLAGS } from "../../scripts/lib/browser.mjs";
 import { serve } from "../../scripts/serve.mjs";
 import { audit } from "./audit.mjs";
 import { decodePng } from "./png.mjs";
@@ -13,12 +13,6 @@ const OUT = "artifacts/e2e";
 // A free port unless E2E_PORT names one (two runs on one machine must not collide).
 const server = await serve("dist", Number(process.env.E2E_PORT ?? 0));
 const BASE = `http://127.0.0.1:${server.address().port}/`;
-const WEBGPU_FLAGS = [
-  "--enable-unsafe-webgpu",
-  "--enable-features=Vulkan",
-  "--use-vulkan=swiftshader",
-  "--use-angle=swiftshader",
-];
 const OPTIMISE_TIMEOUT = 240_000;
 mkdirSync(OUT, { recursive: true });
 
@@ -120,11 +114,7 @@ const reportValue = (page, key) =>
   page.$eval(`#report tr[data-key="${key}"] td:nth-child(3)`, (td) => Number(td.textContent));
 
 async function runBrowser(label, flags, full) {
-  const browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
-    args: ["--no-sandbox", ...flags],
-    headless: true,
-  });
+  const browser = await launch(flags);
   try {
     const page = await openPage(browser);
     await check(`${label}: the page loads and draws the athlete`, async () => {
