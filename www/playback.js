@@ -3,6 +3,7 @@
 // frame it says.
 import { $ } from "./dom.js";
 import { partName, t } from "./i18n.js";
+import { sampleAt } from "./samples.js";
 import { allowedShows, shownViews } from "./state.js";
 
 const TIMELINE_STEPS = 1000;
@@ -19,17 +20,6 @@ export function readout(view, f) {
     tilt,
     height: sampleAt(view.com, 3, 0, view, f)[1],
   };
-}
-
-// Three floats from offset `at` of each `per`-float sample record of `arr`, lerped at the fractional sample index
-// f of the view (clamped to its samples).
-function sampleAt(arr, per, at, view, f) {
-  const n = view.times.length;
-  const x = Math.max(0, Math.min(n - 1, f));
-  const lo = Math.floor(x);
-  const hi = Math.min(n - 1, lo + 1);
-  const w = x - lo;
-  return [0, 1, 2].map((k) => arr[lo * per + at + k] * (1 - w) + arr[hi * per + at + k] * w);
 }
 
 // A joint's [flexion, abduction, rotation] (degrees) at the fractional sample index f of the view.

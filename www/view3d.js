@@ -1,6 +1,7 @@
 // The 3-D view: the renderer's wasm module (wgpu: WebGPU, or WebGL2), the orbit camera and the pose of the
 // current playback time, interpolated between the core's samples.
 import initRender, { poseFloats, poseRotation, Renderer, shapeFloats } from "../pkg/salto_render.js";
+import { sampleAt } from "./samples.js";
 
 // The view data's float layout, read from the renderer's module (one definition, in the layout crate): floats per
 // segment pose (origin, then rotation [w, x, y, z] from ROT) and per solid (centre, then semi-axes).
@@ -50,11 +51,7 @@ export function poseAt(view, f) {
 
 // Centre of mass at sample position `f`, lerped between samples.
 export function comAt(view, f) {
-  const n = view.com.length / 3;
-  const i = Math.max(0, Math.min(n - 1, Math.floor(f)));
-  const j = Math.min(n - 1, i + 1);
-  const a = Math.max(0, Math.min(1, f - i));
-  return [0, 1, 2].map((k) => view.com[3 * i + k] * (1 - a) + view.com[3 * j + k] * a);
+  return sampleAt(view.com, 3, 0, view, f);
 }
 
 // Rotation of vector v by the unit quaternion q = [w, x, y, z].
