@@ -342,7 +342,7 @@ pub fn check_motion(body: &Body, m: &Move, motion: &Motion<f64>) -> Result<Physi
         for a in 0..3 {
             let [lo, hi] = cap.range[a];
             let e = extremes[j][a];
-            let excess = (lo - e.least).max(e.greatest - hi).max(0.0);
+            let excess = cap.excess(a, e.least, e.greatest);
             ranges.push(JointRange {
                 joint: JOINT_NAMES[j],
                 axis: AXES[a],

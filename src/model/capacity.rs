@@ -65,6 +65,12 @@ impl JointCapacity {
     pub fn limit(&self, a: usize, along: f64, mass_scale: f64) -> f64 {
         self.strength[a][usize::from(along > 0.0)] * mass_scale
     }
+
+    /// How far (degrees) angles from `least` to `greatest` on axis `a` reach past its range; 0 inside.
+    pub fn excess(&self, a: usize, least: f64, greatest: f64) -> f64 {
+        let [lo, hi] = self.range[a];
+        (lo - least).max(greatest - hi).max(0.0)
+    }
 }
 
 pub fn joint_capacity(i: usize) -> Option<&'static JointCapacity> {

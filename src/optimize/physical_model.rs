@@ -44,10 +44,9 @@ fn range_excursions(motion: &Motion<f64>) -> impl Iterator<Item = f64> + '_ {
         let mut out = [0.0; 3 * (NSEG - 1)];
         for j in 1..NSEG {
             near[j] = joint_angles(j, &states[j].q, near[j]);
-            let range = joint_capacity(j).expect("every joint has a range").range;
+            let cap = joint_capacity(j).expect("every joint has a range");
             for a in 0..3 {
-                let [lo, hi] = range[a];
-                out[3 * (j - 1) + a] = RANGE_WEIGHT * (lo - near[j][a]).max(near[j][a] - hi).max(0.0).to_radians();
+                out[3 * (j - 1) + a] = RANGE_WEIGHT * cap.excess(a, near[j][a], near[j][a]).to_radians();
             }
         }
         out
