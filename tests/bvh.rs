@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 
 use salto::bvh::{channel_rotation, parse};
 use salto::capture::to_bvh::{motion_to_bvh, BVH_UNITS_PER_METRE};
-use salto::capture::to_move::{move_from_capture, suggest_keyframes, FIT_TOLERANCE_DEG};
+use salto::capture::to_move::{move_from_capture, suggest_keyframes, CaptureWarning, FIT_TOLERANCE_DEG};
 use salto::capture::Capture;
 use salto::math::{rotation_angle_between, Vec3};
 use salto::model::{joint_index, Body, ParameterSet, NSEG};
@@ -79,6 +79,26 @@ fn our_own_export_imports_back_into_the_same_move() {
             assert!(d <= FIT_TOLERANCE_DEG + 0.01, "frame {f} joint {i}: {d} degrees");
         }
     }
+}
+
+#[test]
+fn a_capture_whose_centre_of_mass_is_not_ballistic_is_flagged_as_data() {
+    // A capture that includes contact (here: the centre of mass lifted by up to 0.3 m mid-flight, as a bounce
+    // would) cannot be one flight; the report says so as a warning the page can word in its language.
+    let (p, body, _, motion) = m3();
+    let bvh = parse(&motion_to_bvh(&p, &body, &motion, 100.0).unwrap()).unwrap();
+    let mut capture = Capture::from_bvh(&bvh, &BTreeMap::new(), &body).unwrap();
+    let last = capture.frame_count() - 1;
+    let (keys, _) = suggest_keyframes(&capture, 0, last).unwrap();
+    for (f, c) in capture.com.iter_mut().enumerate() {
+        c.y += 0.3 * (std::f64::consts::PI * f as f64 / last as f64).sin();
+    }
+    let (_, report) = move_from_capture(&capture, &keys, body.gravity, "bounce", "bounce").unwrap();
+    let [CaptureWarning::NotBallistic { rms, limit }] = report.warnings[..] else {
+        panic!("one warning expected: {:?}", report.warnings)
+    };
+    assert!(rms > limit && (rms - report.ballistic_rms).abs() < 1e-12, "{rms} {limit}");
+    assert!(report.warnings[0].to_string().contains("choose the airborne frames"));
 }
 
 #[test]

@@ -2,13 +2,23 @@
 // are suggested or picked by hand from the capture's frames; any motion leaves as BVH, the move as JSON.
 
 import { $, problem, setDisabled } from "./dom.js";
-import { partName, t } from "./i18n.js";
+import { fill, partName, t } from "./i18n.js";
 import { download } from "./plots.js";
 
 // Controls that wait while an optimisation runs.
 const CONTROLS = ["bvh-file", "capture-apply", "capture-suggest", "export-bvh"];
 // Larger files are refused before reading (the core refuses above 200 MB as well).
 const MAX_FILE_BYTES = 200 * 1024 * 1024;
+
+// A warning of the import (the core's data) in the page's language.
+export function warningText(w) {
+  switch (w.kind) {
+    case "not_ballistic":
+      return fill(t("capture_not_ballistic"), { rms: w.rms.toFixed(3), limit: w.limit.toFixed(2) });
+    default:
+      return w.kind;
+  }
+}
 
 export class CapturePanel {
   // core: the worker client; adopt(spec): makes a move the current design (returns a problem or null);
@@ -130,7 +140,7 @@ export class CapturePanel {
     const lines = [
       `${this.fileName}: ${rep.frames} ${t("frames")}, ${(1 / rep.frame_time).toFixed(1)} fps, ${rep.scale.toPrecision(4)} m/${t("unit")}, ${t("up")} ${rep.up_axis}`,
       `${rep.keyframe_frames.length} ${t("keyframes")} · ${t("fit_error")} ${rep.max_fit_error_deg.toFixed(2)}° · ${t("ballistic_rms")} ${rep.ballistic_rms.toFixed(3)} m`,
-      ...rep.warnings,
+      ...rep.warnings.map(warningText),
     ];
     $("capture-status").textContent = lines.join("\n");
     $("capture-mapping").textContent = Object.entries(rep.mapping)

@@ -249,6 +249,8 @@ export const WORDS = {
     state_optimized: "the link's optimised flag must be true or false",
     state_body_b: "the link's body B is not an object",
     param_set: "parameter set",
+    capture_not_ballistic:
+      "the captured centre of mass strays {rms} m (RMS) from one ballistic arc (more than {limit} m): the capture may include contact with the ground or the trampoline; choose the airborne frames",
     param_not_finite: "{where}: enter a number",
     param_not_positive: "{where}: must be more than 0, got {value}",
     param_too_large: "{where}: at most {max} {unit}, got {value}",
@@ -560,6 +562,8 @@ export const WORDS = {
     state_optimized: "链接中的“已优化”标记必须为 true 或 false",
     state_body_b: "链接中的人体 B 不是对象",
     param_set: "参数集",
+    capture_not_ballistic:
+      "捕捉到的质心偏离单一抛物线 {rms} 米（均方根，超过 {limit} 米）：捕捉中可能包含与地面或蹦床的接触；请只选腾空的帧",
     param_not_finite: "{where}：请输入数字",
     param_not_positive: "{where}：必须大于 0，当前为 {value}",
     param_too_large: "{where}：最多 {max} {unit}，当前为 {value}",

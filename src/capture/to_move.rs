@@ -205,7 +205,27 @@ pub struct ImportReport {
     pub max_fit_error_deg: f64,
     /// RMS distance (m) of the captured centre of mass from its fitted ballistic arc.
     pub ballistic_rms: f64,
-    pub warnings: Vec<String>,
+    pub warnings: Vec<CaptureWarning>,
+}
+
+/// Something about a capture worth a look, as data (the page words it; `Display` is the command line's words).
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum CaptureWarning {
+    /// The captured centre of mass strays `rms` m (RMS) from one ballistic arc, past [`BALLISTIC_WARNING_M`].
+    NotBallistic { rms: f64, limit: f64 },
+}
+
+impl std::fmt::Display for CaptureWarning {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            CaptureWarning::NotBallistic { rms, .. } => write!(
+                f,
+                "the captured centre of mass strays {rms:.3} m (RMS) from one ballistic arc: the capture may include \
+                 contact with the ground or the trampoline; choose the airborne frames"
+            ),
+        }
+    }
 }
 
 /// The move with keyframes at the given frames (increasing; the first is take-off, the last landing).
@@ -261,10 +281,7 @@ pub fn move_from_capture(
     let errors = fit_errors(c, frames)?;
     let mut warnings = Vec::new();
     if rms > BALLISTIC_WARNING_M {
-        warnings.push(format!(
-            "the captured centre of mass strays {rms:.3} m (RMS) from one ballistic arc: the capture may include \
-             contact with the ground or the trampoline; choose the airborne frames"
-        ));
+        warnings.push(CaptureWarning::NotBallistic { rms, limit: BALLISTIC_WARNING_M });
     }
     let report = ImportReport {
         frames: c.frame_count(),

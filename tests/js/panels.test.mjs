@@ -2,6 +2,7 @@
 import assert from "node:assert/strict";
 import { test } from "node:test";
 import { paramProblemText, paramsWithValues } from "../../www/body.js";
+import { warningText } from "../../www/capture.js";
 import { meanLoad } from "../../www/forces.js";
 import { iterationCount, reportRows, statusWords, verdictLines } from "../../www/numbers.js";
 import { validShow } from "../../www/playback.js";
@@ -159,6 +160,19 @@ test("a parameter problem is worded from the worker's data in the page's languag
       assert.ok(!/[A-Za-z]{3,}/.test(text), text);
     }
     assert.equal(paramProblemText(negative), "右大腿，质量：必须大于 0，当前为 -3");
+  } finally {
+    setLanguage("en");
+  }
+});
+
+test("an import warning is worded from the core's data in either language", async () => {
+  const { setLanguage } = await import("../../www/i18n.js");
+  const w = { kind: "not_ballistic", rms: 0.1234, limit: 0.05 };
+  assert.match(warningText(w), /strays 0\.123 m \(RMS\) from one ballistic arc \(more than 0\.05 m\)/);
+  setLanguage("zh");
+  try {
+    assert.ok(!/[A-Za-z]{3,}/.test(warningText(w)), warningText(w));
+    assert.match(warningText(w), /0\.123/);
   } finally {
     setLanguage("en");
   }
