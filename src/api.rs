@@ -13,6 +13,7 @@ use crate::check::{check_motion, PhysicsCheck};
 use crate::finite::ensure_finite;
 use crate::io::{export_trajectory, TrajectoryExport};
 use crate::model::{Body, ParameterSet};
+use crate::motion::move_file::MoveProblem;
 use crate::motion::{library_move, move_ids, Motion, Move, MoveSpec};
 use crate::objective::evaluate;
 use crate::optimize::paper_model_size;
@@ -314,6 +315,24 @@ pub fn progress_json(s: &Progress<MotionState>, p: &Prepared, with_view: bool) -
 /// A library move written out in full (`salto-move/1`), for the page's editors.
 pub fn move_spec(id: &str) -> Result<MoveSpec, String> {
     Ok(library_move(id)?.spec)
+}
+
+/// A move's first problem as data, or none: what keeps a move file (JSON) from loading or its joints' curves from
+/// being fitted, for the page to word in its language. `message` is the command line's English for it.
+#[derive(Clone, Debug, Serialize)]
+pub struct MoveCheck {
+    pub problem: Option<MoveProblem>,
+    pub message: Option<String>,
+}
+
+pub fn move_check(spec_json: &str) -> MoveCheck {
+    let found = Move::from_json(spec_json).and_then(|m| {
+        Body::new(&ParameterSet::default()).map_or(Ok(()), |body| Motion::interpolate(&m, &body).map(|_| ()))
+    });
+    match found {
+        Ok(()) => MoveCheck { problem: None, message: None },
+        Err(e) => MoveCheck { message: Some(e.to_string()), problem: Some(e.problem) },
+    }
 }
 
 /// What the page asks of a parameter set: a preset (`"paper"`, `"thigh+50"`), or a set to check (`params`),

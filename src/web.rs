@@ -74,6 +74,12 @@ pub fn optimize(request: &str, on_progress: &js_sys::Function) -> Result<String,
     to_js(result)
 }
 
+/// `{"problem", "message"}` of a move (salto-move/1 JSON): both null when it loads and its curves fit.
+#[wasm_bindgen]
+pub fn move_check(spec: &str) -> Result<String, JsError> {
+    to_js(Ok(api::move_check(spec)))
+}
+
 /// Optimised motions kept for export: bodies A and B.
 const OPTIMIZED_KEPT: usize = 2;
 

@@ -48,3 +48,32 @@ fn malformed_requests_are_errors() {
     assert!(move_spec("M9").is_err());
     assert_eq!(move_spec("M3").unwrap().id, "M3");
 }
+
+#[test]
+fn a_refused_move_comes_back_as_its_problem_in_data() {
+    use salto::api::move_check;
+    let spec = || serde_json::to_value(salto::api::move_spec("M2").unwrap()).unwrap();
+    let check = |v: &serde_json::Value| serde_json::to_value(move_check(&v.to_string())).unwrap();
+    assert_eq!(check(&spec()), serde_json::json!({"problem": null, "message": null}));
+    // Times out of order: the keyframe named and both times.
+    let mut v = spec();
+    v["keyframes"][3]["t"] = serde_json::json!(0.05);
+    let c = check(&v);
+    assert_eq!(c["problem"]["kind"], "times");
+    assert_eq!(c["problem"]["problem"]["kind"], "not_increasing");
+    assert_eq!(c["problem"]["problem"]["keyframe"], 4);
+    assert!(c["message"].as_str().unwrap().contains("must increase"));
+    // A shoulder swung further in one step than a curve may turn: found by the curve fit, joint and degrees named.
+    let mut v = spec();
+    let first = v["keyframes"][0]["joints"]["shoulder_l"].clone();
+    v["keyframes"][1]["joints"]["shoulder_l"] = first.clone();
+    v["keyframes"][2]["joints"]["shoulder_l"] = serde_json::json!([first[0], first[1], 175.0]);
+    let p = check(&v)["problem"].clone();
+    assert_eq!(
+        (p["kind"].as_str(), p["joint"].as_str(), p["keyframe"].as_u64()),
+        (Some("step_too_large"), Some("shoulder_l"), Some(2))
+    );
+    assert!((p["degrees"].as_f64().unwrap() - 175.0).abs() < 1e-6 && p["max"] == 170.0, "{p}");
+    // Not a move at all.
+    assert_eq!(serde_json::to_value(move_check("{")).unwrap()["problem"]["kind"], "not_json");
+}

@@ -166,7 +166,7 @@ fn mutated_move_files_load_or_name_their_problem() {
     for _ in 0..cases() {
         match Move::from_json(&mutate(base, &mut rng)) {
             Ok(_) => loaded += 1,
-            Err(e) => assert!(!e.trim().is_empty()),
+            Err(e) => assert!(!e.to_string().trim().is_empty()),
         }
     }
     assert!(loaded > 0, "some mutations leave a loadable move");

@@ -136,7 +136,7 @@ fn m1_spec() -> MoveSpec {
 fn move_error(edit: impl FnOnce(&mut MoveSpec)) -> String {
     let mut s = m1_spec();
     edit(&mut s);
-    Move::from_spec(s).unwrap_err()
+    Move::from_spec(s).unwrap_err().to_string()
 }
 
 #[test]
@@ -159,7 +159,7 @@ fn move_files_with_bad_keyframes_are_refused() {
     assert!(e.contains("flight_time"), "{e}");
     let e = move_error(|s| s.takeoff.com_velocity[1] = f64::NAN);
     assert!(e.contains("take-off"), "{e}");
-    assert!(Move::from_json("{\"format\": ").unwrap_err().contains("move file"));
+    assert!(Move::from_json("{\"format\": ").unwrap_err().to_string().contains("move file"));
 }
 
 #[test]
@@ -193,7 +193,7 @@ fn flight_times_and_keyframe_counts_past_the_limits_are_refused() {
         assert!(Move::from_spec(held(t)).is_ok(), "{t} s is within the range");
     }
     for t in [1e9, FLIGHT_TIME_RANGE.1 * 1.0001, FLIGHT_TIME_RANGE.0 * 0.9999, 1e-9] {
-        let e = Move::from_spec(held(t)).unwrap_err();
+        let e = Move::from_spec(held(t)).unwrap_err().to_string();
         assert!(e.contains("flight_time") && e.contains(&FLIGHT_TIME_RANGE.1.to_string()), "{t}: {e}");
     }
     // MAX_KEYFRAMES + 1 keyframes, evenly spread over a long flight so no other rule is broken first.
@@ -209,11 +209,11 @@ fn flight_times_and_keyframe_counts_past_the_limits_are_refused() {
             .collect();
         s
     };
-    let e = Move::from_spec(many(MAX_KEYFRAMES + 1)).unwrap_err();
+    let e = Move::from_spec(many(MAX_KEYFRAMES + 1)).unwrap_err().to_string();
     assert!(e.contains(&format!("at most {MAX_KEYFRAMES}")), "{e}");
     assert!(Move::from_spec(many(MAX_KEYFRAMES)).is_ok(), "exactly the limit is allowed");
     let big = " ".repeat(salto::limits::MAX_MOVE_FILE_BYTES + 1);
-    assert!(Move::from_json(&big).unwrap_err().contains("at most"));
+    assert!(Move::from_json(&big).unwrap_err().to_string().contains("at most"));
 }
 
 #[test]

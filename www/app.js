@@ -1,7 +1,7 @@
 // Salto's page: start-up, the top bar (move, model, Optimise, Cancel, share, language), the tabs, and the actions
 // that ask the worker for motions. The panels own their controls and redraw from the state store (state.js); all
 // physics runs in the worker (worker.js); this thread only draws and edits.
-import { BodyPanel, paramProblemText } from "./body.js";
+import { BodyPanel } from "./body.js";
 import { CapturePanel } from "./capture.js";
 import { Clip, FRAME_STEP } from "./clip.js";
 import { Core } from "./core.js";
@@ -12,6 +12,7 @@ import { language, setLanguage, t } from "./i18n.js";
 import { iterationCount, NumbersPanel, statusWords } from "./numbers.js";
 import { Playback } from "./playback.js";
 import { downloadBlob, onPlotSeek, setPlayhead } from "./plots.js";
+import { moveProblemText, paramProblemText } from "./problems.js";
 import { recordCanvas, videoExtension, videoType } from "./recorder.js";
 import { decodeState, defaultState, validEpsilon } from "./share.js";
 import { optimiseOnLoad, persist, Store, shownLabels, shownViews, startingDoc } from "./state.js";
@@ -99,7 +100,8 @@ async function loadOrDefault(doc) {
     await load(doc);
   } catch (e) {
     if (e.cancelled) return;
-    message(`${t("link_error")}: ${e.message}; ${t("default_state")}`);
+    const why = doc.custom ? await refusalText(doc.custom, e.message) : e.message;
+    message(`${t("link_error")}: ${why}; ${t("default_state")}`);
     await load(defaultState());
   }
 }
@@ -121,7 +123,18 @@ async function applySpec(spec, { keepView = true } = {}) {
     if (e.cancelled) return null;
     store.editDoc((d) => Object.assign(d, { custom: previous.custom, optimized: previous.optimized }));
     store.set({ spec: previous.spec });
-    return e.message;
+    return await refusalText(spec, e.message);
+  }
+}
+
+// Why the core refused a move, in the page's words: its problem as data from the core, else `fallback` (the
+// core's message, for a refusal that is not the move's).
+async function refusalText(spec, fallback) {
+  try {
+    const c = await core.call("move_check", spec);
+    return c.problem ? moveProblemText(c.problem, c.message) : fallback;
+  } catch {
+    return fallback;
   }
 }
 
@@ -568,6 +581,8 @@ function testFacade() {
     },
     pause: () => page.playback.pause(),
     killWorker: (reason) => core.restart(reason),
+    // An edited move as the editors apply it: null when the core takes it, else why not, in the page's words.
+    applySpec: (spec) => applySpec(spec),
     // The last video and still the page made, as object URLs (null before any).
     lastVideoUrl: () => (page.lastVideo ? URL.createObjectURL(page.lastVideo) : null),
     lastVideo: () => page.lastVideo ?? null,

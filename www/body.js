@@ -2,7 +2,8 @@
 // stature and mass, and body B to compare. An impossible value is refused next to its field (the worker's check
 // names segment and field) and the last valid body stays in use.
 import { $, problem, setDisabled } from "./dom.js";
-import { fill, partName, t } from "./i18n.js";
+import { partName, t } from "./i18n.js";
+import { paramProblemText } from "./problems.js";
 
 const FIELDS = ["mass", "inertia0", "inertia1", "inertia2", "length"];
 // Each field's words for its accessible name (the column heads are short).
@@ -14,26 +15,6 @@ const INPUT_OF_FIELD = {
   "inertia[z]": "inertia2",
   inertia: "inertia0",
 };
-
-// A parameter problem in the page's language, from the worker's data (`reason`); a file's structural problem
-// (its format, names, order) keeps the core's own message.
-export function paramProblemText(pr) {
-  const field = t(`param_field_${pr.field}`);
-  const where = pr.segment ? fill(t("param_where"), { segment: partName(pr.segment), field }) : field;
-  const r = pr.reason ?? { kind: "other" };
-  switch (r.kind) {
-    case "not_finite":
-      return fill(t("param_not_finite"), { where });
-    case "not_positive":
-      return fill(t("param_not_positive"), { where, value: r.value });
-    case "too_large":
-      return fill(t("param_too_large"), { where, max: r.max, unit: t(`unit_${r.unit}`), value: r.value });
-    case "inertia":
-      return fill(t("param_inertia"), { where, axis: r.axis });
-    default:
-      return pr.message;
-  }
-}
 
 const CONTROLS = ["preset-paper", "preset-thigh", "scale", "compare-thigh", "compare-copy", "compare-clear"];
 

@@ -2,23 +2,14 @@
 // are suggested or picked by hand from the capture's frames; any motion leaves as BVH, the move as JSON.
 
 import { $, problem, setDisabled } from "./dom.js";
-import { fill, partName, t } from "./i18n.js";
+import { partName, t } from "./i18n.js";
 import { download } from "./plots.js";
+import { warningText } from "./problems.js";
 
 // Controls that wait while an optimisation runs.
 const CONTROLS = ["bvh-file", "capture-apply", "capture-suggest", "export-bvh"];
 // Larger files are refused before reading (the core refuses above 200 MB as well).
 const MAX_FILE_BYTES = 200 * 1024 * 1024;
-
-// A warning of the import (the core's data) in the page's language.
-export function warningText(w) {
-  switch (w.kind) {
-    case "not_ballistic":
-      return fill(t("capture_not_ballistic"), { rms: w.rms.toFixed(3), limit: w.limit.toFixed(2) });
-    default:
-      return w.kind;
-  }
-}
 
 export class CapturePanel {
   // core: the worker client; adopt(spec): makes a move the current design (returns a problem or null);

@@ -7,6 +7,7 @@ import init, {
   import_bvh,
   joint_ranges,
   joints,
+  move_check,
   move_spec,
   moves,
   optimize,
@@ -35,6 +36,8 @@ function run(op, request, id) {
       return [JSON.parse(joints()), transfer];
     case "joint_ranges":
       return [JSON.parse(joint_ranges()), transfer];
+    case "move_check":
+      return [JSON.parse(move_check(JSON.stringify(request))), transfer];
     case "move_spec":
       return [JSON.parse(move_spec(request)), transfer];
     case "params":

@@ -25,9 +25,39 @@ pub enum FitError {
     /// Keyframes `index` and `index + 1` are further apart than [`MAX_KEYFRAME_STEP`].
     StepTooLarge { index: usize, degrees: f64 },
     /// The times are fewer than two, not finite or not strictly increasing, or do not match the keyframes.
-    BadTimes(String),
+    BadTimes(TimesProblem),
     /// Newton's method did not reach the tolerance (largest residual left, rad).
     NoConvergence(f64),
+}
+
+/// What is wrong with a list of keyframe times (keyframes counted from 1).
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum TimesProblem {
+    TooFew { count: usize },
+    NotFinite { keyframe: usize },
+    NotIncreasing { keyframe: usize, time: f64, previous_time: f64 },
+    Mismatch { times: usize, rotations: usize },
+}
+
+impl std::fmt::Display for TimesProblem {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            TimesProblem::TooFew { count } => write!(f, "need at least 2 keyframes, got {count}"),
+            TimesProblem::NotFinite { keyframe } => {
+                write!(f, "keyframe {keyframe} has a time that is not a finite number")
+            }
+            TimesProblem::NotIncreasing { keyframe, time, previous_time } => write!(
+                f,
+                "keyframe times must increase: keyframe {keyframe} at {time} s is not after keyframe {} at \
+                 {previous_time} s",
+                keyframe - 1
+            ),
+            TimesProblem::Mismatch { times, rotations } => {
+                write!(f, "{times} keyframe times for {rotations} rotations")
+            }
+        }
+    }
 }
 
 impl std::fmt::Display for FitError {
@@ -42,28 +72,22 @@ impl std::fmt::Display for FitError {
                 (degrees * 100.0).ceil() / 100.0,
                 MAX_KEYFRAME_STEP.to_degrees()
             ),
-            FitError::BadTimes(m) => write!(f, "{m}"),
+            FitError::BadTimes(p) => write!(f, "{p}"),
             FitError::NoConvergence(r) => write!(f, "curve fit did not converge (residual {r:.2e} rad)"),
         }
     }
 }
 
 /// Checks keyframe times: at least two, finite, strictly increasing.
-pub fn check_times(times: &[f64]) -> Result<(), FitError> {
+pub fn check_times(times: &[f64]) -> Result<(), TimesProblem> {
     if times.len() < 2 {
-        return Err(FitError::BadTimes(format!("need at least 2 keyframes, got {}", times.len())));
+        return Err(TimesProblem::TooFew { count: times.len() });
     }
     if let Some(i) = times.iter().position(|t| !t.is_finite()) {
-        return Err(FitError::BadTimes(format!("keyframe {} has a time that is not a finite number", i + 1)));
+        return Err(TimesProblem::NotFinite { keyframe: i + 1 });
     }
     if let Some(i) = times.windows(2).position(|w| w[1] <= w[0]) {
-        return Err(FitError::BadTimes(format!(
-            "keyframe times must increase: keyframe {} at {} s is not after keyframe {} at {} s",
-            i + 2,
-            times[i + 1],
-            i + 1,
-            times[i]
-        )));
+        return Err(TimesProblem::NotIncreasing { keyframe: i + 2, time: times[i + 1], previous_time: times[i] });
     }
     Ok(())
 }
@@ -95,9 +119,9 @@ pub fn fit_curve_near(
     keys: &[Quat<f64>],
     near: Option<&QuatCurve<f64>>,
 ) -> Result<QuatCurve<f64>, FitError> {
-    check_times(times)?;
+    check_times(times).map_err(FitError::BadTimes)?;
     if keys.len() != times.len() {
-        return Err(FitError::BadTimes(format!("{} keyframe times for {} rotations", times.len(), keys.len())));
+        return Err(FitError::BadTimes(TimesProblem::Mismatch { times: times.len(), rotations: keys.len() }));
     }
     let keys = align_signs(keys);
     for (index, w) in keys.windows(2).enumerate() {

@@ -29,5 +29,5 @@ pub fn library_move(id: &str) -> Result<Move, String> {
         .iter()
         .find(|(m, _)| m.eq_ignore_ascii_case(id))
         .ok_or_else(|| format!("unknown move '{id}'; expected one of {}", move_ids().collect::<Vec<_>>().join(", ")))?;
-    Move::from_json(text)
+    Ok(Move::from_json(text)?)
 }

@@ -2,9 +2,11 @@
 
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
+use std::fmt;
 
 use super::angles::{joint_quaternion, root_quaternion};
 use crate::curve::fit::check_times;
+use crate::curve::TimesProblem;
 use crate::limits::{
     FLIGHT_TIME_RANGE, MAX_JOINT_ANGLE_DEG, MAX_KEYFRAMES, MAX_MOVE_FILE_BYTES, MAX_ROOT_ANGLE_DEG,
     MAX_TAKEOFF_POSITION, MAX_TAKEOFF_SPEED,
@@ -69,6 +71,181 @@ pub struct MoveSpec {
 /// middle of a keyframe step, before the step counts as ambiguous (rad).
 const MAX_PATH_DEVIATION: f64 = std::f64::consts::FRAC_PI_2;
 
+/// What is wrong with a move, as data (keyframes counted from 1; angles in degrees, times in s, joints by name),
+/// for a page that words it in its own language. `Display` gives the English words the command line prints.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum MoveProblem {
+    FileTooLarge {
+        bytes: usize,
+        max: usize,
+    },
+    /// The file is not a move's JSON (`detail`: the parser's English words).
+    NotJson {
+        detail: String,
+    },
+    Format {
+        got: String,
+    },
+    FlightTime {
+        got: f64,
+        lo: f64,
+        hi: f64,
+    },
+    TooManyKeyframes {
+        count: usize,
+        max: usize,
+    },
+    TakeoffNotFinite,
+    TakeoffTooFar {
+        distance: f64,
+        speed: f64,
+        max_distance: f64,
+        max_speed: f64,
+    },
+    Times {
+        problem: TimesProblem,
+    },
+    /// Keyframes `keyframe` and `keyframe + 1` are `gap` apart, less than `min`.
+    TooClose {
+        keyframe: usize,
+        gap: f64,
+        min: f64,
+    },
+    FirstNotAtTakeoff {
+        time: f64,
+    },
+    LastNotAtEnd {
+        time: f64,
+        flight_time: f64,
+    },
+    RootNotFinite {
+        keyframe: usize,
+    },
+    RootTooLarge {
+        keyframe: usize,
+        angle: f64,
+        max: f64,
+    },
+    UnknownJoint {
+        keyframe: usize,
+        name: String,
+    },
+    JointNotFinite {
+        keyframe: usize,
+        joint: String,
+    },
+    JointTooLarge {
+        keyframe: usize,
+        joint: String,
+        angle: f64,
+        max: f64,
+    },
+    /// From keyframe `keyframe` to the next the angles of `joint` say a turn the curve cannot follow.
+    TurnsTooFar {
+        keyframe: usize,
+        joint: String,
+        from: [f64; 3],
+        to: [f64; 3],
+    },
+    /// From keyframe `keyframe` to the next `joint` turns `degrees`, more than one curve step may (`max`).
+    StepTooLarge {
+        keyframe: usize,
+        joint: String,
+        degrees: f64,
+        max: f64,
+    },
+    /// The curve of `joint` could not be fitted through its keyframes (`residual` rad left).
+    NoFit {
+        joint: String,
+        residual: f64,
+    },
+}
+
+impl fmt::Display for MoveProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        use MoveProblem::*;
+        match self {
+            FileTooLarge { bytes, max } => write!(f, "move file: {bytes} bytes; at most {max} are read"),
+            NotJson { detail } => write!(f, "move file: {detail}"),
+            Format { got } => write!(f, "format must be \"{MOVE_FORMAT}\", got \"{got}\""),
+            FlightTime { got, lo, hi } => write!(f, "flight_time must be from {lo} to {hi} s, got {got}"),
+            TooManyKeyframes { count, max } => write!(f, "{count} keyframes; a move has at most {max}"),
+            TakeoffNotFinite => write!(f, "take-off position and velocity must be finite numbers"),
+            TakeoffTooFar { distance, speed, max_distance, max_speed } => write!(
+                f,
+                "take-off centre of mass {distance} m from the origin at {speed} m/s; at most {max_distance} m and \
+                 {max_speed} m/s"
+            ),
+            Times { problem } => write!(f, "{problem}"),
+            TooClose { keyframe, gap, min } => write!(
+                f,
+                "keyframes {keyframe} and {} are {gap:.4} s apart; keyframes must be at least {min} s apart",
+                keyframe + 1
+            ),
+            FirstNotAtTakeoff { time } => write!(f, "the first keyframe must be at take-off (t = 0), got {time} s"),
+            LastNotAtEnd { time, flight_time } => {
+                write!(f, "the last keyframe must be at the end of the flight ({flight_time} s), got {time} s")
+            }
+            RootNotFinite { keyframe } => write!(f, "keyframe {keyframe}: root angles must be finite"),
+            RootTooLarge { keyframe, angle, max } => {
+                write!(f, "keyframe {keyframe}: root angle {angle} degrees; at most {max}")
+            }
+            UnknownJoint { keyframe, name } => write!(
+                f,
+                "keyframe {keyframe}: unknown joint '{name}'; expected one of {}",
+                JOINT_NAMES[1..].join(", ")
+            ),
+            JointNotFinite { keyframe, joint } => write!(f, "keyframe {keyframe}: angles of '{joint}' must be finite"),
+            JointTooLarge { keyframe, joint, angle, max } => {
+                write!(f, "keyframe {keyframe}: '{joint}' angle {angle} degrees; at most {max}")
+            }
+            TurnsTooFar { keyframe, joint, from, to } => write!(
+                f,
+                "keyframes {keyframe} and {}: '{joint}' turns too far for one step ({from:?} to {to:?} degrees); add \
+                 a keyframe between them",
+                keyframe + 1
+            ),
+            // Rounded up to 0.01 degree, so a step just past the limit never reads as the limit itself.
+            StepTooLarge { keyframe, joint, degrees, max } => write!(
+                f,
+                "joint '{joint}': keyframes {keyframe} and {} are {:.2} degrees apart (at most {max:.0}): add a \
+                 keyframe between them",
+                keyframe + 1,
+                (degrees * 100.0).ceil() / 100.0
+            ),
+            NoFit { joint, residual } => {
+                write!(f, "joint '{joint}': curve fit did not converge (residual {residual:.2e} rad)")
+            }
+        }
+    }
+}
+
+/// A move's problem with the move's id.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MoveError {
+    pub id: String,
+    pub problem: MoveProblem,
+}
+
+impl fmt::Display for MoveError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.id.is_empty() {
+            write!(f, "{}", self.problem)
+        } else {
+            write!(f, "move '{}': {}", self.id, self.problem)
+        }
+    }
+}
+
+impl std::error::Error for MoveError {}
+
+impl From<MoveError> for String {
+    fn from(e: MoveError) -> String {
+        e.to_string()
+    }
+}
+
 /// The angles of a joint (or the root) in a keyframe, as [a, b, c] in the order its quaternion function takes.
 fn angle_triple(kf: &KeyframeSpec, joint: usize) -> [f64; 3] {
     if joint == 0 {
@@ -88,7 +265,7 @@ fn quaternion_of(joint: usize, a: [f64; 3]) -> Quat<f64> {
 
 /// Between keyframes the curve takes the shorter rotation, while the angles may say the longer way round (a
 /// somersault step of 210 degrees reads as 150 degrees backwards). Refuse steps where the two disagree.
-fn check_paths(spec: &MoveSpec, keys: &[[Quat<f64>; NSEG]]) -> Result<(), String> {
+fn check_paths(spec: &MoveSpec, keys: &[[Quat<f64>; NSEG]]) -> Result<(), MoveProblem> {
     for k in 1..keys.len() {
         for j in 0..NSEG {
             let (a, b) = (angle_triple(&spec.keyframes[k - 1], j), angle_triple(&spec.keyframes[k], j));
@@ -96,12 +273,7 @@ fn check_paths(spec: &MoveSpec, keys: &[[Quat<f64>; NSEG]]) -> Result<(), String
             let (qa, qb) = (keys[k - 1][j], keys[k][j]);
             let mid_short = qa * exp_rv(&(log_rv(&(qa.conjugate() * qb)) * 0.5));
             if rotation_angle_between(&mid_angles, &mid_short) > MAX_PATH_DEVIATION {
-                return Err(format!(
-                    "keyframes {k} and {}: '{}' turns too far for one step ({a:?} to {b:?} degrees); add a keyframe \
-                     between them",
-                    k + 1,
-                    JOINT_NAMES[j]
-                ));
+                return Err(MoveProblem::TurnsTooFar { keyframe: k, joint: JOINT_NAMES[j].into(), from: a, to: b });
             }
         }
     }
@@ -139,92 +311,90 @@ impl Move {
     }
 
     /// Parses and checks a move file.
-    pub fn from_json(text: &str) -> Result<Self, String> {
+    pub fn from_json(text: &str) -> Result<Self, MoveError> {
+        let file = |problem| MoveError { id: String::new(), problem };
         if text.len() > MAX_MOVE_FILE_BYTES {
-            return Err(format!("move file: {} bytes; at most {MAX_MOVE_FILE_BYTES} are read", text.len()));
+            return Err(file(MoveProblem::FileTooLarge { bytes: text.len(), max: MAX_MOVE_FILE_BYTES }));
         }
-        let spec: MoveSpec = serde_json::from_str(text).map_err(|e| format!("move file: {e}"))?;
+        let spec: MoveSpec =
+            serde_json::from_str(text).map_err(|e| file(MoveProblem::NotJson { detail: e.to_string() }))?;
         Self::from_spec(spec)
     }
 
     /// Checks a move and converts its angles.
-    pub fn from_spec(spec: MoveSpec) -> Result<Self, String> {
-        let ctx = |m: String| format!("move '{}': {m}", spec.id);
+    pub fn from_spec(spec: MoveSpec) -> Result<Self, MoveError> {
+        Self::checked(&spec)
+            .map(|(times, keys)| Self { spec: spec.clone(), times, keys })
+            .map_err(|problem| MoveError { id: spec.id.clone(), problem })
+    }
+
+    /// The keyframe times and quaternions of a move, or its first problem.
+    #[allow(clippy::type_complexity)]
+    fn checked(spec: &MoveSpec) -> Result<(Vec<f64>, Vec<[Quat<f64>; NSEG]>), MoveProblem> {
+        use MoveProblem::*;
         if spec.format != MOVE_FORMAT {
-            return Err(ctx(format!("format must be \"{MOVE_FORMAT}\", got \"{}\"", spec.format)));
+            return Err(Format { got: spec.format.clone() });
         }
         let (lo, hi) = FLIGHT_TIME_RANGE;
         if !(spec.flight_time.is_finite() && (lo..=hi).contains(&spec.flight_time)) {
-            return Err(ctx(format!("flight_time must be from {lo} to {hi} s, got {}", spec.flight_time)));
+            return Err(FlightTime { got: spec.flight_time, lo, hi });
         }
         if spec.keyframes.len() > MAX_KEYFRAMES {
-            return Err(ctx(format!("{} keyframes; a move has at most {MAX_KEYFRAMES}", spec.keyframes.len())));
+            return Err(TooManyKeyframes { count: spec.keyframes.len(), max: MAX_KEYFRAMES });
         }
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
         if !finite(&spec.takeoff.com_position) || !finite(&spec.takeoff.com_velocity) {
-            return Err(ctx("take-off position and velocity must be finite numbers".into()));
+            return Err(TakeoffNotFinite);
         }
         let norm = |v: &[f64; 3]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
         let (p, v) = (norm(&spec.takeoff.com_position), norm(&spec.takeoff.com_velocity));
         if p > MAX_TAKEOFF_POSITION || v > MAX_TAKEOFF_SPEED {
-            return Err(ctx(format!(
-                "take-off centre of mass {p} m from the origin at {v} m/s; at most {MAX_TAKEOFF_POSITION} m and \
-                 {MAX_TAKEOFF_SPEED} m/s"
-            )));
+            return Err(TakeoffTooFar {
+                distance: p,
+                speed: v,
+                max_distance: MAX_TAKEOFF_POSITION,
+                max_speed: MAX_TAKEOFF_SPEED,
+            });
         }
         let times: Vec<f64> = spec.keyframes.iter().map(|k| k.t).collect();
-        check_times(&times).map_err(|e| ctx(e.to_string()))?;
+        check_times(&times).map_err(|problem| Times { problem })?;
         if let Some(k) = times.windows(2).position(|w| w[1] - w[0] < MIN_KEYFRAME_GAP) {
-            return Err(ctx(format!(
-                "keyframes {} and {} are {:.4} s apart; keyframes must be at least {MIN_KEYFRAME_GAP} s apart",
-                k + 1,
-                k + 2,
-                times[k + 1] - times[k]
-            )));
+            return Err(TooClose { keyframe: k + 1, gap: times[k + 1] - times[k], min: MIN_KEYFRAME_GAP });
         }
         if times[0].abs() > TIME_SLACK {
-            return Err(ctx(format!("the first keyframe must be at take-off (t = 0), got {} s", times[0])));
+            return Err(FirstNotAtTakeoff { time: times[0] });
         }
         let last = times[times.len() - 1];
         if (last - spec.flight_time).abs() > TIME_SLACK {
-            return Err(ctx(format!(
-                "the last keyframe must be at the end of the flight ({} s), got {last} s",
-                spec.flight_time
-            )));
+            return Err(LastNotAtEnd { time: last, flight_time: spec.flight_time });
         }
         let mut keys: Vec<[Quat<f64>; NSEG]> = Vec::with_capacity(times.len());
         for (k, kf) in spec.keyframes.iter().enumerate() {
+            let keyframe = k + 1;
             let r = &kf.root;
             if !finite(&[r.somersault, r.tilt, r.twist]) {
-                return Err(ctx(format!("keyframe {}: root angles must be finite", k + 1)));
+                return Err(RootNotFinite { keyframe });
             }
             if let Some(a) = [r.somersault, r.tilt, r.twist].into_iter().find(|a| a.abs() > MAX_ROOT_ANGLE_DEG) {
-                return Err(ctx(format!("keyframe {}: root angle {a} degrees; at most {MAX_ROOT_ANGLE_DEG}", k + 1)));
+                return Err(RootTooLarge { keyframe, angle: a, max: MAX_ROOT_ANGLE_DEG });
             }
             let mut q = [Quat::identity(); NSEG];
             q[0] = root_quaternion(r.somersault, r.tilt, r.twist);
             for (name, angles) in &kf.joints {
-                let i = joint_index(name).filter(|&i| i != 0).ok_or_else(|| {
-                    ctx(format!(
-                        "keyframe {}: unknown joint '{name}'; expected one of {}",
-                        k + 1,
-                        JOINT_NAMES[1..].join(", ")
-                    ))
-                })?;
+                let i = joint_index(name)
+                    .filter(|&i| i != 0)
+                    .ok_or_else(|| UnknownJoint { keyframe, name: name.clone() })?;
                 if !finite(angles) {
-                    return Err(ctx(format!("keyframe {}: angles of '{name}' must be finite", k + 1)));
+                    return Err(JointNotFinite { keyframe, joint: name.clone() });
                 }
                 if let Some(a) = angles.iter().find(|a| a.abs() > MAX_JOINT_ANGLE_DEG) {
-                    return Err(ctx(format!(
-                        "keyframe {}: '{name}' angle {a} degrees; at most {MAX_JOINT_ANGLE_DEG}",
-                        k + 1
-                    )));
+                    return Err(JointTooLarge { keyframe, joint: name.clone(), angle: *a, max: MAX_JOINT_ANGLE_DEG });
                 }
                 q[i] = joint_quaternion(i, *angles);
             }
             keys.push(q);
         }
-        check_paths(&spec, &keys).map_err(ctx)?;
-        Ok(Self { spec, times, keys })
+        check_paths(spec, &keys)?;
+        Ok((times, keys))
     }
 }

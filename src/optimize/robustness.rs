@@ -57,7 +57,7 @@ pub fn perturb_times(m: &Move, rng: &mut Rng) -> Result<Move, String> {
         let gap = (t[k] - t[k - 1]).min(t[k + 1] - t[k]);
         spec.keyframes[k].t = t[k] + rng.uniform(-TIME_SPREAD, TIME_SPREAD) * gap;
     }
-    Move::from_spec(spec)
+    Ok(Move::from_spec(spec)?)
 }
 
 #[derive(Clone, Debug, Serialize)]

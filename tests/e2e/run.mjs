@@ -766,6 +766,16 @@ async function runBrowser(label, flags, full) {
         // The verdict's reasons are worded by the page, in Chinese.
         const reasons = await page.$$eval("#verdict li", (els) => els.map((e) => e.textContent));
         assert.ok(reasons.length > 0, "M2's keyframe motion fails the check with reasons");
+        // A move the core refuses (a shoulder turned 175 degrees in one step) is refused in Chinese too.
+        const refusal = await page.evaluate(() => {
+          const spec = salto.spec();
+          const first = spec.keyframes[0].joints.shoulder_l;
+          spec.keyframes[1].joints.shoulder_l = [...first];
+          spec.keyframes[2].joints.shoulder_l = [first[0], first[1], 175];
+          return salto.applySpec(spec);
+        });
+        assert.ok(refusal && /左肩/.test(refusal) && !/[A-Za-z]{3,}/.test(refusal), refusal);
+        assert.equal(await page.evaluate(() => salto.spec().keyframes[2].joints.shoulder_l?.[2] ?? 0), 0);
       } finally {
         await page.click("#lang");
       }

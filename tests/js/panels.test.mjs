@@ -1,11 +1,11 @@
 // The panels' logic that needs no page: report rows, mean joint loads, the body table's values, the take-off.
 import assert from "node:assert/strict";
 import { test } from "node:test";
-import { paramProblemText, paramsWithValues } from "../../www/body.js";
-import { warningText } from "../../www/capture.js";
+import { paramsWithValues } from "../../www/body.js";
 import { meanLoad } from "../../www/forces.js";
 import { iterationCount, reportRows, statusWords, verdictLines } from "../../www/numbers.js";
 import { validShow } from "../../www/playback.js";
+import { moveProblemText, paramProblemText, warningText } from "../../www/problems.js";
 import { initialSession } from "../../www/state.js";
 import { FLIGHT_RANGE, flightHeights, withTakeoff } from "../../www/takeoff.js";
 
@@ -173,6 +173,37 @@ test("an import warning is worded from the core's data in either language", asyn
   try {
     assert.ok(!/[A-Za-z]{3,}/.test(warningText(w)), warningText(w));
     assert.match(warningText(w), /0\.123/);
+  } finally {
+    setLanguage("en");
+  }
+});
+
+test("a refused move is worded from the core's problem in either language, joints and keyframes named", async () => {
+  const { setLanguage } = await import("../../www/i18n.js");
+  const step = {
+    kind: "step_too_large",
+    keyframe: 2,
+    joint: "shoulder_l",
+    degrees: 175.00001,
+    max: 170.00000000000003,
+  };
+  const order = { kind: "times", problem: { kind: "not_increasing", keyframe: 4, time: 0.05, previous_time: 0.65 } };
+  const close = { kind: "too_close", keyframe: 1, gap: 0.01, min: 0.04 };
+  const unknown = { kind: "some_new_kind" };
+  assert.equal(
+    moveProblemText(step),
+    "keyframes 2 and 3: the left shoulder turns 175° (at most 170°); add a keyframe between them",
+  );
+  assert.equal(
+    moveProblemText(order),
+    "keyframe times must increase: keyframe 4 at 0.05 s is not after keyframe 3 at 0.65 s",
+  );
+  assert.match(moveProblemText(close), /^keyframes 1 and 2 are 0\.01 s apart/);
+  assert.equal(moveProblemText(unknown, "the core's words"), "the core's words", "a kind the page has no words for");
+  setLanguage("zh");
+  try {
+    for (const p of [step, order, close]) assert.ok(!/[A-Za-z]{3,}/.test(moveProblemText(p)), moveProblemText(p));
+    assert.match(moveProblemText(step), /左肩转动 175°/);
   } finally {
     setLanguage("en");
   }

@@ -1,0 +1,57 @@
+// The core's problems and warnings, which it gives as data, in the page's words: a parameter refused, a move
+// refused, a capture's warning.
+import { fill, partName, t, WORDS } from "./i18n.js";
+
+// A parameter problem in the page's language, from the worker's data (`reason`); a file's structural problem
+// (its format, names, order) keeps the core's own message.
+export function paramProblemText(pr) {
+  const field = t(`param_field_${pr.field}`);
+  const where = pr.segment ? fill(t("param_where"), { segment: partName(pr.segment), field }) : field;
+  const r = pr.reason ?? { kind: "other" };
+  switch (r.kind) {
+    case "not_finite":
+      return fill(t("param_not_finite"), { where });
+    case "not_positive":
+      return fill(t("param_not_positive"), { where, value: r.value });
+    case "too_large":
+      return fill(t("param_too_large"), { where, max: r.max, unit: t(`unit_${r.unit}`), value: r.value });
+    case "inertia":
+      return fill(t("param_inertia"), { where, axis: r.axis });
+    default:
+      return pr.message;
+  }
+}
+
+// A warning of the import (the core's data) in the page's language.
+export function warningText(w) {
+  switch (w.kind) {
+    case "not_ballistic":
+      return fill(t("capture_not_ballistic"), { rms: w.rms.toFixed(3), limit: w.limit.toFixed(2) });
+    default:
+      return w.kind;
+  }
+}
+
+// A move's problem (the core's `MoveProblem`) in the page's language; `message` (the core's English) where the
+// page has no words for it.
+export function moveProblemText(p, message = "") {
+  if (p.kind === "times") return timesText(p.problem, message);
+  const v = { ...rounded(p), joint: p.joint ? partName(p.joint) : "", next: (p.keyframe ?? 0) + 1 };
+  if (p.kind === "turns_too_far") Object.assign(v, { from: p.from.join(", "), to: p.to.join(", ") });
+  const key = `move_${p.kind}`;
+  return key in WORDS.en ? fill(t(key), v) : message;
+}
+
+function timesText(p, message) {
+  const key = `times_${p.kind}`;
+  return key in WORDS.en ? fill(t(key), { ...rounded(p), previous: p.keyframe - 1 }) : message;
+}
+
+// Every number of a problem to at most two decimals (170.00000000000003 degrees reads 170).
+function rounded(p) {
+  const out = { ...p };
+  for (const [k, x] of Object.entries(p)) {
+    if (typeof x === "number") out[k] = Math.round(x * 100) / 100;
+  }
+  return out;
+}
