@@ -12,8 +12,9 @@
 //! so abduction and rotation are untouched, and its rate and acceleration follow exactly from the joint's, so a
 //! motion with stops is as smooth (C2) as its curves and Newton's laws hold for it as for any other.
 //!
-//! Shoulders have none: their flexion reaches overhead (180 degrees), where it is no longer told apart from
-//! abduction.
+//! A shoulder's flexion reaches overhead (180 degrees): its angle is read within half a turn of the range's middle.
+//! Where a joint is abducted past 80 degrees (a shoulder's arm raised sideways) its flexion is ill-defined and the
+//! stop leaves it as it is.
 
 use crate::dynamics::JointState;
 use crate::math::{c, rotation_matrix, Quat, Real, Vec3};
@@ -25,20 +26,24 @@ use crate::motion::angles::signs;
 pub const STOP_MARGIN_DEG: f64 = 2.0;
 /// How far inside each limit (degrees) the stop holds the joint, so that rounding never puts it past.
 const STOP_CLEARANCE_DEG: f64 = 0.01;
-/// Stops act only where the flexion range stays this far (degrees) from half a turn, so the angle is unambiguous.
-const UNAMBIGUOUS_LIMIT_DEG: f64 = 170.0;
 /// Beyond this abduction (degrees) the flexion rate is ill-defined (gimbal lock) and the joint is left as it is.
 const MAX_ABDUCTION_DEG: f64 = 80.0;
 
 /// The range the joint's stop holds its raw flexion in (rad, the angle of Rx in R = Rx(a) Rz(b) Ry(c)), or `None` where it has no stop.
 fn raw_range(joint: usize) -> Option<[f64; 2]> {
     let [lo, hi] = joint_capacity(joint)?.range[0];
-    if lo <= -UNAMBIGUOUS_LIMIT_DEG || hi >= UNAMBIGUOUS_LIMIT_DEG || hi - lo <= 2.0 * STOP_MARGIN_DEG {
+    if hi - lo <= 2.0 * STOP_MARGIN_DEG {
         return None;
     }
     let (lo, hi) = (lo + STOP_CLEARANCE_DEG, hi - STOP_CLEARANCE_DEG);
     let raw = if signs(joint)[0] > 0.0 { [lo, hi] } else { [-hi, -lo] };
     Some(raw.map(f64::to_radians))
+}
+
+/// An angle (rad) moved by whole turns into (-half a turn, half a turn].
+fn wrapped<T: Real>(x: T) -> T {
+    let turn = T::two_pi();
+    x - turn * ((x + T::pi()) / turn).ceil() + turn
 }
 
 /// The eased angle and its first and second derivative with respect to the angle `a` (rad).
@@ -69,7 +74,9 @@ pub fn held_by_stops<T: Real>(joint: usize, s: &JointState<T>) -> JointState<T> 
     if b.abs() > c(MAX_ABDUCTION_DEG.to_radians()) {
         return *s;
     }
-    let a = r[(2, 1)].atan2(r[(1, 1)]);
+    // The flexion angle within half a turn of the range's middle: a shoulder's range reaches 180 degrees.
+    let middle = c::<T>(0.5 * (range[0] + range[1]));
+    let a = middle + wrapped(r[(2, 1)].atan2(r[(1, 1)]) - middle);
     let (eased, slope, curvature) = ease(a, range);
     if slope == T::one() && curvature == T::zero() {
         return *s;
@@ -143,6 +150,24 @@ mod tests {
             }
         }
         assert!(least < lo + 0.1, "the swing reaches the stop ({least})");
+    }
+
+    #[test]
+    fn an_arm_swung_overhead_past_its_reach_stops_short_of_it() {
+        // Shoulder flexion's range ends at 180 degrees, where the raw angle wraps: read against the range's middle.
+        let j = seg::UPPER_ARM_L;
+        let [_, hi] = joint_capacity(j).unwrap().range[0];
+        let mut before = [150.0, 5.0, 0.0];
+        let mut greatest = f64::NEG_INFINITY;
+        for k in 0..=100 {
+            let flex = 150.0 + 50.0 * (k as f64 * 0.0314).sin();
+            let s = JointState { q: joint_quaternion(j, [flex, 5.0, 0.0]), ..JointState::rest() };
+            before = joint_angles(j, &s.q, before);
+            let after = joint_angles(j, &held_by_stops(j, &s).q, before);
+            assert!(after[0] < hi, "flexion {} past {hi} (asked {flex})", after[0]);
+            greatest = greatest.max(after[0]);
+        }
+        assert!(greatest > hi - 0.1, "the arm reaches the stop ({greatest})");
     }
 
     #[test]
