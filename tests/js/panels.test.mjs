@@ -8,6 +8,7 @@ import { validShow } from "../../www/playback.js";
 import { moveProblemText, paramProblemText, warningText } from "../../www/problems.js";
 import { initialSession } from "../../www/state.js";
 import { FLIGHT_RANGE, flightHeights, withTakeoff } from "../../www/takeoff.js";
+import { inLanguage } from "./support/language.mjs";
 
 test("the report shows the solver's rows only after an optimisation, with its status", () => {
   const before = {
@@ -93,7 +94,6 @@ test("the physics check reads as three verdicts with the numbers that decide the
 
 test("each finding of the check is worded with its joint, direction and numbers, in either language", async () => {
   const { findingText } = await import("../../www/numbers.js");
-  const { setLanguage } = await import("../../www/i18n.js");
   const hip = {
     kind: "joint_moment",
     joint: "hip_r",
@@ -119,17 +119,13 @@ test("each finding of the check is worded with its joint, direction and numbers,
   assert.match(findingText(knee), /^left knee flexion: -20\.0° to 10\.0°, 15\.0° past its range -5° to 150°$/);
   const bed = { kind: "contact", when: "take-off", surface: "bed", clearance: -0.07, limit: 0.03 };
   assert.equal(findingText(bed), "take-off: the lowest point is 0.07 m below the bed (at most 0.03 m)");
-  setLanguage("zh");
-  try {
+  await inLanguage("zh", async () => {
     assert.match(findingText(hip), /^右髋：伸需要 378 N·m/);
     assert.ok(!/[A-Za-z]{3,}/.test(findingText(bed)), findingText(bed));
-  } finally {
-    setLanguage("en");
-  }
+  });
 });
 
 test("a parameter problem is worded from the worker's data in the page's language, naming segment and field", async () => {
-  const { setLanguage } = await import("../../www/i18n.js");
   const negative = {
     segment: "thigh_r",
     field: "mass",
@@ -153,33 +149,25 @@ test("a parameter problem is worded from the worker's data in the page's languag
   assert.equal(paramProblemText(heavy), "left shank, moment of inertia about y: at most 50 kg m², got 90");
   assert.match(paramProblemText(flat), /^head, moments of inertia: the moment about z is larger/);
   assert.equal(paramProblemText(file), file.message, "a file's structure keeps the core's words");
-  setLanguage("zh");
-  try {
+  await inLanguage("zh", async () => {
     for (const p of [negative, heavy, flat]) {
       const text = paramProblemText(p);
       assert.ok(!/[A-Za-z]{3,}/.test(text), text);
     }
     assert.equal(paramProblemText(negative), "右大腿，质量：必须大于 0，当前为 -3");
-  } finally {
-    setLanguage("en");
-  }
+  });
 });
 
 test("an import warning is worded from the core's data in either language", async () => {
-  const { setLanguage } = await import("../../www/i18n.js");
   const w = { kind: "not_ballistic", rms: 0.1234, limit: 0.05 };
   assert.match(warningText(w), /strays 0\.123 m \(RMS\) from one ballistic arc \(more than 0\.05 m\)/);
-  setLanguage("zh");
-  try {
+  await inLanguage("zh", async () => {
     assert.ok(!/[A-Za-z]{3,}/.test(warningText(w)), warningText(w));
     assert.match(warningText(w), /0\.123/);
-  } finally {
-    setLanguage("en");
-  }
+  });
 });
 
 test("a refused move is worded from the core's problem in either language, joints and keyframes named", async () => {
-  const { setLanguage } = await import("../../www/i18n.js");
   const step = {
     kind: "step_too_large",
     keyframe: 2,
@@ -200,13 +188,10 @@ test("a refused move is worded from the core's problem in either language, joint
   );
   assert.match(moveProblemText(close), /^keyframes 1 and 2 are 0\.01 s apart/);
   assert.equal(moveProblemText(unknown, "the core's words"), "the core's words", "a kind the page has no words for");
-  setLanguage("zh");
-  try {
+  await inLanguage("zh", async () => {
     for (const p of [step, order, close]) assert.ok(!/[A-Za-z]{3,}/.test(moveProblemText(p)), moveProblemText(p));
     assert.match(moveProblemText(step), /左肩转动 175°/);
-  } finally {
-    setLanguage("en");
-  }
+  });
 });
 
 test("a joint's mean load is the mean of its force or moment norm over the samples", () => {

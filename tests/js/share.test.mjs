@@ -3,7 +3,6 @@
 import assert from "node:assert/strict";
 import { test } from "node:test";
 import { incompressible } from "../../scripts/lib/random-text.mjs";
-import { setLanguage } from "../../www/i18n.js";
 import {
   decodeState,
   defaultState,
@@ -12,6 +11,7 @@ import {
   MAX_LINK_CHARS,
   MAX_STATE_BYTES,
 } from "../../www/share.js";
+import { inLanguage } from "./support/language.mjs";
 
 test("a state survives the round trip", async () => {
   const s = {
@@ -39,8 +39,7 @@ test("truncated, foreign and future links give messages", async () => {
 test("a bad link is worded in the page's language", async () => {
   const hash = await encodeState(defaultState());
   const wrong = await encodeState({ ...defaultState(), optimized: "yes" });
-  setLanguage("zh");
-  try {
+  await inLanguage("zh", async () => {
     for (const bad of [
       hash.slice(0, hash.length - 6),
       "#hello",
@@ -55,9 +54,7 @@ test("a bad link is worded in the page's language", async () => {
         `${bad}: ${error}`,
       );
     }
-  } finally {
-    setLanguage("en");
-  }
+  });
 });
 
 test("a well-formed link with a wrong state is refused by field", async () => {
