@@ -6,7 +6,7 @@ use std::fmt;
 
 use super::angles::{joint_quaternion, root_quaternion};
 use crate::curve::fit::check_times;
-use crate::curve::TimesProblem;
+use crate::curve::{FitError, TimesProblem};
 use crate::limits::{
     FLIGHT_TIME_RANGE, MAX_JOINT_ANGLE_DEG, MAX_KEYFRAMES, MAX_MOVE_FILE_BYTES, MAX_ROOT_ANGLE_DEG,
     MAX_TAKEOFF_POSITION, MAX_TAKEOFF_SPEED,
@@ -206,17 +206,11 @@ impl fmt::Display for MoveProblem {
                  a keyframe between them",
                 keyframe + 1
             ),
-            // Rounded up to 0.01 degree, so a step just past the limit never reads as the limit itself.
-            StepTooLarge { keyframe, joint, degrees, max } => write!(
-                f,
-                "joint '{joint}': keyframes {keyframe} and {} are {:.2} degrees apart (at most {max:.0}): add a \
-                 keyframe between them",
-                keyframe + 1,
-                (degrees * 100.0).ceil() / 100.0
-            ),
-            NoFit { joint, residual } => {
-                write!(f, "joint '{joint}': curve fit did not converge (residual {residual:.2e} rad)")
+            // The curve fit's own words for the fit's problems.
+            StepTooLarge { keyframe, joint, degrees, .. } => {
+                write!(f, "joint '{joint}': {}", FitError::StepTooLarge { index: keyframe - 1, degrees: *degrees })
             }
+            NoFit { joint, residual } => write!(f, "joint '{joint}': {}", FitError::NoConvergence(*residual)),
         }
     }
 }
