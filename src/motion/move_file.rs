@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 use std::fmt;
 
 use super::angles::{joint_quaternion, root_quaternion};
-use crate::curve::fit::check_times;
+use crate::curve::fit::{check_times, MAX_KEYFRAME_STEP};
 use crate::curve::{FitError, TimesProblem};
 use crate::limits::{
     FLIGHT_TIME_RANGE, MAX_JOINT_ANGLE_DEG, MAX_KEYFRAMES, MAX_MOVE_FILE_BYTES, MAX_ROOT_ANGLE_DEG,
@@ -160,6 +160,20 @@ pub enum MoveProblem {
         joint: String,
         residual: f64,
     },
+}
+
+impl MoveProblem {
+    /// The curve fit's failure for one joint's keyframes, as the move's problem.
+    pub fn from_fit(joint: &str, e: FitError) -> Self {
+        let joint = joint.to_owned();
+        match e {
+            FitError::StepTooLarge { index, degrees } => {
+                MoveProblem::StepTooLarge { keyframe: index + 1, joint, degrees, max: MAX_KEYFRAME_STEP.to_degrees() }
+            }
+            FitError::BadTimes(problem) => MoveProblem::Times { problem },
+            FitError::NoConvergence(residual) => MoveProblem::NoFit { joint, residual },
+        }
+    }
 }
 
 impl fmt::Display for MoveProblem {

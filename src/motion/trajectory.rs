@@ -9,8 +9,7 @@ use std::sync::Arc;
 use super::com_path::ComPath;
 use super::joint_stops::held_by_stops;
 use super::move_file::{Move, MoveError, MoveProblem};
-use crate::curve::fit::MAX_KEYFRAME_STEP;
-use crate::curve::{fit_curve_near, FitError, Knots, QuatCurve};
+use crate::curve::{fit_curve_near, Knots, QuatCurve};
 use crate::dynamics::{rest_pass, JointState, MotionSample, Workspace};
 use crate::math::{Quat, Real};
 use crate::model::{Body, JOINT_NAMES, NSEG};
@@ -107,20 +106,8 @@ impl Motion<f64> {
         let mut curves = Vec::with_capacity(NSEG);
         for i in 0..NSEG {
             let keys: Vec<Quat<f64>> = m.keys.iter().map(|k| k[i]).collect();
-            let curve = fit_curve_near(&m.times, &keys, near.map(|n| &n.curves[i])).map_err(|e| {
-                let joint = JOINT_NAMES[i].to_owned();
-                let problem = match e {
-                    FitError::StepTooLarge { index, degrees } => MoveProblem::StepTooLarge {
-                        keyframe: index + 1,
-                        joint,
-                        degrees,
-                        max: MAX_KEYFRAME_STEP.to_degrees(),
-                    },
-                    FitError::BadTimes(problem) => MoveProblem::Times { problem },
-                    FitError::NoConvergence(residual) => MoveProblem::NoFit { joint, residual },
-                };
-                MoveError { id: m.id().to_owned(), problem }
-            })?;
+            let curve = fit_curve_near(&m.times, &keys, near.map(|n| &n.curves[i]))
+                .map_err(|e| MoveError { id: m.id().to_owned(), problem: MoveProblem::from_fit(JOINT_NAMES[i], e) })?;
             curves.push(curve);
         }
         let curves: [QuatCurve<f64>; NSEG] = curves.try_into().expect("one curve per joint");
