@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 use crate::bvh::parse as parse_bvh;
 use crate::capture::to_bvh::motion_to_bvh;
 use crate::capture::to_move::{move_from_capture, suggest_keyframes, ImportReport};
-use crate::capture::Capture;
+use crate::capture::{Capture, CaptureProblem};
 use crate::check::{check_motion, PhysicsCheck};
 use crate::finite::ensure_finite;
 use crate::io::{export_trajectory, TrajectoryExport};
@@ -270,14 +270,27 @@ pub struct ImportResponse {
 /// Most frames of a capture's view (longer captures are thinned evenly).
 pub const MAX_CAPTURE_VIEW_FRAMES: usize = 600;
 
-/// Reads a BVH text and makes a move of it.
-pub fn import_bvh(text: &str, options: &ImportOptions) -> Result<ImportResponse, String> {
-    if text.len() > MAX_BVH_BYTES {
-        return Err(format!("the BVH file is {} MB; at most {} MB are read", text.len() >> 20, MAX_BVH_BYTES >> 20));
+/// A refused import: the problem as data for the page to word, and the command line's English for it.
+#[derive(Clone, Debug, Serialize)]
+pub struct ImportRefusal {
+    pub problem: CaptureProblem,
+    pub message: String,
+}
+
+impl From<CaptureProblem> for ImportRefusal {
+    fn from(problem: CaptureProblem) -> Self {
+        ImportRefusal { message: problem.to_string(), problem }
     }
-    let bvh = parse_bvh(text).map_err(|e| e.to_string())?;
-    let params = params_or_default(&options.params)?;
-    let body = Body::new(&params).map_err(|e| e.to_string())?;
+}
+
+/// Reads a BVH text and makes a move of it.
+pub fn import_bvh(text: &str, options: &ImportOptions) -> Result<ImportResponse, CaptureProblem> {
+    if text.len() > MAX_BVH_BYTES {
+        return Err(CaptureProblem::FileTooLarge { mb: text.len() >> 20, max_mb: MAX_BVH_BYTES >> 20 });
+    }
+    let bvh = parse_bvh(text)?;
+    let params = params_or_default(&options.params).map_err(|detail| CaptureProblem::Params { detail })?;
+    let body = Body::new(&params).map_err(|e| CaptureProblem::Params { detail: e.to_string() })?;
     let capture = Capture::from_bvh(&bvh, &options.map, &body)?;
     let frames = match (&options.keyframes, options.range) {
         (Some(k), _) => k.clone(),

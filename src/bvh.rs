@@ -8,6 +8,8 @@
 
 use std::fmt;
 
+use serde::Serialize;
+
 use crate::math::{axis_rotation, Quat, Vec3};
 
 /// Limits that keep a hostile file from exhausting memory or the stack.
@@ -21,6 +23,8 @@ pub const MAX_ABS_VALUE: f64 = 1e7;
 /// Longest frame time accepted (s).
 pub const MAX_FRAME_TIME: f64 = 10.0;
 const MAX_NAME_LEN: usize = 128;
+/// Most characters of a file's word that a problem quotes.
+const QUOTED_CHARS: usize = 40;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Channel {
@@ -90,23 +94,209 @@ pub struct Bvh {
     pub channel_count: usize,
 }
 
+/// What a word the parser reads stands for, as data (for the words of [`BvhProblem`]).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Item {
+    /// One of the format's keywords or braces, as the format spells it.
+    Word {
+        word: String,
+    },
+    ChannelCount,
+    FrameCount,
+    FrameTime,
+    /// One coordinate ("x", "y" or "z") of an OFFSET.
+    Offset {
+        axis: String,
+    },
+    /// A channel value of frame `frame` (counted from 1).
+    FrameValue {
+        frame: usize,
+    },
+    /// The '}' that closes joint `joint`.
+    Closing {
+        joint: String,
+    },
+}
+
+impl fmt::Display for Item {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Item::Word { word } => write!(f, "'{word}'"),
+            Item::ChannelCount => write!(f, "the channel count"),
+            Item::FrameCount => write!(f, "the frame count"),
+            Item::FrameTime => write!(f, "frame time"),
+            Item::Offset { axis } => write!(f, "OFFSET {axis}"),
+            Item::FrameValue { frame } => write!(f, "frame {frame}"),
+            Item::Closing { joint } => write!(f, "'}}' closing joint '{joint}'"),
+        }
+    }
+}
+
+/// What is wrong in a BVH file, as data, for a page that words it in its own language (frames counted from 1).
+/// `Display` gives the command line's English.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum BvhProblem {
+    /// The file ends where `expected` should come.
+    Truncated {
+        expected: Item,
+    },
+    /// The keyword `expected` should come here; `found` does.
+    Unexpected {
+        expected: String,
+        found: String,
+    },
+    NotANumber {
+        item: Item,
+        text: String,
+    },
+    /// A number past [`MAX_ABS_VALUE`] (or infinite), as written.
+    TooLarge {
+        item: Item,
+        text: String,
+        max: f64,
+    },
+    TooDeep {
+        max: usize,
+    },
+    TooManyJoints {
+        max: usize,
+    },
+    RepeatedJoint {
+        joint: String,
+    },
+    ChannelCount {
+        text: String,
+    },
+    ChannelsListed {
+        joint: String,
+        declared: usize,
+        listed: usize,
+    },
+    UnknownChannel {
+        channel: String,
+    },
+    RepeatedChannel {
+        joint: String,
+        channel: String,
+    },
+    TwoEndSites {
+        joint: String,
+    },
+    /// Inside joint `joint` something other than JOINT, End Site or '}'.
+    NotInJoint {
+        joint: String,
+        found: String,
+    },
+    UnnamedJoint,
+    /// A joint name longer than the parser keeps, or a brace (its first characters).
+    BadJointName {
+        name: String,
+    },
+    SecondRoot,
+    NoMotion {
+        found: String,
+    },
+    FrameCountRange {
+        count: u64,
+        max: usize,
+    },
+    FrameCountNotWhole {
+        text: String,
+    },
+    TooManyValues {
+        frames: usize,
+        channels: usize,
+        max: usize,
+    },
+    FrameTime {
+        value: f64,
+        max: f64,
+    },
+    /// The file ends after `read` of the `declared` frames.
+    TooFewFrames {
+        read: usize,
+        declared: usize,
+    },
+    ExtraValues {
+        frame: usize,
+        channels: usize,
+    },
+    MissingValues {
+        frame: usize,
+        got: usize,
+        channels: usize,
+    },
+    ExtraFrames {
+        declared: usize,
+    },
+}
+
+impl fmt::Display for BvhProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        use BvhProblem::*;
+        match self {
+            Truncated { expected } => write!(f, "the file ends where {expected} was expected (truncated?)"),
+            Unexpected { expected, found } => write!(f, "expected '{expected}', found '{found}'"),
+            NotANumber { item, text } => write!(f, "{item}: '{text}' is not a number"),
+            TooLarge { item, text, max } => {
+                write!(f, "{item}: {text} is not a finite number of magnitude at most {max:e}")
+            }
+            TooDeep { max } => write!(f, "the hierarchy nests deeper than {max} joints"),
+            TooManyJoints { max } => write!(f, "more than {max} joints"),
+            RepeatedJoint { joint } => write!(f, "joint name '{joint}' appears twice"),
+            ChannelCount { text } => write!(f, "channel count must be a whole number from 0 to 6, got '{text}'"),
+            ChannelsListed { joint, declared, listed } => {
+                write!(f, "joint '{joint}' declares {declared} channels but lists {listed}")
+            }
+            UnknownChannel { channel } => write!(f, "unknown channel '{channel}' (expected Xposition .. Zrotation)"),
+            RepeatedChannel { joint, channel } => write!(f, "joint '{joint}' lists channel {channel} twice"),
+            TwoEndSites { joint } => write!(f, "joint '{joint}' has two End Sites"),
+            NotInJoint { joint, found } => {
+                write!(f, "expected JOINT, End Site or '}}' in joint '{joint}', found '{found}'")
+            }
+            UnnamedJoint => write!(f, "a joint without a name"),
+            BadJointName { name } => write!(f, "bad joint name '{name}'"),
+            SecondRoot => write!(f, "a second ROOT: only one skeleton per file is supported"),
+            NoMotion { found } => write!(f, "expected MOTION after the hierarchy, found '{found}'"),
+            FrameCountRange { count, max } => write!(f, "frame count {count} is outside 1..{max}"),
+            FrameCountNotWhole { text } => write!(f, "frame count '{text}' is not a whole number"),
+            TooManyValues { frames, channels, max } => {
+                write!(f, "{frames} frames of {channels} channels exceed the limit of {max} values")
+            }
+            FrameTime { value, max } => write!(f, "frame time must be in (0, {max}] s, got {value}"),
+            TooFewFrames { read, declared } => {
+                write!(f, "the file ends after {read} of {declared} frames (truncated, or Frames: is wrong)")
+            }
+            ExtraValues { frame, channels } => {
+                write!(f, "frame {frame} has more than the {channels} values the channels need")
+            }
+            MissingValues { frame, got, channels } => {
+                write!(f, "frame {frame} has {got} values; the channels need {channels}")
+            }
+            ExtraFrames { declared } => write!(f, "more frame lines than the {declared} that Frames: declares"),
+        }
+    }
+}
+
 /// A problem in a BVH file and the line (1-based) it is on.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct BvhError {
     pub line: usize,
-    pub message: String,
+    pub problem: BvhProblem,
 }
 
 impl fmt::Display for BvhError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "BVH line {}: {}", self.line, self.message)
+        write!(f, "BVH line {}: {}", self.line, self.problem)
     }
 }
 
 impl std::error::Error for BvhError {}
 
-fn err<T>(line: usize, message: impl Into<String>) -> Result<T, BvhError> {
-    Err(BvhError { line, message: message.into() })
+fn err<T>(line: usize, problem: BvhProblem) -> Result<T, BvhError> {
+    Err(BvhError { line, problem })
 }
 
 /// Whitespace-separated words with their line numbers, read lazily.
@@ -133,24 +323,24 @@ impl<'a> Words<'a> {
     }
 
     /// The next word, or an error saying what was expected when the file ends.
-    fn expect_any(&mut self, what: &str) -> Result<(&'a str, usize), BvhError> {
+    fn expect_any(&mut self, what: impl FnOnce() -> Item) -> Result<(&'a str, usize), BvhError> {
         match self.next() {
             Some(w) => Ok(w),
-            None => err(self.line.max(1), format!("the file ends where {what} was expected (truncated?)")),
+            None => err(self.line.max(1), BvhProblem::Truncated { expected: what() }),
         }
     }
 
     fn expect(&mut self, word: &str) -> Result<usize, BvhError> {
-        let (w, line) = self.expect_any(&format!("'{word}'"))?;
+        let (w, line) = self.expect_any(|| Item::Word { word: word.into() })?;
         if w.eq_ignore_ascii_case(word) {
             Ok(line)
         } else {
-            err(line, format!("expected '{word}', found '{w}'"))
+            err(line, BvhProblem::Unexpected { expected: word.into(), found: clipped(w) })
         }
     }
 
-    fn number(&mut self, what: &str) -> Result<f64, BvhError> {
-        let (w, line) = self.expect_any(what)?;
+    fn number(&mut self, what: impl Fn() -> Item) -> Result<f64, BvhError> {
+        let (w, line) = self.expect_any(&what)?;
         parse_value(w, line, what)
     }
 
@@ -161,17 +351,23 @@ impl<'a> Words<'a> {
     }
 }
 
-fn parse_value(w: &str, line: usize, what: &str) -> Result<f64, BvhError> {
+fn parse_value(w: &str, line: usize, what: impl FnOnce() -> Item) -> Result<f64, BvhError> {
     match w.parse::<f64>() {
         Ok(v) if v.is_finite() && v.abs() <= MAX_ABS_VALUE => Ok(v),
-        Ok(v) => err(line, format!("{what}: {v} is not a finite number of magnitude at most {MAX_ABS_VALUE:e}")),
-        Err(_) => err(line, format!("{what}: '{w}' is not a number")),
+        Ok(_) => err(line, BvhProblem::TooLarge { item: what(), text: clipped(w), max: MAX_ABS_VALUE }),
+        Err(_) => err(line, BvhProblem::NotANumber { item: what(), text: clipped(w) }),
     }
+}
+
+/// A word of the file as a problem quotes it: its first [`QUOTED_CHARS`] characters.
+fn clipped(w: &str) -> String {
+    w.chars().take(QUOTED_CHARS).collect()
 }
 
 fn parse_offset(words: &mut Words) -> Result<[f64; 3], BvhError> {
     words.expect("OFFSET")?;
-    Ok([words.number("OFFSET x")?, words.number("OFFSET y")?, words.number("OFFSET z")?])
+    let axis = |a: &'static str| move || Item::Offset { axis: a.into() };
+    Ok([words.number(axis("x"))?, words.number(axis("y"))?, words.number(axis("z"))?])
 }
 
 /// Parses the body of a ROOT or JOINT after its name: `{ OFFSET .. CHANNELS .. children }`.
@@ -184,44 +380,41 @@ fn parse_joint(
     line: usize,
 ) -> Result<(), BvhError> {
     if depth > MAX_DEPTH {
-        return err(line, format!("the hierarchy nests deeper than {MAX_DEPTH} joints"));
+        return err(line, BvhProblem::TooDeep { max: MAX_DEPTH });
     }
     if joints.len() >= MAX_JOINTS {
-        return err(line, format!("more than {MAX_JOINTS} joints"));
+        return err(line, BvhProblem::TooManyJoints { max: MAX_JOINTS });
     }
     if joints.iter().any(|j| j.name == name) {
-        return err(line, format!("joint name '{name}' appears twice"));
+        return err(line, BvhProblem::RepeatedJoint { joint: name });
     }
     words.expect("{")?;
     let offset = parse_offset(words)?;
     let cline = words.expect("CHANNELS")?;
-    let (count_word, count_line) = words.expect_any("the channel count")?;
+    let (count_word, count_line) = words.expect_any(|| Item::ChannelCount)?;
     let count: usize = match count_word.parse() {
         Ok(n) if n <= 6 => n,
-        _ => return err(count_line, format!("channel count must be a whole number from 0 to 6, got '{count_word}'")),
+        _ => return err(count_line, BvhProblem::ChannelCount { text: clipped(count_word) }),
     };
     let (names, names_line) = words.rest_of_line();
     if names.len() != count {
-        return err(
-            names_line.max(cline),
-            format!("joint '{name}' declares {count} channels but lists {}", names.len()),
-        );
+        let listed = names.len();
+        return err(names_line.max(cline), BvhProblem::ChannelsListed { joint: name, declared: count, listed });
     }
     let mut channels = Vec::with_capacity(count);
     for n in names {
-        let c = Channel::parse(n).ok_or_else(|| BvhError {
-            line: names_line,
-            message: format!("unknown channel '{n}' (expected Xposition .. Zrotation)"),
-        })?;
+        let Some(c) = Channel::parse(n) else {
+            return err(names_line, BvhProblem::UnknownChannel { channel: clipped(n) });
+        };
         if channels.contains(&c) {
-            return err(names_line, format!("joint '{name}' lists channel {n} twice"));
+            return err(names_line, BvhProblem::RepeatedChannel { joint: name, channel: c.name().into() });
         }
         channels.push(c);
     }
     let index = joints.len();
     joints.push(Joint { name: name.clone(), parent, offset, channels, end_site: None });
     loop {
-        let (w, wl) = words.expect_any(&format!("'}}' closing joint '{name}'"))?;
+        let (w, wl) = words.expect_any(|| Item::Closing { joint: name.clone() })?;
         match w.to_ascii_uppercase().as_str() {
             "}" => return Ok(()),
             "JOINT" => {
@@ -234,10 +427,10 @@ fn parse_joint(
                 let o = parse_offset(words)?;
                 words.expect("}")?;
                 if joints[index].end_site.replace(o).is_some() {
-                    return err(wl, format!("joint '{name}' has two End Sites"));
+                    return err(wl, BvhProblem::TwoEndSites { joint: name });
                 }
             }
-            _ => return err(wl, format!("expected JOINT, End Site or '}}' in joint '{name}', found '{w}'")),
+            _ => return err(wl, BvhProblem::NotInJoint { joint: name, found: clipped(w) }),
         }
     }
 }
@@ -246,10 +439,10 @@ fn joint_name(words: &mut Words, line: usize) -> Result<String, BvhError> {
     let (parts, l) = words.rest_of_line();
     let name = parts.join(" ");
     if name.is_empty() {
-        return err(line, "a joint without a name");
+        return err(line, BvhProblem::UnnamedJoint);
     }
     if name.len() > MAX_NAME_LEN || name == "{" {
-        return err(l, format!("bad joint name '{}'", name.chars().take(40).collect::<String>()));
+        return err(l, BvhProblem::BadJointName { name: clipped(&name) });
     }
     Ok(name)
 }
@@ -264,29 +457,29 @@ pub fn parse(text: &str) -> Result<Bvh, BvhError> {
     parse_joint(&mut words, &mut joints, root_name, None, 1, root_line)?;
     let channel_count: usize = joints.iter().map(|j| j.channels.len()).sum();
 
-    let (w, l) = words.expect_any("MOTION")?;
+    let (w, l) = words.expect_any(|| Item::Word { word: "MOTION".into() })?;
     if w.eq_ignore_ascii_case("ROOT") {
-        return err(l, "a second ROOT: only one skeleton per file is supported");
+        return err(l, BvhProblem::SecondRoot);
     }
     if !w.eq_ignore_ascii_case("MOTION") {
-        return err(l, format!("expected MOTION after the hierarchy, found '{w}'"));
+        return err(l, BvhProblem::NoMotion { found: clipped(w) });
     }
     let frames_line = words.expect("Frames:")?;
-    let (fw, fl) = words.expect_any("the frame count")?;
+    let (fw, fl) = words.expect_any(|| Item::FrameCount)?;
     let frames: usize = match fw.parse::<u64>() {
         Ok(n) if n >= 1 && n <= MAX_FRAMES as u64 => n as usize,
-        Ok(n) => return err(fl, format!("frame count {n} is outside 1..{MAX_FRAMES}")),
-        Err(_) => return err(fl.max(frames_line), format!("frame count '{fw}' is not a whole number")),
+        Ok(n) => return err(fl, BvhProblem::FrameCountRange { count: n, max: MAX_FRAMES }),
+        Err(_) => return err(fl.max(frames_line), BvhProblem::FrameCountNotWhole { text: clipped(fw) }),
     };
     if frames.saturating_mul(channel_count) > MAX_VALUES {
-        return err(fl, format!("{frames} frames of {channel_count} channels exceed the limit of {MAX_VALUES} values"));
+        return err(fl, BvhProblem::TooManyValues { frames, channels: channel_count, max: MAX_VALUES });
     }
     words.expect("Frame")?;
     words.expect("Time:")?;
     let ft_line = words.line;
-    let frame_time = words.number("frame time")?;
+    let frame_time = words.number(|| Item::FrameTime)?;
     if !(frame_time > 0.0 && frame_time <= MAX_FRAME_TIME) {
-        return err(ft_line, format!("frame time must be in (0, {MAX_FRAME_TIME}] s, got {frame_time}"));
+        return err(ft_line, BvhProblem::FrameTime { value: frame_time, max: MAX_FRAME_TIME });
     }
     let _ = words.rest_of_line();
 
@@ -299,12 +492,7 @@ pub fn parse(text: &str) -> Result<Bvh, BvhError> {
             match lines.next() {
                 Some((_, l)) if l.trim().is_empty() => continue,
                 Some(x) => break x,
-                None => {
-                    return err(
-                        words.line.max(1),
-                        format!("the file ends after {f} of {frames} frames (truncated, or Frames: is wrong)"),
-                    )
-                }
+                None => return err(words.line.max(1), BvhProblem::TooFewFrames { read: f, declared: frames }),
             }
         };
         let n = i + 1;
@@ -312,17 +500,17 @@ pub fn parse(text: &str) -> Result<Bvh, BvhError> {
         let before = values.len();
         for w in line.split_whitespace() {
             if values.len() - before == channel_count {
-                return err(n, format!("frame {} has more than the {channel_count} values the channels need", f + 1));
+                return err(n, BvhProblem::ExtraValues { frame: f + 1, channels: channel_count });
             }
-            values.push(parse_value(w, n, &format!("frame {}", f + 1))?);
+            values.push(parse_value(w, n, || Item::FrameValue { frame: f + 1 })?);
         }
         let got = values.len() - before;
         if got != channel_count {
-            return err(n, format!("frame {} has {got} values; the channels need {channel_count}", f + 1));
+            return err(n, BvhProblem::MissingValues { frame: f + 1, got, channels: channel_count });
         }
     }
     if let Some((i, _)) = lines.find(|(_, l)| !l.trim().is_empty()) {
-        return err(i + 1, format!("more frame lines than the {frames} that Frames: declares"));
+        return err(i + 1, BvhProblem::ExtraFrames { declared: frames });
     }
     Ok(Bvh { joints, frame_time, values, channel_count })
 }
@@ -496,11 +684,17 @@ Frame Time: 0.5
         assert_eq!(line_of(&SMALL.replace("CHANNELS 3 Zrotation", "CHANNELS 4 Zrotation")), 9);
         assert_eq!(line_of(&SMALL.replace("Frames: 2", "Frames: 99999999999")), 17);
         let wide = SMALL.replace("End Site", "JOINT Neck\n{\nOFFSET 0 1 0\nCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\nEnd Site").replace("    }\n  }\n}", "    }\n}\n  }\n}");
-        assert!(parse(&wide).is_err_and(|e| e.message.contains("values")), "the widened fixture is still readable");
+        let e = parse(&wide).expect_err("a frame too short");
+        assert_eq!(e.problem, BvhProblem::MissingValues { frame: 1, got: 9, channels: 15 }, "{e}");
         let e = parse(&wide.replace("Frames: 2", "Frames: 999999")).expect_err("too many values");
-        assert!(e.message.contains("limit"), "{e}");
+        assert_eq!(e.problem, BvhProblem::TooManyValues { frames: 999999, channels: 15, max: MAX_VALUES }, "{e}");
         let e = parse(&SMALL.replace("Frames: 2", "Frames: 999999")).expect_err("truncated");
-        assert!(e.message.contains("after 2 of 999999"), "{e}");
+        assert_eq!(e.problem, BvhProblem::TooFewFrames { read: 2, declared: 999999 }, "{e}");
+        let e = parse(&SMALL.replace("OFFSET 0 10 0", "OFFSET 0 1e999 0")).expect_err("infinite");
+        let item = Item::Offset { axis: "y".into() };
+        assert_eq!(e.problem, BvhProblem::TooLarge { item, text: "1e999".into(), max: MAX_ABS_VALUE }, "{e}");
+        let e = parse(&SMALL[..37]).expect_err("truncated in the root");
+        assert_eq!(e.problem, BvhProblem::Truncated { expected: Item::Word { word: "CHANNELS".into() } }, "{e}");
         assert_eq!(line_of(&SMALL.replace("1 2 3 0 0 0 0 0 0", "1 2 3 0 0 0 0 0 0 7")), 19);
         assert_eq!(line_of(&SMALL.replace("JOINT Chest", "JOINT Hips")), 6);
         assert_eq!(line_of(&SMALL.replace("Xrotation Yrotation\n  JOINT", "Xrotation Wrotation\n  JOINT")), 5);
@@ -518,6 +712,6 @@ Frame Time: 0.5
             s.push_str(&format!("JOINT j{i}\n{{\nOFFSET 0 1 0\nCHANNELS 0\n"));
         }
         let e = parse(&s).expect_err("too deep");
-        assert!(e.message.contains("deeper"), "{e}");
+        assert_eq!(e.problem, BvhProblem::TooDeep { max: MAX_DEPTH }, "{e}");
     }
 }

@@ -111,12 +111,15 @@ pub fn export_bvh(request: &str, fps: f64, optimized: bool) -> Result<String, Js
 }
 
 /// A BVH capture as a move: `options` `{"map"?, "keyframes"?, "range"?, "params"?, "id"?, "name"?}` gives
-/// `{"move", "report", "capture_view"}`.
+/// `{"move", "report", "capture_view"}`, or `{"problem", "message"}` where the capture cannot be made a move.
 #[wasm_bindgen]
 pub fn import_bvh(text: &str, options: &str) -> Result<String, JsError> {
     let options: api::ImportOptions =
         serde_json::from_str(options).map_err(|e| JsError::new(&format!("import options: {e}")))?;
-    to_js(api::import_bvh(text, &options))
+    match api::import_bvh(text, &options) {
+        Ok(r) => to_js(Ok(r)),
+        Err(problem) => to_js(Ok(api::ImportRefusal::from(problem))),
+    }
 }
 
 /// A library move written out in full (`salto-move/1` JSON).

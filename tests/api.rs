@@ -77,3 +77,27 @@ fn a_refused_move_comes_back_as_its_problem_in_data() {
     // Not a move at all.
     assert_eq!(serde_json::to_value(move_check("{")).unwrap()["problem"]["kind"], "not_json");
 }
+
+#[test]
+fn a_refused_capture_comes_back_as_its_problem_in_data() {
+    use salto::api::{import_bvh, ImportOptions, ImportRefusal};
+    let refused = |text: &str, options: &ImportOptions| {
+        let problem = import_bvh(text, options).expect_err("refused");
+        serde_json::to_value(ImportRefusal::from(problem)).unwrap()
+    };
+    // Not readable: the line, what was being read and the file's own word.
+    let r = refused("HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 zero\n", &ImportOptions::default());
+    assert_eq!(
+        r["problem"],
+        serde_json::json!({"kind": "bvh", "line": 4, "problem":
+            {"kind": "not_a_number", "item": {"kind": "offset", "axis": "z"}, "text": "zero"}})
+    );
+    assert_eq!(r["message"], "BVH line 4: OFFSET z: 'zero' is not a number");
+    // Readable, but the keyframes asked for run backwards: the frames named.
+    let text = include_str!("fixtures/cmu_names.bvh");
+    let options = ImportOptions { keyframes: Some(vec![0, 3, 2]), ..ImportOptions::default() };
+    assert_eq!(
+        refused(text, &options)["problem"],
+        serde_json::json!({"kind": "keyframes_out_of_order", "before": 3, "after": 2})
+    );
+}

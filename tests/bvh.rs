@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 use salto::bvh::{channel_rotation, parse};
 use salto::capture::to_bvh::{motion_to_bvh, BVH_UNITS_PER_METRE};
 use salto::capture::to_move::{move_from_capture, suggest_keyframes, CaptureWarning, FIT_TOLERANCE_DEG};
-use salto::capture::Capture;
+use salto::capture::{Capture, CaptureProblem};
 use salto::math::{rotation_angle_between, Vec3};
 use salto::model::{joint_index, Body, ParameterSet, NSEG};
 use salto::motion::{library_move, Motion};
@@ -169,13 +169,24 @@ fn a_joint_map_overrides_and_unknown_names_are_explained() {
     let c = Capture::from_bvh(&bvh, &map, &body).unwrap();
     assert_eq!(c.mapping[8], "Spine");
     let bad = BTreeMap::from([("thorax".to_owned(), "Chest".to_owned())]);
-    let e = Capture::from_bvh(&bvh, &bad, &body).unwrap_err();
-    assert!(e.contains("no joint 'Chest'") && e.contains("Spine1"), "{e}");
+    match Capture::from_bvh(&bvh, &bad, &body).unwrap_err() {
+        CaptureProblem::NoSuchJoint { joint, segment, joints } => {
+            assert_eq!((joint.as_str(), segment.as_str()), ("Chest", "thorax"));
+            assert!(joints.iter().any(|j| j == "Spine1"), "{joints:?}");
+        }
+        e => panic!("{e}"),
+    }
     let bad = BTreeMap::from([("tail".to_owned(), "Spine".to_owned())]);
-    assert!(Capture::from_bvh(&bvh, &bad, &body).unwrap_err().contains("unknown segment 'tail'"));
+    let e = Capture::from_bvh(&bvh, &bad, &body).unwrap_err();
+    assert!(matches!(&e, CaptureProblem::UnknownSegment { segment, .. } if segment == "tail"), "{e}");
     let renamed = include_str!("fixtures/cmu_names.bvh").replace("LeftUpLeg", "Femur_L");
-    let e = Capture::from_bvh(&parse(&renamed).unwrap(), &BTreeMap::new(), &body).unwrap_err();
-    assert!(e.contains("thigh_l") && e.contains("Femur_L"), "{e}");
+    match Capture::from_bvh(&parse(&renamed).unwrap(), &BTreeMap::new(), &body).unwrap_err() {
+        CaptureProblem::Unmapped { segments, joints } => {
+            assert_eq!(segments, ["thigh_l"]);
+            assert!(joints.iter().any(|j| j == "Femur_L"), "{joints:?}");
+        }
+        e => panic!("{e}"),
+    }
 }
 
 #[test]
@@ -184,9 +195,11 @@ fn bad_keyframe_choices_are_refused() {
     let c =
         Capture::from_bvh(&parse(include_str!("fixtures/cmu_names.bvh")).unwrap(), &BTreeMap::new(), &body).unwrap();
     let g = body.gravity;
-    assert!(move_from_capture(&c, &[0], g, "x", "x").unwrap_err().contains("two keyframes"));
-    assert!(move_from_capture(&c, &[0, 2, 1, 3], g, "x", "x").unwrap_err().contains("increase"));
-    assert!(move_from_capture(&c, &[0, 9], g, "x", "x").unwrap_err().contains("within"));
+    let refused = |frames: &[usize]| move_from_capture(&c, frames, g, "x", "x").unwrap_err();
+    assert_eq!(refused(&[0]), CaptureProblem::TooFewKeyframes { count: 1 });
+    assert_eq!(refused(&[0, 2, 1, 3]), CaptureProblem::KeyframesOutOfOrder { before: 2, after: 1 });
+    let max = c.frame_count() - 1;
+    assert_eq!(refused(&[0, max + 1]), CaptureProblem::FrameRange { first: 0, last: max + 1, max });
 }
 
 /// A small deterministic generator for the fuzz tests.
@@ -241,7 +254,7 @@ fn mutated_and_random_files_never_panic() {
             }
         } else {
             let e = parse(&text).unwrap_err();
-            assert!(e.line >= 1 && !e.message.is_empty());
+            assert!(e.line >= 1 && !e.to_string().is_empty());
         }
     }
     assert!(parsed > 100 && imported > 50, "the mutations leave some files readable: {parsed} {imported}");
@@ -311,10 +324,10 @@ fn a_capture_with_many_turns_gets_at_most_the_documented_keyframes() {
     let c = Capture::from_bvh(&parse(&repeated_m3(4)).unwrap(), &BTreeMap::new(), &body).unwrap();
     match suggest_keyframes(&c, 0, c.frame_count() - 1) {
         Ok((keys, _)) => assert!(keys.len() <= MAX_KEYFRAMES, "{} keyframes", keys.len()),
-        Err(e) => assert!(e.contains("keyframes"), "{e}"),
+        Err(e) => assert!(matches!(e, CaptureProblem::Move { .. }), "{e}"),
     }
     // Longer than any flight: refused by its frames and duration before any fitting.
     let long = Capture::from_bvh(&parse(&repeated_m3(5)).unwrap(), &BTreeMap::new(), &body).unwrap();
     let e = suggest_keyframes(&long, 0, long.frame_count() - 1).unwrap_err();
-    assert!(e.contains("longer than a flight may be") && e.contains("frames 0 to"), "{e}");
+    assert!(matches!(e, CaptureProblem::FlightTooLong { first: 0, .. }), "{e}");
 }

@@ -73,17 +73,111 @@ fn every_move_problem_the_core_gives_has_words_in_each_language() {
         TimesProblem::Mismatch { times: 0, rotations: 0 },
     ];
     let words = page_module("i18n.js");
-    let has_words = |key: String| {
-        let n = [": \"", ": '", ":\n"]
-            .iter()
-            .map(|after| words.matches(&format!("    {key}{after}")).count())
-            .sum::<usize>();
-        assert_eq!(n, 2, "{key} in English and Chinese");
-    };
     for p in problems.iter().filter(|p| listed(p) && !matches!(p, Times { .. })) {
-        has_words(format!("move_{}", serde_json::to_value(p).unwrap()["kind"].as_str().unwrap()));
+        assert_worded(&words, "move_", p);
     }
     for p in &times {
-        has_words(format!("times_{}", serde_json::to_value(p).unwrap()["kind"].as_str().unwrap()));
+        assert_worded(&words, "times_", p);
     }
+}
+
+#[test]
+fn every_capture_and_bvh_problem_the_core_gives_has_words_in_each_language() {
+    use salto::bvh::{BvhProblem as B, Item};
+    use salto::capture::CaptureProblem::{self, *};
+    let (s, v) = (String::new, Vec::new);
+    let captures = [
+        FileTooLarge { mb: 0, max_mb: 0 },
+        Params { detail: s() },
+        UnknownSegment { segment: s(), segments: v() },
+        NoSuchJoint { joint: s(), segment: s(), joints: v() },
+        Unmapped { segments: v(), joints: v() },
+        SharedJoint { joint: s(), first: s(), second: s() },
+        HeadAtPelvis,
+        NoLegs,
+        FrameRange { first: 0, last: 0, max: 0 },
+        FlightTooShort { frames: 0, min: 0.0 },
+        FlightTooLong { first: 0, last: 0, seconds: 0.0, max: 0.0 },
+        TooFewKeyframes { count: 0 },
+        KeyframesOutOfOrder { before: 0, after: 0 },
+        KeyframesTooClose { first: 0, second: 0, gap: 0.0, min: 0.0 },
+    ];
+    // Naming every variant makes a new one fail to compile until it is listed; `Bvh` and `Move` are worded by
+    // their own problems (below, and the move's test above).
+    let listed = |p: &CaptureProblem| match p {
+        FileTooLarge { .. } | Params { .. } | UnknownSegment { .. } | NoSuchJoint { .. } | Unmapped { .. } => true,
+        SharedJoint { .. } | HeadAtPelvis | NoLegs | FrameRange { .. } | FlightTooShort { .. } => true,
+        FlightTooLong { .. } | TooFewKeyframes { .. } | KeyframesOutOfOrder { .. } | KeyframesTooClose { .. } => true,
+        Bvh { .. } | Move { .. } => false,
+    };
+    let item = || Item::FrameTime;
+    let bvh = [
+        B::Truncated { expected: item() },
+        B::Unexpected { expected: s(), found: s() },
+        B::NotANumber { item: item(), text: s() },
+        B::TooLarge { item: item(), text: s(), max: 0.0 },
+        B::TooDeep { max: 0 },
+        B::TooManyJoints { max: 0 },
+        B::RepeatedJoint { joint: s() },
+        B::ChannelCount { text: s() },
+        B::ChannelsListed { joint: s(), declared: 0, listed: 0 },
+        B::UnknownChannel { channel: s() },
+        B::RepeatedChannel { joint: s(), channel: s() },
+        B::TwoEndSites { joint: s() },
+        B::NotInJoint { joint: s(), found: s() },
+        B::UnnamedJoint,
+        B::BadJointName { name: s() },
+        B::SecondRoot,
+        B::NoMotion { found: s() },
+        B::FrameCountRange { count: 0, max: 0 },
+        B::FrameCountNotWhole { text: s() },
+        B::TooManyValues { frames: 0, channels: 0, max: 0 },
+        B::FrameTime { value: 0.0, max: 0.0 },
+        B::TooFewFrames { read: 0, declared: 0 },
+        B::ExtraValues { frame: 0, channels: 0 },
+        B::MissingValues { frame: 0, got: 0, channels: 0 },
+        B::ExtraFrames { declared: 0 },
+    ];
+    let bvh_listed = |p: &B| match p {
+        B::Truncated { .. } | B::Unexpected { .. } | B::NotANumber { .. } | B::TooLarge { .. } => true,
+        B::TooDeep { .. } | B::TooManyJoints { .. } | B::RepeatedJoint { .. } | B::ChannelCount { .. } => true,
+        B::ChannelsListed { .. } | B::UnknownChannel { .. } | B::RepeatedChannel { .. } => true,
+        B::TwoEndSites { .. } | B::NotInJoint { .. } | B::UnnamedJoint | B::BadJointName { .. } => true,
+        B::SecondRoot | B::NoMotion { .. } | B::FrameCountRange { .. } | B::FrameCountNotWhole { .. } => true,
+        B::TooManyValues { .. } | B::FrameTime { .. } | B::TooFewFrames { .. } | B::ExtraValues { .. } => true,
+        B::MissingValues { .. } | B::ExtraFrames { .. } => true,
+    };
+    let items = [
+        Item::Word { word: s() },
+        Item::ChannelCount,
+        Item::FrameCount,
+        Item::FrameTime,
+        Item::Offset { axis: s() },
+        Item::FrameValue { frame: 0 },
+        Item::Closing { joint: s() },
+    ];
+    let item_listed = |i: &Item| match i {
+        Item::Word { .. } | Item::ChannelCount | Item::FrameCount | Item::FrameTime | Item::Offset { .. } => true,
+        Item::FrameValue { .. } | Item::Closing { .. } => true,
+    };
+    let words = page_module("i18n.js");
+    for p in captures.iter().filter(|p| listed(p)) {
+        assert_worded(&words, "capture_problem_", p);
+    }
+    for p in bvh.iter().filter(|p| bvh_listed(p)) {
+        assert_worded(&words, "bvh_", p);
+    }
+    for i in items.iter().filter(|i| item_listed(i)) {
+        assert_worded(&words, "bvh_item_", i);
+    }
+}
+
+/// The page's key `{prefix}{kind}` for a problem (its `kind` as the core sends it) is in the dictionary once in
+/// English and once in Chinese.
+fn assert_worded(words: &str, prefix: &str, problem: &impl serde::Serialize) {
+    let kind = serde_json::to_value(problem).unwrap()["kind"].as_str().unwrap().to_owned();
+    let key = format!("{prefix}{kind}");
+    let n =
+        [": \"", ": '", ":\n"].iter().map(|after| words.matches(&format!("    {key}{after}")).count()).sum::<usize>();
+    assert_eq!(n, 2, "{key} in English and Chinese");
 }

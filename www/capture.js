@@ -4,7 +4,7 @@
 import { $, problem, setDisabled } from "./dom.js";
 import { partName, t } from "./i18n.js";
 import { download } from "./plots.js";
-import { warningText } from "./problems.js";
+import { captureProblemText, warningText } from "./problems.js";
 
 // Controls that wait while an optimisation runs.
 const CONTROLS = ["bvh-file", "capture-apply", "capture-suggest", "export-bvh"];
@@ -77,7 +77,7 @@ export class CapturePanel {
       name: `${t("imported")}: ${this.fileName}`,
     };
     const map = $("capture-map").value.trim();
-    if (map) o.map = JSON.parse(map);
+    if (map) o.map = jointMap(map);
     if (keyframes) o.keyframes = keyframes;
     return o;
   }
@@ -96,7 +96,7 @@ export class CapturePanel {
     try {
       options = this.options(keyframes);
     } catch (e) {
-      return this.problem(`${t("joint_map")}: ${e.message}`);
+      return this.problem(e.message);
     }
     if (keyframes?.some((f) => !Number.isInteger(f) || f < 0)) return this.problem(t("frames_whole"));
     this.status("importing");
@@ -107,7 +107,8 @@ export class CapturePanel {
       r = await this.core.call("import_bvh", { text: this.text, options });
     } catch (e) {
       this.status(e.cancelled ? "import_cancelled" : null);
-      return e.cancelled ? this.problem("") : this.problem(`${this.fileName}: ${e.message}`);
+      if (e.cancelled) return this.problem("");
+      return this.problem(`${this.fileName}: ${e.problem ? captureProblemText(e.problem, e.message) : e.message}`);
     } finally {
       this.store.set({ running: false });
     }
@@ -168,4 +169,15 @@ export class CapturePanel {
       if (!e.cancelled) this.problem(e.message);
     }
   }
+}
+
+// The joint map typed by the user: a JSON object from segment names to the file's joint names.
+export function jointMap(text) {
+  let map = null;
+  try {
+    map = JSON.parse(text);
+  } catch {}
+  const names = map && typeof map === "object" && !Array.isArray(map) && Object.values(map);
+  if (!names || names.some((v) => typeof v !== "string")) throw new Error(t("joint_map_bad"));
+  return map;
 }

@@ -36,7 +36,7 @@ export class Core {
     }
     this.pending.delete(msg.id);
     if (msg.ok) p.resolve(msg.result);
-    else p.reject(new Error(msg.error));
+    else p.reject(Object.assign(new Error(msg.error), msg.problem ? { problem: msg.problem } : {}));
   }
 
   call(op, request, onProgress) {

@@ -1,5 +1,5 @@
 // The core's problems and warnings, which it gives as data, in the page's words: a parameter refused, a move
-// refused, a capture's warning.
+// refused, a capture refused or warned about.
 import { fill, partName, t, WORDS } from "./i18n.js";
 
 // A parameter problem in the page's language, from the worker's data (`reason`); a file's structural problem
@@ -30,6 +30,35 @@ export function warningText(w) {
     default:
       return w.kind;
   }
+}
+
+// Why the core refused to make a capture a move (its `CaptureProblem`) in the page's language; `message` (the
+// core's English) where the page has no words for it. Segments keep their names too: the joint map is written
+// with them.
+export function captureProblemText(p, message = "") {
+  if (p.kind === "bvh") return fill(t("bvh_line"), { line: p.line, problem: bvhProblemText(p.problem, message) });
+  if (p.kind === "move") return moveProblemText(p.problem, message);
+  const key = `capture_problem_${p.kind}`;
+  if (!(key in WORDS.en)) return message;
+  const segment = (s) => (partName(s) === s ? s : `${partName(s)} (${s})`);
+  const v = { ...rounded(p) };
+  for (const k of ["segment", "first", "second"]) if (typeof p[k] === "string") v[k] = segment(p[k]);
+  if (p.segments) v.segments = p.kind === "unmapped" ? p.segments.map(segment).join(", ") : p.segments.join(", ");
+  if (p.joints) v.joints = p.joints.join(", ");
+  return fill(t(key), v);
+}
+
+// A BVH file's problem (the core's `BvhProblem`); what the parser was reading is itself data (`Item`).
+function bvhProblemText(p, message) {
+  const key = `bvh_${p.kind}`;
+  if (!(key in WORDS.en)) return message;
+  const v = { ...p };
+  for (const k of ["item", "expected"]) if (p[k] && typeof p[k] === "object") v[k] = bvhItemText(p[k]);
+  return fill(t(key), v);
+}
+
+function bvhItemText(item) {
+  return fill(t(`bvh_item_${item.kind}`), item);
 }
 
 // A move's problem (the core's `MoveProblem`) in the page's language; `message` (the core's English) where the

@@ -1,5 +1,5 @@
 // The module web worker: the whole Salto core (wasm) runs here, so the page never blocks. Messages in:
-// {id, op, request}; out: {id, ok: true, result} | {id, ok: false, error} | {id, progress}. Cancel is the page
+// {id, op, request}; out: {id, ok: true, result} | {id, ok: false, error, problem?} | {id, progress}. Cancel is the page
 // terminating this worker (a computing single-threaded worker reads no messages).
 import init, {
   evaluate,
@@ -63,6 +63,7 @@ function run(op, request, id) {
       return [export_bvh(JSON.stringify(request.request), request.fps, request.optimized), transfer];
     case "import_bvh": {
       const r = JSON.parse(import_bvh(request.text, JSON.stringify(request.options || {})));
+      if (r.problem) throw Object.assign(new Error(r.message), { problem: r.problem });
       r.capture_view = packView(r.capture_view, transfer);
       return [r, transfer];
     }

@@ -2,8 +2,10 @@
 //! our motion written as BVH. Above `motion` (it builds moves and reads motions) and below the request layer; the
 //! BVH syntax itself is the leaf module [`crate::bvh`].
 
+pub mod problem;
 pub mod retarget;
 pub mod to_bvh;
 pub mod to_move;
 
+pub use problem::CaptureProblem;
 pub use retarget::Capture;

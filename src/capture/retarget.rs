@@ -13,6 +13,7 @@
 
 use std::collections::BTreeMap;
 
+use super::problem::CaptureProblem;
 use crate::bvh::Bvh;
 use crate::dynamics::{centre_of_mass, forward_pass, Gravity, Kinematics, MotionSample};
 use crate::math::{exp_rv, Quat, Vec3};
@@ -69,15 +70,18 @@ pub fn normalise(name: &str) -> String {
 
 /// Which capture joint drives each segment: the built-in names, with `overrides` (segment name -> capture joint
 /// name, exact) taking precedence.
-pub fn map_joints(bvh: &Bvh, overrides: &BTreeMap<String, String>) -> Result<[usize; NSEG], String> {
+pub fn map_joints(bvh: &Bvh, overrides: &BTreeMap<String, String>) -> Result<[usize; NSEG], CaptureProblem> {
     let names: Vec<String> = bvh.joints.iter().map(|j| normalise(&j.name)).collect();
     let mut out = [usize::MAX; NSEG];
     for (segment, joint) in overrides {
-        let i = SEGMENT_NAMES.iter().position(|n| n == segment).ok_or_else(|| {
-            format!("joint map: unknown segment '{segment}'; segments are {}", SEGMENT_NAMES.join(", "))
+        let i = SEGMENT_NAMES.iter().position(|n| n == segment).ok_or_else(|| CaptureProblem::UnknownSegment {
+            segment: segment.clone(),
+            segments: SEGMENT_NAMES.iter().map(|&n| n.to_owned()).collect(),
         })?;
-        out[i] = bvh.joint(joint).ok_or_else(|| {
-            format!("joint map: the capture has no joint '{joint}' (for '{segment}'); it has {}", joint_list(bvh))
+        out[i] = bvh.joint(joint).ok_or_else(|| CaptureProblem::NoSuchJoint {
+            joint: joint.clone(),
+            segment: segment.clone(),
+            joints: joint_list(bvh),
         })?;
     }
     let mut missing = Vec::new();
@@ -85,31 +89,27 @@ pub fn map_joints(bvh: &Bvh, overrides: &BTreeMap<String, String>) -> Result<[us
         if out[i] == usize::MAX {
             match BUILTIN_NAMES[i].iter().find_map(|c| names.iter().position(|n| n == c)) {
                 Some(b) => out[i] = b,
-                None => missing.push(SEGMENT_NAMES[i]),
+                None => missing.push(SEGMENT_NAMES[i].to_owned()),
             }
         }
     }
     if !missing.is_empty() {
-        return Err(format!(
-            "no capture joint found for {}; give a joint map (segment -> joint name). The capture's joints: {}",
-            missing.join(", "),
-            joint_list(bvh)
-        ));
+        return Err(CaptureProblem::Unmapped { segments: missing, joints: joint_list(bvh) });
     }
     for i in 0..NSEG {
         if let Some(j) = (0..i).find(|&j| out[j] == out[i]) {
-            return Err(format!(
-                "capture joint '{}' drives both '{}' and '{}'; give a joint map",
-                bvh.joints[out[i]].name, SEGMENT_NAMES[j], SEGMENT_NAMES[i]
-            ));
+            return Err(CaptureProblem::SharedJoint {
+                joint: bvh.joints[out[i]].name.clone(),
+                first: SEGMENT_NAMES[j].into(),
+                second: SEGMENT_NAMES[i].into(),
+            });
         }
     }
     Ok(out)
 }
 
-fn joint_list(bvh: &Bvh) -> String {
-    let names: Vec<&str> = bvh.joints.iter().map(|j| j.name.as_str()).collect();
-    names.join(", ")
+fn joint_list(bvh: &Bvh) -> Vec<String> {
+    bvh.joints.iter().map(|j| j.name.clone()).collect()
 }
 
 /// The smallest rotation taking direction `from` onto direction `to` (identity when either is zero).
@@ -169,12 +169,12 @@ fn rest_directions(bvh: &Bvh, map: &[usize; NSEG], body: &Body, up: Vec3<f64>) -
 }
 
 /// The coordinate axis (as a signed unit vector) nearest the capture's rest pelvis-to-head direction.
-fn up_axis(bvh: &Bvh, map: &[usize; NSEG]) -> Result<Vec3<f64>, String> {
+fn up_axis(bvh: &Bvh, map: &[usize; NSEG]) -> Result<Vec3<f64>, CaptureProblem> {
     let rest = bvh.rest_positions();
     let up = rest[map[seg::HEAD]] - rest[map[seg::PELVIS]];
     let k = (0..3).max_by(|&a, &b| up[a].abs().total_cmp(&up[b].abs())).unwrap_or(1);
     if up[k].abs() < 1e-9 {
-        return Err("the capture's head and pelvis coincide in its rest pose: check the joint map".into());
+        return Err(CaptureProblem::HeadAtPelvis);
     }
     let mut axis = Vec3::zeros();
     axis[k] = up[k].signum();
@@ -188,7 +188,7 @@ fn axis_name(a: &Vec3<f64>) -> String {
 }
 
 /// Metres per capture unit: our legs' length over the capture's (hip to knee to ankle, both legs).
-fn scale(bvh: &Bvh, map: &[usize; NSEG], body: &Body) -> Result<f64, String> {
+fn scale(bvh: &Bvh, map: &[usize; NSEG], body: &Body) -> Result<f64, CaptureProblem> {
     let rest = bvh.rest_positions();
     let (mut ours, mut theirs) = (0.0, 0.0);
     for (hip, knee, ankle) in [(seg::THIGH_L, seg::SHANK_L, seg::FOOT_L), (seg::THIGH_R, seg::SHANK_R, seg::FOOT_R)] {
@@ -196,7 +196,7 @@ fn scale(bvh: &Bvh, map: &[usize; NSEG], body: &Body) -> Result<f64, String> {
         theirs += (rest[map[knee]] - rest[map[hip]]).norm() + (rest[map[ankle]] - rest[map[knee]]).norm();
     }
     if theirs < 1e-9 {
-        return Err("the capture's legs have zero length: check the joint map".into());
+        return Err(CaptureProblem::NoLegs);
     }
     Ok(ours / theirs)
 }
@@ -229,7 +229,7 @@ impl Capture {
     }
 
     /// Retargets every frame of `bvh` onto `body`.
-    pub fn from_bvh(bvh: &Bvh, overrides: &BTreeMap<String, String>, body: &Body) -> Result<Self, String> {
+    pub fn from_bvh(bvh: &Bvh, overrides: &BTreeMap<String, String>, body: &Body) -> Result<Self, CaptureProblem> {
         let map = map_joints(bvh, overrides)?;
         let scale = scale(bvh, &map, body)?;
         let up = up_axis(bvh, &map)?;

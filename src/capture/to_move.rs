@@ -7,12 +7,15 @@
 
 use std::collections::BTreeMap;
 
+use super::problem::CaptureProblem;
 use super::retarget::Capture;
 use crate::curve::{fit_curve, Knots};
 use crate::limits::FLIGHT_TIME_RANGE;
 use crate::math::{rotation_angle_between, vec_to_array, Quat, Vec3};
 use crate::model::{JOINT_NAMES, NSEG};
-use crate::motion::move_file::{KeyframeSpec, Move, MoveSpec, RootAngles, Takeoff, MIN_KEYFRAME_GAP, MOVE_FORMAT};
+use crate::motion::move_file::{
+    KeyframeSpec, Move, MoveProblem, MoveSpec, RootAngles, Takeoff, MIN_KEYFRAME_GAP, MOVE_FORMAT,
+};
 
 /// Largest rotation (degrees) of any joint between the capture and the suggested keyframes' interpolation.
 pub const FIT_TOLERANCE_DEG: f64 = 10.0;
@@ -60,21 +63,22 @@ fn root_extremes(c: &Capture, first: usize, last: usize) -> Vec<usize> {
 
 /// Worst rotation (degrees) between the capture and the interpolation through `keys`, over every joint, in each
 /// frame `first..=last`.
-fn fit_errors(c: &Capture, keys: &[usize]) -> Result<Vec<f64>, String> {
+fn fit_errors(c: &Capture, keys: &[usize]) -> Result<Vec<f64>, CaptureProblem> {
     let (first, last) = (keys[0], keys[keys.len() - 1]);
     fit_errors_at(c, keys, (first..=last).collect::<Vec<_>>().as_slice())
 }
 
 /// Worst rotation (degrees) between the capture and the interpolation through `keys` at each of `frames` (within
 /// the keys' span).
-fn fit_errors_at(c: &Capture, keys: &[usize], frames: &[usize]) -> Result<Vec<f64>, String> {
+fn fit_errors_at(c: &Capture, keys: &[usize], frames: &[usize]) -> Result<Vec<f64>, CaptureProblem> {
     let first = keys[0];
     let times: Vec<f64> = keys.iter().map(|&f| (f - first) as f64 * c.frame_time).collect();
     let knots = Knots::from_times(&times);
     let curves = (0..NSEG)
         .map(|j| {
             let q: Vec<Quat<f64>> = keys.iter().map(|&f| c.poses[f][j]).collect();
-            fit_curve(&times, &q).map_err(|e| format!("joint '{}': {e}", JOINT_NAMES[j]))
+            fit_curve(&times, &q)
+                .map_err(|e| CaptureProblem::Move { problem: MoveProblem::from_fit(JOINT_NAMES[j], e) })
         })
         .collect::<Result<Vec<_>, _>>()?;
     Ok(frames
@@ -90,27 +94,24 @@ fn fit_errors_at(c: &Capture, keys: &[usize], frames: &[usize]) -> Result<Vec<f6
 }
 
 /// The capture's frame range `first..=last` is usable: in range and long enough for two keyframes.
-fn check_range(c: &Capture, first: usize, last: usize) -> Result<(), String> {
+fn check_range(c: &Capture, first: usize, last: usize) -> Result<(), CaptureProblem> {
     let n = c.frame_count();
     if first >= last || last >= n {
-        return Err(format!("frame range {first}..{last} must lie within 0..{} and hold at least two frames", n - 1));
+        return Err(CaptureProblem::FrameRange { first, last, max: n - 1 });
     }
     let flight = (last - first) as f64 * c.frame_time;
     if flight < MIN_SPACING {
-        return Err(format!("the capture's flight ({} frames) is shorter than {MIN_SPACING} s", last - first + 1));
+        return Err(CaptureProblem::FlightTooShort { frames: last - first + 1, min: MIN_SPACING });
     }
     let longest = FLIGHT_TIME_RANGE.1;
     if flight > longest {
-        return Err(format!(
-            "frames {first} to {last} last {flight:.2} s, longer than a flight may be ({longest} s): choose the airborne \
-             frames (the range option)"
-        ));
+        return Err(CaptureProblem::FlightTooLong { first, last, seconds: flight, max: longest });
     }
     Ok(())
 }
 
 /// Suggested keyframes (frame indices, increasing) for frames `first..=last`, and the worst fit error (degrees).
-pub fn suggest_keyframes(c: &Capture, first: usize, last: usize) -> Result<(Vec<usize>, f64), String> {
+pub fn suggest_keyframes(c: &Capture, first: usize, last: usize) -> Result<(Vec<usize>, f64), CaptureProblem> {
     check_range(c, first, last)?;
     let spacing = (MIN_SPACING / c.frame_time).ceil() as usize;
     let mut keys = vec![first, last];
@@ -235,23 +236,18 @@ pub fn move_from_capture(
     gravity: Vec3<f64>,
     id: &str,
     name: &str,
-) -> Result<(Move, ImportReport), String> {
+) -> Result<(Move, ImportReport), CaptureProblem> {
     if frames.len() < 2 {
-        return Err(format!("need at least two keyframes, got {}", frames.len()));
+        return Err(CaptureProblem::TooFewKeyframes { count: frames.len() });
     }
     if let Some(w) = frames.windows(2).find(|w| w[0] >= w[1]) {
-        return Err(format!("keyframe frames must increase: {} then {}", w[0], w[1]));
+        return Err(CaptureProblem::KeyframesOutOfOrder { before: w[0], after: w[1] });
     }
     let (first, last) = (frames[0], frames[frames.len() - 1]);
     check_range(c, first, last)?;
     if let Some(w) = frames.windows(2).find(|w| ((w[1] - w[0]) as f64 * c.frame_time) < MIN_KEYFRAME_GAP) {
-        return Err(format!(
-            "keyframes at frames {} and {} are {:.3} s apart; the optimiser keeps keyframes at least {MIN_KEYFRAME_GAP} s \
-             apart",
-            w[0],
-            w[1],
-            (w[1] - w[0]) as f64 * c.frame_time
-        ));
+        let gap = (w[1] - w[0]) as f64 * c.frame_time;
+        return Err(CaptureProblem::KeyframesTooClose { first: w[0], second: w[1], gap, min: MIN_KEYFRAME_GAP });
     }
     // Whole nanoseconds: 0.3 s reads as 0.3, not 0.30000000000000004, in the move file.
     let time = |f: usize| ((f - first) as f64 * c.frame_time * 1e9).round() / 1e9;
@@ -277,7 +273,7 @@ pub fn move_from_capture(
         takeoff: Takeoff { com_position: vec_to_array(&p), com_velocity: vec_to_array(&v) },
         keyframes,
     };
-    let m = Move::from_spec(spec)?;
+    let m = Move::from_spec(spec).map_err(|e| CaptureProblem::Move { problem: e.problem })?;
     let errors = fit_errors(c, frames)?;
     let mut warnings = Vec::new();
     if rms > BALLISTIC_WARNING_M {

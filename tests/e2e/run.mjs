@@ -776,6 +776,17 @@ async function runBrowser(label, flags, full) {
         });
         assert.ok(refusal && /左肩/.test(refusal) && !/[A-Za-z]{3,}/.test(refusal), refusal);
         assert.equal(await page.evaluate(() => salto.spec().keyframes[2].joints.shoulder_l?.[2] ?? 0), 0);
+        // A file the core cannot read is refused in Chinese, by line, the file's own words quoted.
+        await page.click('#tabs button[data-tab="capture"]');
+        await page.setInputFiles("#bvh-file", {
+          name: "bad.bvh",
+          mimeType: "text/plain",
+          buffer: Buffer.from("HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 zero\n"),
+        });
+        await page.waitForFunction(() => /第 4 行/.test(document.getElementById("capture-problem").textContent));
+        const unread = await page.$eval("#capture-problem", (el) => el.textContent);
+        assert.ok(!/[A-Za-z]{3,}/.test(unread.replace(/bad\.bvh|OFFSET|zero/g, "")), unread);
+        await page.click('#tabs button[data-tab="numbers"]');
       } finally {
         await page.click("#lang");
       }

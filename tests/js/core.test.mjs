@@ -27,6 +27,9 @@ test("a trap in the core is reported in words and marked for a restart; other er
     ok: false,
     error: "move 'M9': unknown move",
   });
+  const problem = { kind: "no_legs" };
+  const refused = errorReply(9, Object.assign(new Error("the capture's legs have zero length"), { problem }));
+  assert.deepEqual(refused.problem, problem, "the core's problem travels as data beside its English");
 });
 
 test("a crashed reply replaces the worker and rejects the call with the page's words for it", async () => {

@@ -2,10 +2,11 @@
 import assert from "node:assert/strict";
 import { test } from "node:test";
 import { paramsWithValues } from "../../www/body.js";
+import { jointMap } from "../../www/capture.js";
 import { meanLoad } from "../../www/forces.js";
 import { iterationCount, reportRows, statusWords, verdictLines } from "../../www/numbers.js";
 import { validShow } from "../../www/playback.js";
-import { moveProblemText, paramProblemText, warningText } from "../../www/problems.js";
+import { captureProblemText, moveProblemText, paramProblemText, warningText } from "../../www/problems.js";
 import { initialSession } from "../../www/state.js";
 import { FLIGHT_RANGE, flightHeights, withTakeoff } from "../../www/takeoff.js";
 import { inLanguage } from "./support/language.mjs";
@@ -192,6 +193,63 @@ test("a refused move is worded from the core's problem in either language, joint
     for (const p of [step, order, close]) assert.ok(!/[A-Za-z]{3,}/.test(moveProblemText(p)), moveProblemText(p));
     assert.match(moveProblemText(step), /左肩转动 175°/);
   });
+});
+
+test("a refused capture is worded from the core's problem in either language, line and file words kept", async () => {
+  const word = {
+    kind: "bvh",
+    line: 4,
+    problem: { kind: "not_a_number", item: { kind: "offset", axis: "z" }, text: "zero" },
+  };
+  const cut = {
+    kind: "bvh",
+    line: 9,
+    problem: { kind: "truncated", expected: { kind: "closing", joint: "Chest" } },
+  };
+  const unmapped = { kind: "unmapped", segments: ["thigh_l", "shank_l"], joints: ["Hips", "Femur_L"] };
+  const unknown = { kind: "unknown_segment", segment: "tail", segments: ["pelvis", "thigh_l"] };
+  const close = { kind: "keyframes_too_close", first: 3, second: 4, gap: 0.0083333, min: 0.04 };
+  const step = {
+    kind: "move",
+    problem: { kind: "step_too_large", keyframe: 1, joint: "knee_l", degrees: 175, max: 170 },
+  };
+  assert.equal(captureProblemText(word), "line 4: OFFSET z: 'zero' is not a number");
+  assert.equal(
+    captureProblemText(cut),
+    "line 9: the file ends where the '}' that closes joint 'Chest' should come (cut short?)",
+  );
+  assert.match(
+    captureProblemText(unmapped),
+    /^no capture joint found for the left thigh \(thigh_l\), left shank \(shank_l\);/,
+  );
+  assert.match(captureProblemText(unmapped), /The capture's joints: Hips, Femur_L$/);
+  assert.match(captureProblemText(unknown), /^joint map: there is no segment tail; the segments are pelvis, thigh_l$/);
+  assert.match(captureProblemText(close), / are 0\.01 s apart; keyframes must be at least 0\.04 s apart$/);
+  assert.match(
+    captureProblemText(step),
+    /^keyframes 1 and 2: the left knee turns 175°/,
+    "a move's problem in the move's words",
+  );
+  assert.equal(captureProblemText({ kind: "new_kind" }, "the core's words"), "the core's words");
+  const bvhKind = { kind: "bvh", line: 2, problem: { kind: "new_kind" } };
+  assert.equal(captureProblemText(bvhKind, "the core's words"), "line 2: the core's words");
+  await inLanguage("zh", async () => {
+    // The file's own words (OFFSET, joint and segment names) stay as the file and the joint map write them.
+    const fileWords = /\b(OFFSET|zero|Chest|Hips|Femur_L|thigh_l|shank_l|pelvis|tail)\b/g;
+    for (const p of [word, cut, unmapped, unknown, close, step]) {
+      const text = captureProblemText(p);
+      assert.ok(!/[A-Za-z]{3,}/.test(text.replace(fileWords, "")), text);
+    }
+    assert.equal(captureProblemText(word), "第 4 行：OFFSET z：“zero”不是数字");
+    assert.match(captureProblemText(unmapped), /^找不到左大腿 \(thigh_l\), 左小腿 \(shank_l\)对应的捕捉关节/);
+  });
+});
+
+test("a joint map is an object of names; anything else is refused in the page's words", async () => {
+  assert.deepEqual(jointMap('{"thigh_l": "LThigh"}'), { thigh_l: "LThigh" });
+  for (const bad of ["{", "[]", "3", "null", '{"thigh_l": 3}'])
+    assert.throws(() => jointMap(bad), /^Error: joint map: write it/);
+  await inLanguage("zh", async () => assert.throws(() => jointMap("{"), /^Error: 关节映射/));
 });
 
 test("a joint's mean load is the mean of its force or moment norm over the samples", () => {
