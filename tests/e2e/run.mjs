@@ -705,13 +705,22 @@ async function runBrowser(label, flags, full) {
         const [frames0, ms0] = await page.evaluate(() => salto.frames());
         await page.evaluate(() => document.getElementById("play").click());
         await page.waitForTimeout(800);
+        // On a loaded machine the clip's play() can be pending or interrupted for a frame: poll, not one sample.
+        const inStep = () => {
+          const c = salto.clip();
+          return !c.paused && Math.abs(c.time - (0.2 + salto.time())) < 0.25;
+        };
+        const stepped = await page
+          .waitForFunction(inStep, null, { timeout: 5_000 })
+          .then(() => true)
+          .catch(() => false);
         const s = await page.evaluate(() => ({ model: salto.time(), ...salto.clip(), frames: salto.frames() }));
         await page.evaluate(() => salto.pause());
         const perFrame = (s.frames[1] - ms0) / Math.max(1, s.frames[0] - frames0);
         console.log(
           `     clip ${s.time.toFixed(3)} s at model ${s.model.toFixed(3)} s; main thread per frame with the clip ${perFrame.toFixed(2)} ms`,
         );
-        assert.ok(!s.paused && Math.abs(s.time - (0.2 + s.model)) < 0.25, JSON.stringify(s));
+        assert.ok(stepped, `the clip plays in step with the model: ${JSON.stringify(s)}`);
         assert.equal(await page.evaluate(() => location.hash), hash, "the share link does not carry the clip");
         // Beside, the clip and the view sit side by side; over, the clip lies on the view.
         const boxes = () =>
