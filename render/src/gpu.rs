@@ -16,19 +16,48 @@ pub struct Gpu {
     pub adapter: String,
 }
 
+/// WebGPU's instance and adapter where the browser gives one. The adapter is asked for once, before the canvas is
+/// touched: a canvas holds one kind of context, so WebGL2 stays possible when WebGPU has no adapter (Chromium on
+/// Linux can show `navigator.gpu` without one), and the start pays for one adapter request, not a probe and a
+/// second request (each 100-300 ms on a fresh browser's software WebGPU).
+/// Without `navigator.gpu` the instance has no backend at all and the request fails at once.
+async fn webgpu_adapter() -> Option<(wgpu::Instance, wgpu::Adapter)> {
+    let instance = wgpu::Instance::new(instance_descriptor(wgpu::Backends::BROWSER_WEBGPU));
+    let adapter = instance.request_adapter(&wgpu::RequestAdapterOptions::default()).await.ok()?;
+    Some((instance, adapter))
+}
+
+fn instance_descriptor(backends: wgpu::Backends) -> wgpu::InstanceDescriptor {
+    let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
+    desc.backends = backends;
+    desc
+}
+
+fn canvas_surface(
+    instance: &wgpu::Instance,
+    canvas: web_sys::HtmlCanvasElement,
+) -> Result<wgpu::Surface<'static>, String> {
+    instance.create_surface(wgpu::SurfaceTarget::Canvas(canvas)).map_err(|e| format!("cannot draw on the canvas: {e}"))
+}
+
 impl Gpu {
     pub async fn new(canvas: web_sys::HtmlCanvasElement) -> Result<Self, String> {
         let (width, height) = (canvas.width().max(1), canvas.height().max(1));
-        let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
-        desc.backends = wgpu::Backends::BROWSER_WEBGPU | wgpu::Backends::GL;
-        let instance = wgpu::util::new_instance_with_webgpu_detection(desc).await;
-        let surface = instance
-            .create_surface(wgpu::SurfaceTarget::Canvas(canvas))
-            .map_err(|e| format!("cannot draw on the canvas: {e}"))?;
-        let adapter = instance
-            .request_adapter(&wgpu::RequestAdapterOptions { compatible_surface: Some(&surface), ..Default::default() })
-            .await
-            .map_err(|e| format!("no graphics adapter (neither WebGPU nor WebGL2): {e}"))?;
+        let (surface, adapter) = match webgpu_adapter().await {
+            Some((instance, adapter)) => (canvas_surface(&instance, canvas)?, adapter),
+            None => {
+                let instance = wgpu::Instance::new(instance_descriptor(wgpu::Backends::GL));
+                let surface = canvas_surface(&instance, canvas)?;
+                let adapter = instance
+                    .request_adapter(&wgpu::RequestAdapterOptions {
+                        compatible_surface: Some(&surface),
+                        ..Default::default()
+                    })
+                    .await
+                    .map_err(|e| format!("no graphics adapter (neither WebGPU nor WebGL2): {e}"))?;
+                (surface, adapter)
+            }
+        };
         let info = adapter.get_info();
         let backend = if info.backend == wgpu::Backend::BrowserWebGpu { "WebGPU" } else { "WebGL2" };
         let limits = wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits());
