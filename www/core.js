@@ -1,6 +1,7 @@
 // The page's client of the core worker: promises per request, progress callbacks, cancel by termination, and a
 // restart (with a message) when the worker dies.
 import { t } from "./i18n.js";
+import { takeWorker } from "./early.js";
 
 export class Core {
   constructor(onCrash) {
@@ -11,7 +12,7 @@ export class Core {
   }
 
   start() {
-    this.worker = new Worker(new URL("./worker.js", import.meta.url), { type: "module" });
+    this.worker = takeWorker();
     this.worker.onmessage = (e) => this.receive(e.data);
     this.worker.onerror = (e) => {
       e.preventDefault();
