@@ -1,7 +1,8 @@
 // The page's client of the core worker: promises per request, progress callbacks, cancel by termination, and a
 // restart (with a message) when the worker dies.
-import { t } from "./i18n.js";
+
 import { takeWorker } from "./early.js";
+import { t } from "./i18n.js";
 
 export class Core {
   constructor(onCrash) {
