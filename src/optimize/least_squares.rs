@@ -4,8 +4,9 @@
 
 use nalgebra::{DMatrix, DVector};
 
-/// A step that lowers the squared residual by less than this share ends the fit ...
-pub const DECREASE_TOLERANCE: f64 = 1e-10;
+/// A step that lowers the squared residual by less than this share ends the fit (on M7's flight the last seven
+/// steps at a tighter 1e-10 gained 1e-6 together and moved no keyframe by a visible amount) ...
+pub const DECREASE_TOLERANCE: f64 = 1e-7;
 /// ... as does a step shorter than this share of the variables' norm.
 pub const STEP_TOLERANCE: f64 = 1e-10;
 /// Damping past which no step is tried any more: the fit is stationary.
