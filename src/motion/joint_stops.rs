@@ -13,8 +13,9 @@
 //! motion with stops is as smooth (C2) as its curves and Newton's laws hold for it as for any other.
 //!
 //! A shoulder's flexion reaches overhead (180 degrees): its angle is read within half a turn of the range's middle.
-//! Where a joint is abducted past 80 degrees (a shoulder's arm raised sideways) its flexion is ill-defined and the
-//! stop leaves it as it is.
+//! Where a joint is abducted towards 90 degrees (a shoulder's arm raised sideways) its flexion becomes ill-defined:
+//! from [`FADE_ABDUCTION_DEG`] to [`MAX_ABDUCTION_DEG`] the correction fades out smoothly (C2, so the motion stays
+//! as smooth as its curves), and past that the stop leaves the joint as it is.
 
 use crate::dynamics::JointState;
 use crate::math::{c, rotation_matrix, Quat, Real, Vec3};
@@ -26,7 +27,9 @@ use crate::motion::angles::signs;
 pub const STOP_MARGIN_DEG: f64 = 2.0;
 /// How far inside each limit (degrees) the stop holds the joint, so that rounding never puts it past.
 const STOP_CLEARANCE_DEG: f64 = 0.01;
-/// Beyond this abduction (degrees) the flexion rate is ill-defined (gimbal lock) and the joint is left as it is.
+/// From this abduction (degrees) the stop's correction fades out ...
+const FADE_ABDUCTION_DEG: f64 = 70.0;
+/// ... until this one, beyond which the flexion rate is ill-defined (gimbal lock) and the joint is left as it is.
 const MAX_ABDUCTION_DEG: f64 = 80.0;
 
 /// The range the joint's stop holds its raw flexion in (rad, the angle of Rx in R = Rx(a) Rz(b) Ry(c)), or `None` where it has no stop.
@@ -64,6 +67,27 @@ fn ease<T: Real>(a: T, [lo, hi]: [f64; 2]) -> (T, T, T) {
     }
 }
 
+/// The share of the stop's correction at abduction `b` (rad), 1 up to [`FADE_ABDUCTION_DEG`] and 0 from
+/// [`MAX_ABDUCTION_DEG`] on, a quintic smoothstep between, and its first and second derivative with respect to `b`.
+fn fade<T: Real>(b: T) -> (T, T, T) {
+    let (b0, b1) = (c::<T>(FADE_ABDUCTION_DEG.to_radians()), c::<T>(MAX_ABDUCTION_DEG.to_radians()));
+    let k = T::one() / (b1 - b0);
+    let s = (b.abs() - b0) * k;
+    if s <= T::zero() {
+        return (T::one(), T::zero(), T::zero());
+    }
+    if s >= T::one() {
+        return (T::zero(), T::zero(), T::zero());
+    }
+    let sign = if b < T::zero() { -T::one() } else { T::one() };
+    // f = 6 s^5 - 15 s^4 + 10 s^3: f' = 30 s^2 (s - 1)^2, f'' = 60 s (s - 1) (2 s - 1), both zero at the ends.
+    let s1 = s - T::one();
+    let f = s * s * s * (c::<T>(10.0) + s * (c::<T>(-15.0) + c::<T>(6.0) * s));
+    let f1 = c::<T>(30.0) * s * s * s1 * s1;
+    let f2 = c::<T>(60.0) * s * s1 * (c::<T>(2.0) * s - T::one());
+    (T::one() - f, -sign * k * f1, -k * k * f2)
+}
+
 /// The joint's state with its flexion held inside its range (unchanged where it is inside, or the joint has no
 /// stop).
 pub fn held_by_stops<T: Real>(joint: usize, s: &JointState<T>) -> JointState<T> {
@@ -71,7 +95,8 @@ pub fn held_by_stops<T: Real>(joint: usize, s: &JointState<T>) -> JointState<T> 
     let r = rotation_matrix(&s.q);
     // R = Rx(a) Rz(b) Ry(c).
     let b = (-r[(0, 1)]).clamp(-T::one(), T::one()).asin();
-    if b.abs() > c(MAX_ABDUCTION_DEG.to_radians()) {
+    let (share, share_b, share_bb) = fade(b);
+    if share == T::zero() {
         return *s;
     }
     // The flexion angle within half a turn of the range's middle: a shoulder's range reaches 180 degrees.
@@ -89,9 +114,17 @@ pub fn held_by_stops<T: Real>(joint: usize, s: &JointState<T>) -> JointState<T> 
     let (tb, cb) = (b.tan(), b.cos());
     let a_rate = u.x + tb * u.y;
     let a_acc = w.x + u.z * u.y / (cb * cb) + tb * (w.y + a_rate * u.z);
-    let phi = eased - a;
-    let phi_rate = (slope - T::one()) * a_rate;
-    let phi_acc = curvature * a_rate * a_rate + (slope - T::one()) * a_acc;
+    // The correction phi = share(b) (a_eased - a): b' = u.z and, from d/dt (Rx(a)^T R omega) = w - a' x cross u,
+    // b'' = w.z - a' u.y.
+    let (b_rate, b_acc) = (u.z, w.z - a_rate * u.y);
+    let full = eased - a;
+    let full_rate = (slope - T::one()) * a_rate;
+    let full_acc = curvature * a_rate * a_rate + (slope - T::one()) * a_acc;
+    let share_rate = share_b * b_rate;
+    let phi = share * full;
+    let phi_rate = share_rate * full + share * full_rate;
+    let phi_acc =
+        (share_bb * b_rate * b_rate + share_b * b_acc) * full + c::<T>(2.0) * share_rate * full_rate + share * full_acc;
     // R' = Rx(phi) R: body rate R^T x phi' + omega, and its derivative (the product rule of `curve::quat_curve`).
     let half = phi * c(0.5);
     let q = Quat::new(half.cos(), half.sin(), T::zero(), T::zero()) * s.q;
@@ -170,12 +203,41 @@ mod tests {
         assert!(greatest > hi - 0.1, "the arm reaches the stop ({greatest})");
     }
 
+    /// An elbow past straight whose abduction sweeps through the stop's fade, 65 to 85 degrees, as a closed form.
+    fn abducting(t: f64) -> JointState<f64> {
+        let j = seg::FOREARM_R;
+        let state_of = |t: f64| joint_quaternion(j, [-20.0 + 5.0 * t, 65.0 + 20.0 * t, 10.0 * t]);
+        let h = 1e-4;
+        let (qm, q0, qp) = (state_of(t - h), state_of(t), state_of(t + h));
+        let rate = |a: &Quat<f64>, b: &Quat<f64>| log_rv(&(a.conjugate() * b)) / h;
+        let omega = (rate(&qm, &q0) + rate(&q0, &qp)) * 0.5;
+        let omega_dot = rate(&q0, &qp) / h - rate(&qm, &q0) / h;
+        JointState { q: q0, omega, omega_dot }
+    }
+
+    #[test]
+    fn the_stop_fades_out_without_a_jump_where_flexion_becomes_ill_defined() {
+        let j = seg::FOREARM_R;
+        // Below the fade the stop holds the elbow fully; past it the joint is its curve's; between, no step.
+        let held_flexion = |t: f64| joint_angles(j, &held_by_stops(j, &abducting(t)).q, [-20.0, 65.0, 0.0])[0];
+        let [lo, _] = joint_capacity(j).unwrap().range[0];
+        assert!(held_flexion(0.0) > lo, "at 65 degrees of abduction the stop holds");
+        assert!((held_flexion(1.0) - (-20.0 + 5.0)).abs() < 1e-9, "at 85 degrees the curve's own flexion");
+        let steps: Vec<f64> =
+            (0..1000).map(|k| held_flexion((k + 1) as f64 / 1000.0) - held_flexion(k as f64 / 1000.0)).collect();
+        let largest = steps.iter().fold(0.0_f64, |m, d| m.max(d.abs()));
+        assert!(largest < 0.1, "a step of {largest} degrees in 0.02 degrees of abduction");
+    }
+
     #[test]
     fn the_held_rates_are_the_derivatives_of_the_held_rotation() {
         let j = seg::FOREARM_R;
         let h = 1e-5;
-        for t in [0.31, 0.33, 0.55, 0.9, 2.0] {
-            let held = |t: f64| held_by_stops(j, &swing(t));
+        // The swing's stop at [0.31, 0.33, 0.55, 0.9, 2.0]; the abduction's fade at 10 + [0.35, 0.5, 0.65] (72, 75 and
+        // 78 degrees).
+        for t in [0.31, 0.33, 0.55, 0.9, 2.0, 10.35, 10.5, 10.65] {
+            let at = |t: f64| if t < 10.0 - 1.0 { swing(t) } else { abducting(t - 10.0) };
+            let held = |t: f64| held_by_stops(j, &at(t));
             let (m, s, p) = (held(t - h), held(t), held(t + h));
             let omega_fd = log_rv(&(m.q.conjugate() * p.q)) / (2.0 * h);
             let omega_dot_fd = (p.omega - m.omega) / (2.0 * h);
