@@ -1,6 +1,7 @@
 // The 3-D view: the renderer's wasm module (wgpu: WebGPU, or WebGL2), the orbit camera and the pose of the
 // current playback time, interpolated between the core's samples.
 import initRender, { poseFloats, poseRotation, Renderer, shapeFloats } from "../pkg/salto_render.js";
+import { rendererWasm } from "./early.js";
 import { sampleAt } from "./samples.js";
 
 // The view data's float layout, read from the renderer's module (one definition, in the layout crate): floats per
@@ -80,7 +81,7 @@ function shifted(records, [dx, dz], stride = POSE) {
 
 export class View3D {
   static async open(canvas) {
-    await initRender();
+    await initRender(rendererWasm ? { module_or_path: rendererWasm } : undefined);
     [POSE, ROT, SHAPE] = [poseFloats(), poseRotation(), shapeFloats()];
     const renderer = await Renderer.create(canvas);
     return new View3D(canvas, renderer);
