@@ -115,3 +115,23 @@ fn retimed_keyframes_keep_the_joints_in_their_ranges() {
     assert!(outside.is_empty(), "{outside:?}");
     assert!(check.verdict.humanly_possible && check.verdict.skill_kept, "{:?}", check.verdict.reasons);
 }
+
+#[test]
+fn a_design_past_a_hinge_on_every_axis_flies_held_inside_its_range() {
+    // A layout whose middle keyframe bends the right knee backwards, sideways and twists it, each past its range:
+    // the keyframe motion shows it, the physical model's stops hold the knee inside on every axis.
+    let body = Body::new(&ParameterSet::default()).unwrap();
+    let mut spec = library_move("M1").unwrap().spec;
+    let middle = spec.keyframes.len() / 2;
+    spec.keyframes[middle].joints.insert("knee_r".into(), [-12.0, 9.0, 16.0]);
+    let m = salto::motion::Move::from_spec(spec).unwrap();
+    let r = optimize_move(&m, &body, ModelChoice::Physical, &options(), &mut |_| {}).unwrap();
+    let knee = |check: &salto::check::PhysicsCheck| {
+        check.joint_ranges.iter().filter(|j| j.joint == "knee_r").map(|j| j.excess).collect::<Vec<_>>()
+    };
+    let before = knee(&check_motion(&body, &m, &r.before).unwrap());
+    assert!(before.iter().all(|&e| e > 3.0), "the design is past the knee's range on every axis: {before:?}");
+    let check = check_motion(&body, &m, &r.after).unwrap();
+    assert_eq!(knee(&check), [0.0; 3]);
+    assert!(check.residual.wrench_rms_over_weight < 1e-9, "{:?}", check.residual);
+}

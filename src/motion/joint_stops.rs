@@ -1,45 +1,48 @@
-//! A joint's end stops: its flexion held inside its range of motion, as ligaments and bone stop a real joint.
+//! A joint's end stops: each of its three angles held inside its range of motion, as ligaments and bone stop a
+//! real joint.
 //!
 //! Keyframe curves are C2 cubics through the keyframes and overshoot between them: a knee or elbow that is straight
 //! at two keyframes and bends sharply after them swings past straight in between (M5's elbows by 9 degrees). With
-//! the stops on, the flexion angle a (the first of the joint's Euler angles, `motion::angles`) is eased into its
-//! range within [`STOP_MARGIN_DEG`] of either limit,
+//! the stops on, each angle x of the joint's Euler angles R = Rx(a) Rz(b) Ry(c) (flexion, abduction, rotation,
+//! `motion::angles`) is eased into its range within [`STOP_MARGIN_DEG`] of either limit,
 //!
-//!   a' = lo + d (1 - tanh((lo + d - a) / d))   where a < lo + d   (and mirrored at the upper limit),
+//!   x' = lo + d (1 - tanh((lo + d - x) / d))   where x < lo + d   (and mirrored at the upper limit),
 //!
 //! which is the identity further inside, joins it with the same first and second derivative, and never reaches the
-//! limit (taken a hundredth of a degree inside the range). The correction is a rotation about the parent's x axis applied before the joint's own, R' = Rx(a' - a) R,
-//! so abduction and rotation are untouched, and its rate and acceleration follow exactly from the joint's, so a
+//! limit (taken a hundredth of a degree inside the range). The held rotation is composed again from the eased
+//! angles, and its rate and acceleration follow exactly from the angles' (closed-form Euler-angle rates), so a
 //! motion with stops is as smooth (C2) as its curves and Newton's laws hold for it as for any other.
 //!
-//! A shoulder's flexion reaches overhead (180 degrees): its angle is read within half a turn of the range's middle.
-//! Where a joint is abducted towards 90 degrees (a shoulder's arm raised sideways) its flexion becomes ill-defined:
-//! from [`FADE_ABDUCTION_DEG`] to [`MAX_ABDUCTION_DEG`] the correction fades out smoothly (C2, so the motion stays
-//! as smooth as its curves), and past that the stop leaves the joint as it is.
+//! A shoulder's flexion reaches overhead (180 degrees): angles are read within half a turn of their range's middle.
+//! Where a joint is abducted towards 90 degrees (a shoulder's arm raised sideways) its flexion and rotation become
+//! ill-defined: from [`FADE_ABDUCTION_DEG`] to [`MAX_ABDUCTION_DEG`] their corrections fade out smoothly (C2), and
+//! past that the stop leaves them. Abduction itself has a stop where its whole range stays clear of that (every
+//! joint but the shoulders, whose abduction reaches overhead).
 
 use crate::dynamics::JointState;
 use crate::math::{c, rotation_matrix, Quat, Real, Vec3};
 use crate::model::capacity::joint_capacity;
 use crate::motion::angles::signs;
 
-/// Width (degrees) of the band inside each flexion limit where the stop eases the joint in; keyframes further
-/// inside are met exactly.
+/// Width (degrees) of the band inside each limit where the stop eases the joint in; keyframes further inside are
+/// met exactly.
 pub const STOP_MARGIN_DEG: f64 = 2.0;
 /// How far inside each limit (degrees) the stop holds the joint, so that rounding never puts it past.
 const STOP_CLEARANCE_DEG: f64 = 0.01;
-/// From this abduction (degrees) the stop's correction fades out ...
+/// From this abduction (degrees) the corrections of flexion and rotation fade out ...
 const FADE_ABDUCTION_DEG: f64 = 70.0;
-/// ... until this one, beyond which the flexion rate is ill-defined (gimbal lock) and the joint is left as it is.
+/// ... until this one, beyond which their rates are ill-defined (gimbal lock) and the joint is left as it is.
 const MAX_ABDUCTION_DEG: f64 = 80.0;
 
-/// The range the joint's stop holds its raw flexion in (rad, the angle of Rx in R = Rx(a) Rz(b) Ry(c)), or `None` where it has no stop.
-fn raw_range(joint: usize) -> Option<[f64; 2]> {
-    let [lo, hi] = joint_capacity(joint)?.range[0];
-    if hi - lo <= 2.0 * STOP_MARGIN_DEG {
+/// The range the joint's stop holds its raw angle of `axis` in (rad; 0, 1, 2: a, b, c of R = Rx(a) Rz(b) Ry(c)),
+/// or `None` where that axis has no stop.
+fn raw_range(joint: usize, axis: usize) -> Option<[f64; 2]> {
+    let [lo, hi] = joint_capacity(joint)?.range[axis];
+    if hi - lo <= 2.0 * STOP_MARGIN_DEG || (axis == 1 && lo.abs().max(hi.abs()) >= FADE_ABDUCTION_DEG) {
         return None;
     }
     let (lo, hi) = (lo + STOP_CLEARANCE_DEG, hi - STOP_CLEARANCE_DEG);
-    let raw = if signs(joint)[0] > 0.0 { [lo, hi] } else { [-hi, -lo] };
+    let raw = if signs(joint)[axis] > 0.0 { [lo, hi] } else { [-hi, -lo] };
     Some(raw.map(f64::to_radians))
 }
 
@@ -47,6 +50,12 @@ fn raw_range(joint: usize) -> Option<[f64; 2]> {
 fn wrapped<T: Real>(x: T) -> T {
     let turn = T::two_pi();
     x - turn * ((x + T::pi()) / turn).ceil() + turn
+}
+
+/// `x` (rad) within half a turn of the middle of `range`.
+fn near_middle<T: Real>(x: T, [lo, hi]: [f64; 2]) -> T {
+    let middle = c::<T>(0.5 * (lo + hi));
+    middle + wrapped(x - middle)
 }
 
 /// The eased angle and its first and second derivative with respect to the angle `a` (rad).
@@ -67,8 +76,9 @@ fn ease<T: Real>(a: T, [lo, hi]: [f64; 2]) -> (T, T, T) {
     }
 }
 
-/// The share of the stop's correction at abduction `b` (rad), 1 up to [`FADE_ABDUCTION_DEG`] and 0 from
-/// [`MAX_ABDUCTION_DEG`] on, a quintic smoothstep between, and its first and second derivative with respect to `b`.
+/// The share of the flexion's and rotation's corrections at abduction `b` (rad), 1 up to [`FADE_ABDUCTION_DEG`] and
+/// 0 from [`MAX_ABDUCTION_DEG`] on, a quintic smoothstep between, and its first and second derivative with respect
+/// to `b`.
 fn fade<T: Real>(b: T) -> (T, T, T) {
     let (b0, b1) = (c::<T>(FADE_ABDUCTION_DEG.to_radians()), c::<T>(MAX_ABDUCTION_DEG.to_radians()));
     let k = T::one() / (b1 - b0);
@@ -88,49 +98,85 @@ fn fade<T: Real>(b: T) -> (T, T, T) {
     (T::one() - f, -sign * k * f1, -k * k * f2)
 }
 
-/// The joint's state with its flexion held inside its range (unchanged where it is inside, or the joint has no
-/// stop).
+/// An angle, its rate and its acceleration.
+type Track<T> = [T; 3];
+
+/// `x` moved by `share` of its stop's correction (the eased angle minus the angle), with the rates of both carried
+/// by the chain and product rules; `share` is itself a track (the fade's share over time).
+fn held<T: Real>([x, x1, x2]: Track<T>, range: [f64; 2], [w, w1, w2]: Track<T>) -> Track<T> {
+    let (e, slope, curvature) = ease(x, range);
+    let (d, d1, d2) = (e - x, (slope - T::one()) * x1, curvature * x1 * x1 + (slope - T::one()) * x2);
+    let two = c::<T>(2.0);
+    [x + w * d, x1 + w1 * d + w * d1, x2 + w2 * d + two * w1 * d1 + w * d2]
+}
+
+/// The rotation Rx(a) Rz(b) Ry(c) and the child-frame rate and acceleration of the angles' tracks.
+fn composed<T: Real>([a, b, cc]: [Track<T>; 3]) -> (Quat<T>, Vec3<T>, Vec3<T>) {
+    let half = |x: T| (x * c(0.5)).sin_cos();
+    let ((sa, ca), (sb, cb), (sc, ccos)) = (half(a[0]), half(b[0]), half(cc[0]));
+    let q = Quat::new(ca, sa, T::zero(), T::zero())
+        * Quat::new(cb, T::zero(), T::zero(), sb)
+        * Quat::new(ccos, T::zero(), sc, T::zero());
+    let r = rotation_matrix(&q);
+    // omega = a' R^T x + b' Ry(c)^T z + c' y; each unit vector turns with the frame it is fixed in.
+    let e1 = Vec3::new(r[(0, 0)], r[(0, 1)], r[(0, 2)]);
+    let (s, co) = cc[0].sin_cos();
+    let e2 = Vec3::new(-s, T::zero(), co);
+    let y = Vec3::y();
+    let omega = e1 * a[1] + e2 * b[1] + y * cc[1];
+    let omega_dot = e1 * a[2] + e1.cross(&omega) * a[1] + e2 * b[2] + e2.cross(&(y * cc[1])) * b[1] + y * cc[2];
+    (q, omega, omega_dot)
+}
+
+/// The joint's state with each angle held inside its range (unchanged where all are inside, or the joint has no
+/// stops).
 pub fn held_by_stops<T: Real>(joint: usize, s: &JointState<T>) -> JointState<T> {
-    let Some(range) = raw_range(joint) else { return *s };
+    let ranges = [0, 1, 2].map(|axis| raw_range(joint, axis));
+    if ranges.iter().all(Option::is_none) {
+        return *s;
+    }
     let r = rotation_matrix(&s.q);
-    // R = Rx(a) Rz(b) Ry(c).
+    // R = Rx(a) Rz(b) Ry(c); a and c read within half a turn of their range's middle (a shoulder's reaches 180).
     let b = (-r[(0, 1)]).clamp(-T::one(), T::one()).asin();
-    let (share, share_b, share_bb) = fade(b);
-    if share == T::zero() {
+    let mut angles = [r[(2, 1)].atan2(r[(1, 1)]), b, r[(0, 2)].atan2(r[(0, 0)])];
+    for (x, range) in angles.iter_mut().zip(&ranges) {
+        if let Some(range) = range {
+            *x = near_middle(*x, *range);
+        }
+    }
+    let share = fade(b);
+    let inside = |axis: usize| {
+        let faded = axis != 1 && share.0 == T::zero();
+        ranges[axis].is_none_or(|range| faded || ease(angles[axis], range).1 == T::one())
+    };
+    if (0..3).all(inside) {
         return *s;
     }
-    // The flexion angle within half a turn of the range's middle: a shoulder's range reaches 180 degrees.
-    let middle = c::<T>(0.5 * (range[0] + range[1]));
-    let a = middle + wrapped(r[(2, 1)].atan2(r[(1, 1)]) - middle);
-    let (eased, slope, curvature) = ease(a, range);
-    if slope == T::one() && curvature == T::zero() {
-        return *s;
-    }
-    // u = Rx(a)^T R omega = (a' - sin b c', cos b c', b'); w likewise from omega_dot; hence a' and a''.
-    let (ca, sa) = (a.cos(), a.sin());
+    // u = Rx(a)^T R omega = (a' - sin b c', cos b c', b') and w likewise from omega_dot; u's rate is
+    // w - a' x cross u. Hence the angles' rates and accelerations.
+    let (sa, ca) = angles[0].sin_cos();
     let unflex = |v: Vec3<T>| Vec3::new(v.x, ca * v.y + sa * v.z, -sa * v.y + ca * v.z);
     let u = unflex(r * s.omega);
     let w = unflex(r * s.omega_dot);
-    let (tb, cb) = (b.tan(), b.cos());
-    let a_rate = u.x + tb * u.y;
-    let a_acc = w.x + u.z * u.y / (cb * cb) + tb * (w.y + a_rate * u.z);
-    // The correction phi = share(b) (a_eased - a): b' = u.z and, from d/dt (Rx(a)^T R omega) = w - a' x cross u,
-    // b'' = w.z - a' u.y.
-    let (b_rate, b_acc) = (u.z, w.z - a_rate * u.y);
-    let full = eased - a;
-    let full_rate = (slope - T::one()) * a_rate;
-    let full_acc = curvature * a_rate * a_rate + (slope - T::one()) * a_acc;
-    let share_rate = share_b * b_rate;
-    let phi = share * full;
-    let phi_rate = share_rate * full + share * full_rate;
-    let phi_acc =
-        (share_bb * b_rate * b_rate + share_b * b_acc) * full + c::<T>(2.0) * share_rate * full_rate + share * full_acc;
-    // R' = Rx(phi) R: body rate R^T x phi' + omega, and its derivative (the product rule of `curve::quat_curve`).
-    let half = phi * c(0.5);
-    let q = Quat::new(half.cos(), half.sin(), T::zero(), T::zero()) * s.q;
-    let x_in_child = Vec3::new(r[(0, 0)], r[(0, 1)], r[(0, 2)]);
-    let carried = x_in_child * phi_rate;
-    JointState { q, omega: carried + s.omega, omega_dot: x_in_child * phi_acc + carried.cross(&s.omega) + s.omega_dot }
+    let (sb, cb) = b.sin_cos();
+    let (b1, c1) = (u.z, u.y / cb);
+    let a1 = u.x + sb * c1;
+    let du = Vec3::new(w.x, w.y + a1 * u.z, w.z - a1 * u.y);
+    let b2 = du.z;
+    let c2 = (du.y + sb * b1 * c1) / cb;
+    let a2 = du.x + cb * b1 * c1 + sb * c2;
+    let tracks = [[angles[0], a1, a2], [b, b1, b2], [angles[2], c1, c2]];
+    let (f, fb, fbb) = share;
+    let faded = [f, fb * b1, fbb * b1 * b1 + fb * b2];
+    let whole = [T::one(), T::zero(), T::zero()];
+    let held_tracks: [Track<T>; 3] = std::array::from_fn(|axis| match ranges[axis] {
+        Some(range) => held(tracks[axis], range, if axis == 1 { whole } else { faded }),
+        None => tracks[axis],
+    });
+    let (q, omega, omega_dot) = composed(held_tracks);
+    // The same rotation's sign as the curve's, so the held quaternion stays continuous with it.
+    let q = if q.coords.dot(&s.q.coords) < T::zero() { -q } else { q };
+    JointState { q, omega, omega_dot }
 }
 
 #[cfg(test)]
@@ -140,21 +186,28 @@ mod tests {
     use crate::model::segments::seg;
     use crate::motion::angles::{joint_angles, joint_quaternion};
 
-    /// An elbow swinging from 20 degrees of flexion through straight to 40 degrees of hyperextension and back,
-    /// with abduction and pronation changing too, as a closed-form state: q(t) = Rx(a(t)) Rz(b) Ry(c(t)) in raw angles.
-    fn swing(t: f64) -> JointState<f64> {
-        let j = seg::FOREARM_R;
-        let state_of = |t: f64| {
-            let flex = 20.0 - 60.0 * (1.3 * t).sin();
-            joint_quaternion(j, [flex, 10.0 + 15.0 * (2.0 * t).sin(), 30.0 + 20.0 * t])
-        };
+    /// The state at t of joint `j` moving through the anatomical angles `angles(t)` (degrees), its rates by central
+    /// differences of the closed form: accurate to ~1e-8, enough to compare the stop's exact rates to.
+    fn closed_form(j: usize, angles: impl Fn(f64) -> [f64; 3], t: f64) -> JointState<f64> {
+        let state_of = |t: f64| joint_quaternion(j, angles(t));
         let h = 1e-4;
         let (qm, q0, qp) = (state_of(t - h), state_of(t), state_of(t + h));
         let rate = |a: &Quat<f64>, b: &Quat<f64>| log_rv(&(a.conjugate() * b)) / h;
-        // Central differences of the closed form: accurate to ~1e-8, enough to compare the stop's exact rates to.
         let omega = (rate(&qm, &q0) + rate(&q0, &qp)) * 0.5;
         let omega_dot = rate(&q0, &qp) / h - rate(&qm, &q0) / h;
         JointState { q: q0, omega, omega_dot }
+    }
+
+    /// An elbow swinging from 20 degrees of flexion through straight to 40 degrees of hyperextension and back, its
+    /// abduction and pronation changing inside their ranges.
+    fn swing(t: f64) -> JointState<f64> {
+        closed_form(seg::FOREARM_R, |t| [20.0 - 60.0 * (1.3 * t).sin(), 2.0 * (2.0 * t).sin(), 30.0 + 10.0 * t], t)
+    }
+
+    /// A knee past its range on every axis at once: hyperextended to -20 degrees, side-bent to 8, twisted to 15.
+    fn wrenched(t: f64) -> JointState<f64> {
+        let angles = |t: f64| [20.0 - 40.0 * t.sin(), 8.0 * (1.7 * t).sin(), 15.0 * (1.1 * t).cos()];
+        closed_form(seg::SHANK_R, angles, t)
     }
 
     #[test]
@@ -177,7 +230,10 @@ mod tests {
             let after = joint_angles(j, &held_by_stops(j, &s).q, before);
             least = least.min(after[0]);
             assert!(after[0] > lo, "flexion {} past the stop {lo}", after[0]);
-            assert!((after[1] - before[1]).abs() < 1e-9 && (after[2] - before[2]).abs() < 1e-9);
+            assert!(
+                (after[1] - before[1]).abs() < 1e-9 && (after[2] - before[2]).abs() < 1e-9,
+                "{k}: {after:?} {before:?}"
+            );
             if before[0] > lo + STOP_MARGIN_DEG {
                 assert!((after[0] - before[0]).abs() < 1e-12, "inside the band the flexion is the curve's");
             }
@@ -203,40 +259,68 @@ mod tests {
         assert!(greatest > hi - 0.1, "the arm reaches the stop ({greatest})");
     }
 
-    /// An elbow past straight whose abduction sweeps through the stop's fade, 65 to 85 degrees, as a closed form.
+    /// An arm flexed past its reach (180 degrees) and internally rotated past its range (70) whose abduction
+    /// sweeps through the stop's fade, 65 to 85 degrees.
     fn abducting(t: f64) -> JointState<f64> {
-        let j = seg::FOREARM_R;
-        let state_of = |t: f64| joint_quaternion(j, [-20.0 + 5.0 * t, 65.0 + 20.0 * t, 10.0 * t]);
-        let h = 1e-4;
-        let (qm, q0, qp) = (state_of(t - h), state_of(t), state_of(t + h));
-        let rate = |a: &Quat<f64>, b: &Quat<f64>| log_rv(&(a.conjugate() * b)) / h;
-        let omega = (rate(&qm, &q0) + rate(&q0, &qp)) * 0.5;
-        let omega_dot = rate(&q0, &qp) / h - rate(&qm, &q0) / h;
-        JointState { q: q0, omega, omega_dot }
+        closed_form(seg::UPPER_ARM_R, |t| [185.0 + 5.0 * t, 65.0 + 20.0 * t, 75.0 + 10.0 * t], t)
     }
 
     #[test]
     fn the_stop_fades_out_without_a_jump_where_flexion_becomes_ill_defined() {
-        let j = seg::FOREARM_R;
-        // Below the fade the stop holds the elbow fully; past it the joint is its curve's; between, no step.
-        let held_flexion = |t: f64| joint_angles(j, &held_by_stops(j, &abducting(t)).q, [-20.0, 65.0, 0.0])[0];
-        let [lo, _] = joint_capacity(j).unwrap().range[0];
-        assert!(held_flexion(0.0) > lo, "at 65 degrees of abduction the stop holds");
-        assert!((held_flexion(1.0) - (-20.0 + 5.0)).abs() < 1e-9, "at 85 degrees the curve's own flexion");
-        let steps: Vec<f64> =
-            (0..1000).map(|k| held_flexion((k + 1) as f64 / 1000.0) - held_flexion(k as f64 / 1000.0)).collect();
-        let largest = steps.iter().fold(0.0_f64, |m, d| m.max(d.abs()));
+        let j = seg::UPPER_ARM_R;
+        let cap = joint_capacity(j).unwrap();
+        // Below the fade the stops hold flexion and rotation fully; past it the arm is its curve's; between, no step.
+        let held = |t: f64| joint_angles(j, &held_by_stops(j, &abducting(t)).q, [185.0, 65.0, 75.0]);
+        let at_65 = held(0.0);
+        assert!(at_65[0] < cap.range[0][1] && at_65[2] < cap.range[2][1], "at 65 degrees of abduction: {at_65:?}");
+        let at_85 = held(1.0);
+        assert!((at_85[0] - 190.0).abs() < 1e-9 && (at_85[2] - 85.0).abs() < 1e-9, "at 85 degrees: {at_85:?}");
+        let mut largest = 0.0_f64;
+        for k in 0..1000 {
+            let (x, y) = (held(k as f64 / 1000.0), held((k + 1) as f64 / 1000.0));
+            largest = largest.max((y[0] - x[0]).abs()).max((y[2] - x[2]).abs());
+        }
         assert!(largest < 0.1, "a step of {largest} degrees in 0.02 degrees of abduction");
     }
 
     #[test]
+    fn a_joint_past_its_range_on_every_axis_is_held_inside_each() {
+        let j = seg::SHANK_R;
+        let cap = joint_capacity(j).unwrap();
+        let mut before = [20.0, 0.0, 15.0];
+        let mut reached = [false; 3];
+        for k in 0..=400 {
+            let s = wrenched(k as f64 * 0.02);
+            before = joint_angles(j, &s.q, before);
+            let after = joint_angles(j, &held_by_stops(j, &s).q, before);
+            for a in 0..3 {
+                let [lo, hi] = cap.range[a];
+                assert!(
+                    after[a] > lo && after[a] < hi,
+                    "axis {a}: {} outside {lo}..{hi} (asked {})",
+                    after[a],
+                    before[a]
+                );
+                reached[a] |= after[a] < lo + 0.1 || after[a] > hi - 0.1;
+                if before[a] > lo + STOP_MARGIN_DEG && before[a] < hi - STOP_MARGIN_DEG {
+                    assert!((after[a] - before[a]).abs() < 1e-9, "axis {a}: inside the band the curve's angle");
+                }
+            }
+        }
+        assert_eq!(reached, [true; 3], "the motion reaches every stop");
+    }
+
+    #[test]
     fn the_held_rates_are_the_derivatives_of_the_held_rotation() {
-        let j = seg::FOREARM_R;
         let h = 1e-5;
-        // The swing's stop at [0.31, 0.33, 0.55, 0.9, 2.0]; the abduction's fade at 10 + [0.35, 0.5, 0.65] (72, 75 and
-        // 78 degrees).
-        for t in [0.31, 0.33, 0.55, 0.9, 2.0, 10.35, 10.5, 10.65] {
-            let at = |t: f64| if t < 10.0 - 1.0 { swing(t) } else { abducting(t - 10.0) };
+        // The elbow's stop at [0.31, 0.33, 0.55, 0.9, 2.0]; the knee's stops on every axis at 10 + [0.3, 0.6, 1.2,
+        // 2.5]; the shoulder's fade at 20 + [0.35, 0.5, 0.65] (72, 75 and 78 degrees of abduction).
+        for t in [0.31, 0.33, 0.55, 0.9, 2.0, 10.3, 10.6, 11.2, 12.5, 20.35, 20.5, 20.65] {
+            let (j, at): (usize, fn(f64) -> JointState<f64>) = match t {
+                t if t < 9.0 => (seg::FOREARM_R, swing),
+                t if t < 19.0 => (seg::SHANK_R, |t| wrenched(t - 10.0)),
+                _ => (seg::UPPER_ARM_R, |t| abducting(t - 20.0)),
+            };
             let held = |t: f64| held_by_stops(j, &at(t));
             let (m, s, p) = (held(t - h), held(t), held(t + h));
             let omega_fd = log_rv(&(m.q.conjugate() * p.q)) / (2.0 * h);

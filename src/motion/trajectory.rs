@@ -22,7 +22,7 @@ pub struct Motion<T: Real> {
     pub com_path: ComPath<T>,
     /// When set, the root's state comes from this rule instead of its curve.
     pub root_rule: Option<RootRule<T>>,
-    /// When set, every joint's flexion is held inside its range of motion by its end stops ([`held_by_stops`]).
+    /// When set, every joint's angles are held inside its range of motion by its end stops ([`held_by_stops`]).
     pub stops: bool,
 }
 
