@@ -95,16 +95,31 @@ fn rk4_step(
     dt: f64,
     ws: &mut Workspace<f64>,
 ) -> Quat<f64> {
+    let joints = [t, t + dt / 2.0, t + dt].map(|t| motion.joint_states(t));
+    rk4_step_through(body, &joints, h, q, dt, ws)
+}
+
+/// [`rk4_step`] with the joints' states at the step's start, middle and end already known: the stages share them
+/// (two stages meet at the middle, and a step's end is the next one's start), so a flight evaluates the joints'
+/// curves, the largest part of its cost, twice a step instead of four times.
+fn rk4_step_through(
+    body: &Body<f64>,
+    [start, middle, end]: &[[JointState<f64>; crate::model::NSEG]; 3],
+    h: &Vec3<f64>,
+    q: Quat<f64>,
+    dt: f64,
+    ws: &mut Workspace<f64>,
+) -> Quat<f64> {
     // dq/dt = q (0, w) / 2 with w the root rate (root axes) that the momentum asks for at (t, q).
-    let mut rate = |t: f64, q: Quat<f64>| {
-        let mut joints = motion.joint_states(t);
+    let mut rate = |joints: &[JointState<f64>; crate::model::NSEG], q: Quat<f64>| {
+        let mut joints = *joints;
         joints[0].q = q;
         q * Quat::from_imag(root_rate_for_momentum(body, joints, h, ws)) * 0.5
     };
-    let k1 = rate(t, q);
-    let k2 = rate(t + dt / 2.0, q + k1 * (dt / 2.0));
-    let k3 = rate(t + dt / 2.0, q + k2 * (dt / 2.0));
-    let k4 = rate(t + dt, q + k3 * dt);
+    let k1 = rate(start, q);
+    let k2 = rate(middle, q + k1 * (dt / 2.0));
+    let k3 = rate(middle, q + k2 * (dt / 2.0));
+    let k4 = rate(end, q + k3 * dt);
     (q + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0)).normalize()
 }
 
@@ -113,9 +128,13 @@ fn orientations(body: &Body<f64>, motion: &Motion<f64>, times: &[f64], q0: Quat<
     let mut ws = Workspace::default();
     let mut out = Vec::with_capacity(times.len());
     out.push(q0);
+    let mut start = motion.joint_states(times[0]);
     for w in times.windows(2) {
-        let q = rk4_step(body, motion, h, w[0], out[out.len() - 1], w[1] - w[0], &mut ws);
+        let end = motion.joint_states(w[1]);
+        let joints = [start, motion.joint_states(w[0] + (w[1] - w[0]) / 2.0), end];
+        let q = rk4_step_through(body, &joints, h, out[out.len() - 1], w[1] - w[0], &mut ws);
         out.push(q);
+        start = end;
     }
     out
 }
