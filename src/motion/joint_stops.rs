@@ -19,9 +19,12 @@
 //! past that the stop leaves them. Abduction itself has a stop where its whole range stays clear of that (every
 //! joint but the shoulders, whose abduction reaches overhead).
 
+use std::sync::OnceLock;
+
 use crate::dynamics::JointState;
 use crate::math::{c, rotation_matrix, Quat, Real, Vec3};
 use crate::model::capacity::joint_capacity;
+use crate::model::NSEG;
 use crate::motion::angles::signs;
 
 /// Width (degrees) of the band inside each limit where the stop eases the joint in; keyframes further inside are
@@ -44,6 +47,12 @@ fn raw_range(joint: usize, axis: usize) -> Option<[f64; 2]> {
     let (lo, hi) = (lo + STOP_CLEARANCE_DEG, hi - STOP_CLEARANCE_DEG);
     let raw = if signs(joint)[axis] > 0.0 { [lo, hi] } else { [-hi, -lo] };
     Some(raw.map(f64::to_radians))
+}
+
+/// Every joint's [`raw_range`] per axis, worked out once: the stops are asked at every joint of every evaluation.
+fn stop_ranges() -> &'static [[Option<[f64; 2]>; 3]; NSEG] {
+    static RANGES: OnceLock<[[Option<[f64; 2]>; 3]; NSEG]> = OnceLock::new();
+    RANGES.get_or_init(|| std::array::from_fn(|joint| [0, 1, 2].map(|axis| raw_range(joint, axis))))
 }
 
 /// An angle (rad) moved by whole turns into (-half a turn, half a turn].
@@ -131,7 +140,7 @@ fn composed<T: Real>([a, b, cc]: [Track<T>; 3]) -> (Quat<T>, Vec3<T>, Vec3<T>) {
 /// The joint's state with each angle held inside its range (unchanged where all are inside, or the joint has no
 /// stops).
 pub fn held_by_stops<T: Real>(joint: usize, s: &JointState<T>) -> JointState<T> {
-    let ranges = [0, 1, 2].map(|axis| raw_range(joint, axis));
+    let ranges = stop_ranges()[joint];
     if ranges.iter().all(Option::is_none) {
         return *s;
     }
