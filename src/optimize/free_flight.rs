@@ -15,7 +15,7 @@ use nalgebra::{DVector, Matrix3};
 use super::least_squares::levenberg_marquardt;
 
 use crate::math::{rotation_matrix, Quat, Vec3};
-use crate::model::Body;
+use crate::model::{Body, NSEG};
 use crate::motion::angles::root_angles;
 use crate::motion::trajectory::RootRule;
 use crate::motion::{Motion, Move};
@@ -95,8 +95,8 @@ fn rk4_step(
     dt: f64,
     ws: &mut Workspace<f64>,
 ) -> Quat<f64> {
-    let joints = [t, t + dt / 2.0, t + dt].map(|t| motion.joint_states(t));
-    rk4_step_through(body, &joints, h, q, dt, ws)
+    let [start, middle, end] = [t, t + dt / 2.0, t + dt].map(|t| motion.joint_states(t));
+    rk4_step_through(body, [&start, &middle, &end], h, q, dt, ws)
 }
 
 /// [`rk4_step`] with the joints' states at the step's start, middle and end already known: the stages share them
@@ -104,14 +104,14 @@ fn rk4_step(
 /// curves, the largest part of its cost, twice a step instead of four times.
 fn rk4_step_through(
     body: &Body<f64>,
-    [start, middle, end]: &[[JointState<f64>; crate::model::NSEG]; 3],
+    [start, middle, end]: [&[JointState<f64>; NSEG]; 3],
     h: &Vec3<f64>,
     q: Quat<f64>,
     dt: f64,
     ws: &mut Workspace<f64>,
 ) -> Quat<f64> {
     // dq/dt = q (0, w) / 2 with w the root rate (root axes) that the momentum asks for at (t, q).
-    let mut rate = |joints: &[JointState<f64>; crate::model::NSEG], q: Quat<f64>| {
+    let mut rate = |joints: &[JointState<f64>; NSEG], q: Quat<f64>| {
         let mut joints = *joints;
         joints[0].q = q;
         q * Quat::from_imag(root_rate_for_momentum(body, joints, h, ws)) * 0.5
@@ -123,18 +123,43 @@ fn rk4_step_through(
     (q + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0)).normalize()
 }
 
-/// The root's orientation at each of `times` when the flight starts in `q0` with angular momentum `h`.
-fn orientations(body: &Body<f64>, motion: &Motion<f64>, times: &[f64], q0: Quat<f64>, h: &Vec3<f64>) -> Vec<Quat<f64>> {
+/// A flight's time grid with the joints' states at each of its times and at each step's middle, worked out once:
+/// one joint motion is flown with many take-off momenta (the fit's momentum columns, the landing's Newton steps,
+/// the twist scan), and the joints' curves are most of a flight's cost.
+pub struct JointGrid {
+    times: Vec<f64>,
+    /// The joints' states at `times[k]` (index 2 k) and at the middle of step k (index 2 k + 1).
+    states: Vec<[JointState<f64>; NSEG]>,
+}
+
+impl JointGrid {
+    /// The grid of `motion` at `rate` Runge-Kutta steps per second ([`flight_times`] at that rate).
+    pub fn new(motion: &Motion<f64>, rate: f64) -> Self {
+        let times = flight_times_at(&motion.times, rate);
+        let mut states = Vec::with_capacity(2 * times.len() - 1);
+        states.push(motion.joint_states(times[0]));
+        for w in times.windows(2) {
+            states.push(motion.joint_states(w[0] + (w[1] - w[0]) / 2.0));
+            states.push(motion.joint_states(w[1]));
+        }
+        Self { times, states }
+    }
+
+    /// The root's orientation at take-off as the joints' motion gives it.
+    pub fn takeoff(&self) -> Quat<f64> {
+        self.states[0][0].q
+    }
+}
+
+/// The root's orientation at each time of `grid` when the flight starts in `q0` with angular momentum `h`.
+fn orientations(body: &Body<f64>, grid: &JointGrid, q0: Quat<f64>, h: &Vec3<f64>) -> Vec<Quat<f64>> {
     let mut ws = Workspace::default();
-    let mut out = Vec::with_capacity(times.len());
+    let mut out = Vec::with_capacity(grid.times.len());
     out.push(q0);
-    let mut start = motion.joint_states(times[0]);
-    for w in times.windows(2) {
-        let end = motion.joint_states(w[1]);
-        let joints = [start, motion.joint_states(w[0] + (w[1] - w[0]) / 2.0), end];
-        let q = rk4_step_through(body, &joints, h, out[out.len() - 1], w[1] - w[0], &mut ws);
+    for (k, w) in grid.times.windows(2).enumerate() {
+        let joints = [&grid.states[2 * k], &grid.states[2 * k + 1], &grid.states[2 * k + 2]];
+        let q = rk4_step_through(body, joints, h, out[out.len() - 1], w[1] - w[0], &mut ws);
         out.push(q);
-        start = end;
     }
     out
 }
@@ -146,9 +171,12 @@ pub fn fly(body: &Body<f64>, motion: &Motion<f64>, q0: Quat<f64>, h: Vec3<f64>) 
 
 /// [`fly`] at `rate` Runge-Kutta steps per second.
 pub fn fly_at(body: &Body<f64>, motion: &Motion<f64>, q0: Quat<f64>, h: Vec3<f64>, rate: f64) -> Flight {
-    let times = flight_times_at(&motion.times, rate);
-    let orientations = orientations(body, motion, &times, q0, &h);
-    Flight { times, orientations, momentum: h }
+    fly_on(body, &JointGrid::new(motion, rate), q0, h)
+}
+
+/// The flight on a grid of the joints' states from `q0` with angular momentum `h`.
+pub fn fly_on(body: &Body<f64>, grid: &JointGrid, q0: Quat<f64>, h: Vec3<f64>) -> Flight {
+    Flight { times: grid.times.clone(), orientations: orientations(body, grid, q0, &h), momentum: h }
 }
 
 /// The mean angular momentum about the centre of mass of `motion` (world): the first guess for the shooting.
@@ -171,11 +199,11 @@ pub fn mean_momentum(body: &Body<f64>, motion: &Motion<f64>) -> Vec3<f64> {
 /// keyframes that twist without the tilt a twist needs lies in the wrong one. So the component is scanned in steps
 /// of [`TWIST_SCAN_STEP`] of |h0|, [`TWIST_SCAN_STEPS`] each way, and the best start kept.
 pub fn twisting_start(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]], h0: Vec3<f64>) -> Vec3<f64> {
-    let q0 = motion.joint_states(motion.times[0])[0].q;
+    let grid = JointGrid::new(motion, FIT_STEPS_PER_SECOND);
+    let q0 = grid.takeoff();
     let long_axis = rotation_matrix(&q0) * Vec3::y();
-    let cost = |h: &Vec3<f64>| {
-        weighted_misses(&keyframe_misses_at(body, motion, design, h, FIT_STEPS_PER_SECOND)).norm_squared()
-    };
+    let cost =
+        |h: &Vec3<f64>| weighted_misses(&flight_misses(motion, design, &fly_on(body, &grid, q0, *h))).norm_squared();
     let n = TWIST_SCAN_STEPS as i32;
     (-n..=n)
         .map(|k| h0 + long_axis * (k as f64 * TWIST_SCAN_STEP * h0.norm()))
@@ -242,10 +270,12 @@ pub fn weighted_misses(misses: &[Vec3<f64>]) -> DVector<f64> {
 /// landing. Then [`land`] from there.
 pub fn shoot(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]]) -> Shot {
     let h0 = twisting_start(body, motion, design, mean_momentum(body, motion));
+    let grid = JointGrid::new(motion, STEPS_PER_SECOND);
+    let misses = |h: Vec3<f64>| flight_misses(motion, design, &fly_on(body, &grid, grid.takeoff(), h));
     let fit = levenberg_marquardt(
         DVector::from_column_slice(h0.as_slice()),
         &[JACOBIAN_STEP; 3],
-        |x| Some(weighted_misses(&keyframe_misses(body, motion, design, &Vec3::new(x[0], x[1], x[2])))),
+        |x| Some(weighted_misses(&misses(Vec3::new(x[0], x[1], x[2])))),
         MAX_SHOOTING_STEPS,
         &|| false,
         &mut |_, _, _| {},
@@ -263,7 +293,10 @@ pub fn shoot(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]]) -> Sho
 /// `h_fit`, the skill is the designed one: the angles are followed continuously from take-off, so landing in the
 /// last keyframe's angles means the designed somersaults and twists, whole turns included.
 pub fn land(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]], h_fit: Vec3<f64>) -> (Vec3<f64>, bool, usize) {
-    let landing_miss = |h: &Vec3<f64>| *keyframe_misses(body, motion, design, h).last().expect("two keyframes or more");
+    let grid = JointGrid::new(motion, STEPS_PER_SECOND);
+    let landing_miss = |h: &Vec3<f64>| {
+        *flight_misses(motion, design, &fly_on(body, &grid, grid.takeoff(), *h)).last().expect("two keyframes or more")
+    };
     match newton(h_fit, landing_miss) {
         (h, true, it) => (h, true, it),
         (_, _, it) => (h_fit, false, it),

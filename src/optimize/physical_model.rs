@@ -11,8 +11,8 @@ use std::cell::RefCell;
 use nalgebra::DVector;
 
 use super::free_flight::{
-    design_angles, fly, free_motion, keyframe_misses, keyframe_misses_at, land, mean_momentum, twisting_start,
-    weighted_misses, FIT_STEPS_PER_SECOND, JACOBIAN_STEP,
+    design_angles, flight_misses, fly, fly_on, free_motion, keyframe_misses, land, mean_momentum, twisting_start,
+    weighted_misses, JointGrid, FIT_STEPS_PER_SECOND, JACOBIAN_STEP,
 };
 use super::least_squares::{levenberg_marquardt, FitEnd};
 use super::sqp::{Options, Progress, Status};
@@ -53,8 +53,8 @@ fn range_excursions(motion: &Motion<f64>) -> impl Iterator<Item = f64> + '_ {
     })
 }
 
-/// The joints' motion at some keyframe times and its range excursions.
-type Retimed = (Motion<f64>, Vec<f64>);
+/// The joints' motion at some keyframe times, its range excursions and its states on the fit's flight grid.
+type Retimed = (Motion<f64>, Vec<f64>, JointGrid);
 
 /// Difference step of a keyframe time (s).
 const TIME_STEP: f64 = 1e-5;
@@ -178,23 +178,25 @@ pub fn solve_physical(
     x0.as_mut_slice()[3..].copy_from_slice(&m.times[1..n - 1]);
     let mut steps = vec![JACOBIAN_STEP; 3];
     steps.resize(x0.len(), TIME_STEP);
-    // The joints' curves and range excursions of the last times asked for: the momentum's Jacobian columns and
-    // the trial steps that keep the times reuse them instead of refitting the curves (as costly as a flight).
+    // The joints' curves, range excursions and grid states of the last times asked for: the momentum's Jacobian
+    // columns and the trial steps that keep the times reuse them instead of refitting and re-evaluating the curves
+    // (each as costly as a flight).
     let last_retimed: RefCell<Option<(Vec<f64>, Option<Retimed>)>> = RefCell::new(None);
     let residual = |x: &DVector<f64>| {
         let times = times_of(m, x);
         let mut memo = last_retimed.borrow_mut();
         if memo.as_ref().is_none_or(|(t, _)| *t != times) {
-            let near = memo.as_ref().and_then(|(_, f)| f.as_ref()).map(|(motion, _)| motion).unwrap_or(&joints0);
+            let near = memo.as_ref().and_then(|(_, f)| f.as_ref()).map(|(motion, ..)| motion).unwrap_or(&joints0);
             let fitted = retimed_near(m, body, &times, lift, Some(near)).map(|motion| {
                 let range: Vec<f64> = range_excursions(&motion).collect();
-                (motion, range)
+                let grid = JointGrid::new(&motion, FIT_STEPS_PER_SECOND);
+                (motion, range, grid)
             });
             *memo = Some((times, fitted));
         }
-        let (motion, range) = memo.as_ref().and_then(|(_, f)| f.as_ref())?;
+        let (motion, range, grid) = memo.as_ref().and_then(|(_, f)| f.as_ref())?;
         let h = Vec3::new(x[0], x[1], x[2]);
-        let misses = weighted_misses(&keyframe_misses_at(body, motion, &design, &h, FIT_STEPS_PER_SECOND));
+        let misses = weighted_misses(&flight_misses(motion, &design, &fly_on(body, grid, grid.takeoff(), h)));
         Some(DVector::from_iterator(misses.len() + range.len(), misses.iter().chain(range).copied()))
     };
     let stopper = options.stopper(started + options.time_budget);
