@@ -150,12 +150,25 @@ fn a_fit_started_from_a_nearby_curve_is_the_same_curve() {
     times[3] += 0.01;
     times[7] -= 0.02;
     let fresh = salto::curve::fit_curve(&times, &keys).unwrap();
-    let warm = fit_curve_near(&times, &keys, Some(&first)).unwrap();
+    let (warm, _) = fit_curve_near(&times, &keys, Some(&first), None).unwrap();
     for (a, b) in fresh.controls().iter().zip(warm.controls()) {
         assert!(rotation_angle_between(a, b) < 1e-9, "{a:?} {b:?}");
     }
+    // Iterating with the first fit's Jacobian (the chord method) finds the same curve; after a small retiming it
+    // needs no fresh Jacobian at all.
+    let (_, jacobian) = fit_curve_near(&m.times, &keys, None, None).unwrap();
+    let jacobian = jacobian.expect("a fit from scratch computes a Jacobian");
+    let (chord, used) = fit_curve_near(&times, &keys, Some(&first), Some(&jacobian)).unwrap();
+    for (a, b) in fresh.controls().iter().zip(chord.controls()) {
+        assert!(rotation_angle_between(a, b) < 1e-9, "{a:?} {b:?}");
+    }
+    let mut nudged = m.times.clone();
+    nudged[5] += 1e-5;
+    let (_, used_nudged) = fit_curve_near(&nudged, &keys, Some(&first), Some(&jacobian)).unwrap();
+    assert!(used_nudged.is_some_and(|j| j.is(&jacobian)), "a nudge is refitted with the Jacobian it was given");
+    assert!(used.is_some());
     // A start with another number of control points is not used.
     let short = salto::curve::fit_curve(&m.times[..4], &keys[..4]).unwrap();
-    let cold = fit_curve_near(&times, &keys, Some(&short)).unwrap();
+    let (cold, _) = fit_curve_near(&times, &keys, Some(&short), None).unwrap();
     assert!(rotation_angle_between(&cold.controls()[5], &fresh.controls()[5]) < 1e-9);
 }

@@ -9,7 +9,9 @@
 use super::knots::Knots;
 use super::quat_curve::QuatCurve;
 use crate::math::{exp_rv, log_rv, rotation_angle_between, Quat, Vec3};
-use nalgebra::{DMatrix, DVector};
+use std::sync::Arc;
+
+use nalgebra::{DMatrix, DVector, Dyn, LU};
 
 /// Largest rotation (rad) allowed between consecutive keyframes of one joint: the curve takes the shorter way
 /// between them, so steps near half a turn are ambiguous.
@@ -17,6 +19,11 @@ pub const MAX_KEYFRAME_STEP: f64 = 170.0 * std::f64::consts::PI / 180.0;
 /// Stop when every residual is below this (rad, or rad for the scaled end conditions).
 pub const FIT_TOLERANCE: f64 = 1e-12;
 const MAX_NEWTON_STEPS: usize = 30;
+/// Most iterations of a fit, Newton steps and steps with an earlier Jacobian (the chord method) together.
+const MAX_FIT_ITERATIONS: usize = 100;
+/// A step with an earlier Jacobian is kept while it shrinks the residual at least this much; otherwise a fresh
+/// Jacobian is computed.
+const CHORD_CONTRACTION: f64 = 0.5;
 const JACOBIAN_STEP: f64 = 1e-7;
 const MIN_STEP_SCALE: f64 = 1e-4;
 
@@ -106,19 +113,34 @@ pub fn align_signs(keys: &[Quat<f64>]) -> Vec<Quat<f64>> {
     out
 }
 
-/// Fits a curve through the keyframe quaternions `keys` at `times`.
-pub fn fit_curve(times: &[f64], keys: &[Quat<f64>]) -> Result<QuatCurve<f64>, FitError> {
-    fit_curve_near(times, keys, None)
+/// The LU factors of the Jacobian a fit last computed. Refitting the same keys at nearby times iterates with them
+/// (the chord method) and computes a fresh Jacobian only where they stop shrinking the residual: the Jacobian, by
+/// central differences over every control point, is most of a fit's cost.
+#[derive(Clone, Debug)]
+pub struct FitJacobian(Arc<LU<f64, Dyn, Dyn>>);
+
+impl FitJacobian {
+    /// Whether both are the same factors: a refit that needed no fresh Jacobian hands back the one it was given.
+    pub fn is(&self, other: &FitJacobian) -> bool {
+        Arc::ptr_eq(&self.0, &other.0)
+    }
 }
 
-/// [`fit_curve`], starting Newton's method from `near` (a curve through the same keys at nearby times) where it
-/// has the same number of control points: refitting after a small retiming then takes a step or two instead of
-/// several. The curve found is the same to the fit's tolerance.
+/// Fits a curve through the keyframe quaternions `keys` at `times`.
+pub fn fit_curve(times: &[f64], keys: &[Quat<f64>]) -> Result<QuatCurve<f64>, FitError> {
+    fit_curve_near(times, keys, None, None).map(|(curve, _)| curve)
+}
+
+/// [`fit_curve`], starting from `near` (a curve through the same keys at nearby times) and iterating with its
+/// fit's `jacobian` where they have the same number of control points: refitting after a small retiming then
+/// takes a few cheap steps instead of fresh Jacobians. The curve found is the same to the fit's tolerance; it
+/// comes with the Jacobian last used (none where the start already fitted), for the next refit.
 pub fn fit_curve_near(
     times: &[f64],
     keys: &[Quat<f64>],
     near: Option<&QuatCurve<f64>>,
-) -> Result<QuatCurve<f64>, FitError> {
+    jacobian: Option<&FitJacobian>,
+) -> Result<(QuatCurve<f64>, Option<FitJacobian>), FitError> {
     check_times(times).map_err(FitError::BadTimes)?;
     if keys.len() != times.len() {
         return Err(FitError::BadTimes(TimesProblem::Mismatch { times: times.len(), rotations: keys.len() }));
@@ -141,7 +163,8 @@ pub fn fit_curve_near(
     // the solution wraps around at half a turn).
     let dim = 3 * (n + 2);
     let mut x = DVector::<f64>::zeros(dim);
-    match near.filter(|c| c.controls().len() == n + 2) {
+    let near = near.filter(|c| c.controls().len() == n + 2);
+    match near {
         Some(c) => {
             x.fixed_rows_mut::<3>(0).copy_from(&log_rv(&(base[0].conjugate() * c.controls()[0])));
             for i in 1..n + 2 {
@@ -161,10 +184,25 @@ pub fn fit_curve_near(
     };
     let residual = |x: &DVector<f64>| residuals(&knots, times, &keys, &curve_of(x));
     let mut r = residual(&x);
-    for _ in 0..MAX_NEWTON_STEPS {
+    let mut factors = jacobian.filter(|j| j.0.lu_internal().nrows() == dim && near.is_some()).map(|j| j.0.clone());
+    let mut newton_steps = 0;
+    for _ in 0..MAX_FIT_ITERATIONS {
         if r.amax() < FIT_TOLERANCE {
             break;
         }
+        if let Some(f) = &factors {
+            if let Some(trial) = f.solve(&-&r).map(|step| &x + step) {
+                let r_trial = residual(&trial);
+                if r_trial.norm() < CHORD_CONTRACTION * r.norm() {
+                    (x, r) = (trial, r_trial);
+                    continue;
+                }
+            }
+        }
+        if newton_steps == MAX_NEWTON_STEPS {
+            break;
+        }
+        newton_steps += 1;
         let mut jac = DMatrix::<f64>::zeros(dim, dim);
         for col in 0..dim {
             let mut xp = x.clone();
@@ -173,7 +211,9 @@ pub fn fit_curve_near(
             xm[col] -= JACOBIAN_STEP;
             jac.set_column(col, &((residual(&xp) - residual(&xm)) / (2.0 * JACOBIAN_STEP)));
         }
-        let step = jac.lu().solve(&-&r).ok_or(FitError::NoConvergence(r.amax()))?;
+        let lu = Arc::new(jac.lu());
+        let step = lu.solve(&-&r).ok_or(FitError::NoConvergence(r.amax()))?;
+        factors = Some(lu);
         // Backtracking on the residual norm: full Newton steps can overshoot when keyframes are far apart.
         let mut scale = 1.0;
         loop {
@@ -191,7 +231,7 @@ pub fn fit_curve_near(
     if left.is_nan() || left >= FIT_TOLERANCE * 1e3 {
         return Err(FitError::NoConvergence(left));
     }
-    Ok(curve_of(&x))
+    Ok((curve_of(&x), factors.map(FitJacobian)))
 }
 
 /// Keyframe misfits (rotation vectors, rad) followed by the end accelerations scaled by the squared end

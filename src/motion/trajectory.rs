@@ -9,7 +9,7 @@ use std::sync::Arc;
 use super::com_path::ComPath;
 use super::joint_stops::held_by_stops;
 use super::move_file::{Move, MoveError, MoveProblem};
-use crate::curve::{fit_curve_near, Knots, QuatCurve};
+use crate::curve::{fit_curve_near, FitJacobian, Knots, QuatCurve};
 use crate::dynamics::{rest_pass, JointState, MotionSample, Workspace};
 use crate::math::{Quat, Real};
 use crate::model::{Body, JOINT_NAMES, NSEG};
@@ -24,6 +24,9 @@ pub struct Motion<T: Real> {
     pub root_rule: Option<RootRule<T>>,
     /// When set, every joint's angles are held inside its range of motion by its end stops ([`held_by_stops`]).
     pub stops: bool,
+    /// The Jacobians the joints' curve fits last used (interpolated motions only), for refitting the same keys at
+    /// nearby times ([`Motion::interpolate_near`]).
+    pub fits: Option<Arc<[Option<FitJacobian>; NSEG]>>,
 }
 
 /// The root's state at time t given the other joints' states there: a free flight, whose root turns as its
@@ -66,7 +69,7 @@ impl<T: Real> Motion<T> {
     /// A motion from keyframe times and each joint's curve (`times.len() + 2` control points each).
     pub fn new(times: Vec<T>, curves: [QuatCurve<T>; NSEG], com_path: ComPath<T>) -> Self {
         let knots = Knots::from_times(&times);
-        Self { times, knots, curves, com_path, root_rule: None, stops: false }
+        Self { times, knots, curves, com_path, root_rule: None, stops: false, fits: None }
     }
 
     pub fn flight_time(&self) -> T {
@@ -100,18 +103,21 @@ impl Motion<f64> {
         Self::interpolate_near(m, body, None)
     }
 
-    /// [`Motion::interpolate`], each joint's curve fitted from `near`'s (the same move at nearby keyframe times):
-    /// the same motion, found in fewer Newton steps.
+    /// [`Motion::interpolate`], each joint's curve fitted from `near`'s curve and fit (the same move at nearby
+    /// keyframe times): the same motion, found in fewer and cheaper steps.
     pub fn interpolate_near(m: &Move, body: &Body<f64>, near: Option<&Motion<f64>>) -> Result<Self, MoveError> {
         let mut curves = Vec::with_capacity(NSEG);
-        for i in 0..NSEG {
+        let mut fits: [Option<FitJacobian>; NSEG] = Default::default();
+        for (i, fit) in fits.iter_mut().enumerate() {
             let keys: Vec<Quat<f64>> = m.keys.iter().map(|k| k[i]).collect();
-            let curve = fit_curve_near(&m.times, &keys, near.map(|n| &n.curves[i]))
+            let jacobian = near.and_then(|n| n.fits.as_ref()).and_then(|f| f[i].as_ref());
+            let (curve, used) = fit_curve_near(&m.times, &keys, near.map(|n| &n.curves[i]), jacobian)
                 .map_err(|e| MoveError { id: m.id().to_owned(), problem: MoveProblem::from_fit(JOINT_NAMES[i], e) })?;
             curves.push(curve);
+            *fit = used;
         }
         let curves: [QuatCurve<f64>; NSEG] = curves.try_into().expect("one curve per joint");
         let path = ComPath::ballistic(m.takeoff_position(), m.takeoff_velocity(), body.gravity);
-        Ok(Self::new(m.times.clone(), curves, path))
+        Ok(Self { fits: Some(Arc::new(fits)), ..Self::new(m.times.clone(), curves, path) })
     }
 }
