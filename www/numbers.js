@@ -1,6 +1,6 @@
 // The Numbers panel: the report before and after optimising, the physics check of the motion on show, the
 // objective per iteration and the keyframe times before and after.
-import { $, fmt } from "./dom.js";
+import { $, fixed, fmt } from "./dom.js";
 import { fill, partName, t } from "./i18n.js";
 import { Plot } from "./plots.js";
 
@@ -35,7 +35,7 @@ export function reportRows(b, a) {
 
 // The turns done beside the design's, in turns with two decimals.
 function turnsText(turns) {
-  const n = (deg) => (deg / 360).toFixed(2);
+  const n = (deg) => fixed(deg / 360, 2);
   return t("turns_line")
     .replace("{s}", n(turns.somersault))
     .replace("{ds}", n(turns.design_somersault))

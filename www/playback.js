@@ -1,7 +1,7 @@
 // The Playback panel: play and pause, the timeline with its keyframe marks (drag one to retime it), speed, loop,
 // the keyboard (space, arrows), and which motion the view shows. It owns the playback time; the page draws the
 // frame it says.
-import { $ } from "./dom.js";
+import { $, fixed } from "./dom.js";
 import { partName, t } from "./i18n.js";
 import { sampleAt } from "./samples.js";
 import { allowedShows, shownViews } from "./state.js";
@@ -29,17 +29,17 @@ export function jointAnglesAt(view, f, joint) {
 
 // A joint's angles in anatomical words: "left knee: flexion 35°, abduction 0°, rotation 2°".
 export function jointText(name, angles) {
-  const words = ["flexion", "abduction", "rotation"].map((a, k) => `${t(`word_${a}`)} ${angles[k].toFixed(0)}°`);
+  const words = ["flexion", "abduction", "rotation"].map((a, k) => `${t(`word_${a}`)} ${fixed(angles[k], 0)}°`);
   return `${partName(name)}: ${words.join(", ")}`;
 }
 
 // The readout in words.
 export function readoutText(r) {
   return t("readout")
-    .replace("{s}", r.somersault.toFixed(2))
-    .replace("{w}", r.twist.toFixed(2))
-    .replace("{tilt}", r.tilt.toFixed(0))
-    .replace("{h}", r.height.toFixed(2));
+    .replace("{s}", fixed(r.somersault, 2))
+    .replace("{w}", fixed(r.twist, 2))
+    .replace("{tilt}", fixed(r.tilt, 0))
+    .replace("{h}", fixed(r.height, 2));
 }
 
 // The show the store asks for if it is available, else the interpolation.

@@ -330,6 +330,9 @@ test("the readout interpolates the turns done, the tilt and the height at the pl
     readoutText(readout(view, 2)),
     "somersault -1.00 turns · twist 0.50 turns · tilt 0° · centre of mass 1.00 m high",
   );
+  // A landing a hair short of no twist reads no twist, not "-0.00".
+  const landed = { somersault: -1, twist: -3e-9, tilt: -0.2, height: 1 };
+  assert.equal(readoutText(landed), "somersault -1.00 turns · twist 0.00 turns · tilt 0° · centre of mass 1.00 m high");
 });
 
 test("a near-zero curve keeps a y range of at least the least span; a large one keeps its own", async () => {
