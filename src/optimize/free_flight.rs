@@ -292,14 +292,24 @@ pub fn shoot(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]]) -> Sho
 /// whether it lands within [`LANDING_TOLERANCE`], and the steps taken. However far the landed momentum lies from
 /// `h_fit`, the skill is the designed one: the angles are followed continuously from take-off, so landing in the
 /// last keyframe's angles means the designed somersaults and twists, whole turns included.
+///
+/// Newton's method runs on flights at the fit's rate first (a fifth as costly, their landing within 3e-5 rad of
+/// the full rate's), then on full-rate flights from where it landed, which takes a step or two. A landing the
+/// coarse flights cannot reach is not tried at the full rate: the two differ by far less than what Newton's method
+/// leaves where it stalls.
 pub fn land(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]], h_fit: Vec3<f64>) -> (Vec3<f64>, bool, usize) {
-    let grid = JointGrid::new(motion, STEPS_PER_SECOND);
-    let landing_miss = |h: &Vec3<f64>| {
-        *flight_misses(motion, design, &fly_on(body, &grid, grid.takeoff(), *h)).last().expect("two keyframes or more")
+    let landing_miss = |grid: &JointGrid, h: &Vec3<f64>| {
+        *flight_misses(motion, design, &fly_on(body, grid, grid.takeoff(), *h)).last().expect("two keyframes or more")
     };
-    match newton(h_fit, landing_miss) {
-        (h, true, it) => (h, true, it),
-        (_, _, it) => (h_fit, false, it),
+    let coarse = JointGrid::new(motion, FIT_STEPS_PER_SECOND);
+    let (h_coarse, landed, coarse_steps) = newton(h_fit, |h| landing_miss(&coarse, h));
+    if !landed {
+        return (h_fit, false, coarse_steps);
+    }
+    let fine = JointGrid::new(motion, STEPS_PER_SECOND);
+    match newton(h_coarse, |h| landing_miss(&fine, h)) {
+        (h, true, it) => (h, true, coarse_steps + it),
+        (_, _, it) => (h_fit, false, coarse_steps + it),
     }
 }
 
