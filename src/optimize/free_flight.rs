@@ -166,12 +166,7 @@ fn orientations(body: &Body<f64>, grid: &JointGrid, q0: Quat<f64>, h: &Vec3<f64>
 
 /// The flight from `q0` with angular momentum `h`.
 pub fn fly(body: &Body<f64>, motion: &Motion<f64>, q0: Quat<f64>, h: Vec3<f64>) -> Flight {
-    fly_at(body, motion, q0, h, STEPS_PER_SECOND)
-}
-
-/// [`fly`] at `rate` Runge-Kutta steps per second.
-pub fn fly_at(body: &Body<f64>, motion: &Motion<f64>, q0: Quat<f64>, h: Vec3<f64>, rate: f64) -> Flight {
-    fly_on(body, &JointGrid::new(motion, rate), q0, h)
+    fly_on(body, &JointGrid::new(motion, STEPS_PER_SECOND), q0, h)
 }
 
 /// The flight on a grid of the joints' states from `q0` with angular momentum `h`.
@@ -202,8 +197,7 @@ pub fn twisting_start(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]
     let grid = JointGrid::new(motion, FIT_STEPS_PER_SECOND);
     let q0 = grid.takeoff();
     let long_axis = rotation_matrix(&q0) * Vec3::y();
-    let cost =
-        |h: &Vec3<f64>| weighted_misses(&flight_misses(motion, design, &fly_on(body, &grid, q0, *h))).norm_squared();
+    let cost = |h: &Vec3<f64>| weighted_misses(&grid_misses(body, motion, &grid, design, h)).norm_squared();
     let n = TWIST_SCAN_STEPS as i32;
     (-n..=n)
         .map(|k| h0 + long_axis * (k as f64 * TWIST_SCAN_STEP * h0.norm()))
@@ -223,19 +217,18 @@ pub fn design_angles(m: &Move) -> Vec<[f64; 3]> {
 /// followed continuously from take-off, so a twist short by a whole turn misses by a whole turn even where the
 /// orientation itself would match.
 pub fn keyframe_misses(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]], h: &Vec3<f64>) -> Vec<Vec3<f64>> {
-    keyframe_misses_at(body, motion, design, h, STEPS_PER_SECOND)
+    grid_misses(body, motion, &JointGrid::new(motion, STEPS_PER_SECOND), design, h)
 }
 
-/// [`keyframe_misses`] with the flight integrated at `rate` steps per second.
-pub fn keyframe_misses_at(
+/// [`keyframe_misses`] of the flight on `grid` (the joints' states of `motion`).
+pub fn grid_misses(
     body: &Body<f64>,
     motion: &Motion<f64>,
+    grid: &JointGrid,
     design: &[[f64; 3]],
     h: &Vec3<f64>,
-    rate: f64,
 ) -> Vec<Vec3<f64>> {
-    let q0 = motion.joint_states(motion.times[0])[0].q;
-    flight_misses(motion, design, &fly_at(body, motion, q0, *h, rate))
+    flight_misses(motion, design, &fly_on(body, grid, grid.takeoff(), *h))
 }
 
 /// [`keyframe_misses`] of a flight of `motion` already flown.
@@ -271,11 +264,10 @@ pub fn weighted_misses(misses: &[Vec3<f64>]) -> DVector<f64> {
 pub fn shoot(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]]) -> Shot {
     let h0 = twisting_start(body, motion, design, mean_momentum(body, motion));
     let grid = JointGrid::new(motion, STEPS_PER_SECOND);
-    let misses = |h: Vec3<f64>| flight_misses(motion, design, &fly_on(body, &grid, grid.takeoff(), h));
     let fit = levenberg_marquardt(
         DVector::from_column_slice(h0.as_slice()),
         &[JACOBIAN_STEP; 3],
-        |x| Some(weighted_misses(&misses(Vec3::new(x[0], x[1], x[2])))),
+        |x| Some(weighted_misses(&grid_misses(body, motion, &grid, design, &Vec3::new(x[0], x[1], x[2])))),
         MAX_SHOOTING_STEPS,
         &|| false,
         &mut |_, _, _| {},
@@ -299,7 +291,7 @@ pub fn shoot(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]]) -> Sho
 /// leaves where it stalls.
 pub fn land(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]], h_fit: Vec3<f64>) -> (Vec3<f64>, bool, usize) {
     let landing_miss = |grid: &JointGrid, h: &Vec3<f64>| {
-        *flight_misses(motion, design, &fly_on(body, grid, grid.takeoff(), *h)).last().expect("two keyframes or more")
+        *grid_misses(body, motion, grid, design, h).last().expect("two keyframes or more")
     };
     let coarse = JointGrid::new(motion, FIT_STEPS_PER_SECOND);
     let (h_coarse, landed, coarse_steps) = newton(h_fit, |h| landing_miss(&coarse, h));

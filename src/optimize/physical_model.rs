@@ -11,7 +11,7 @@ use std::cell::RefCell;
 use nalgebra::DVector;
 
 use super::free_flight::{
-    design_angles, flight_misses, fly, fly_on, free_motion, keyframe_misses, land, mean_momentum, twisting_start,
+    design_angles, fly, free_motion, grid_misses, keyframe_misses, land, mean_momentum, twisting_start,
     weighted_misses, JointGrid, FIT_STEPS_PER_SECOND, JACOBIAN_STEP,
 };
 use super::least_squares::{levenberg_marquardt, FitEnd};
@@ -196,7 +196,7 @@ pub fn solve_physical(
         }
         let (motion, range, grid) = memo.as_ref().and_then(|(_, f)| f.as_ref())?;
         let h = Vec3::new(x[0], x[1], x[2]);
-        let misses = weighted_misses(&flight_misses(motion, &design, &fly_on(body, grid, grid.takeoff(), h)));
+        let misses = weighted_misses(&grid_misses(body, motion, grid, &design, &h));
         Some(DVector::from_iterator(misses.len() + range.len(), misses.iter().chain(range).copied()))
     };
     let stopper = options.stopper(started + options.time_budget);
