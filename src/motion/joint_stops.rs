@@ -16,8 +16,8 @@
 //! A shoulder's flexion reaches overhead (180 degrees): angles are read within half a turn of their range's middle.
 //! Where a joint is abducted towards 90 degrees (a shoulder's arm raised sideways) its flexion and rotation become
 //! ill-defined: from [`FADE_ABDUCTION_DEG`] to [`MAX_ABDUCTION_DEG`] their corrections fade out smoothly (C2), and
-//! past that the stop leaves them. Abduction itself has a stop where its whole range stays clear of that (every
-//! joint but the shoulders, whose abduction reaches overhead).
+//! past that the stop leaves them. Abduction itself is held at the limits clear of that: every joint's, and a
+//! shoulder's adduction across the body, but not its abduction overhead.
 
 use std::sync::OnceLock;
 
@@ -41,10 +41,14 @@ const MAX_ABDUCTION_DEG: f64 = 80.0;
 /// or `None` where that axis has no stop.
 fn raw_range(joint: usize, axis: usize) -> Option<[f64; 2]> {
     let [lo, hi] = joint_capacity(joint)?.range[axis];
-    if hi - lo <= 2.0 * STOP_MARGIN_DEG || (axis == 1 && lo.abs().max(hi.abs()) >= FADE_ABDUCTION_DEG) {
+    // An abduction limit at or past the fade is out of the stop's reach (gimbal lock): that side is left open (a
+    // shoulder's adduction across the body is held, its abduction overhead is not).
+    let within = |x: f64| axis != 1 || x.abs() < FADE_ABDUCTION_DEG;
+    if hi - lo <= 2.0 * STOP_MARGIN_DEG || !(within(lo) || within(hi)) {
         return None;
     }
-    let (lo, hi) = (lo + STOP_CLEARANCE_DEG, hi - STOP_CLEARANCE_DEG);
+    let lo = if within(lo) { lo + STOP_CLEARANCE_DEG } else { f64::NEG_INFINITY };
+    let hi = if within(hi) { hi - STOP_CLEARANCE_DEG } else { f64::INFINITY };
     let raw = if signs(joint)[axis] > 0.0 { [lo, hi] } else { [-hi, -lo] };
     Some(raw.map(f64::to_radians))
 }
@@ -145,12 +149,13 @@ pub fn held_by_stops<T: Real>(joint: usize, s: &JointState<T>) -> JointState<T> 
         return *s;
     }
     let r = rotation_matrix(&s.q);
-    // R = Rx(a) Rz(b) Ry(c); a and c read within half a turn of their range's middle (a shoulder's reaches 180).
+    // R = Rx(a) Rz(b) Ry(c); a and c read within half a turn of their range's middle (a shoulder's reaches 180),
+    // b (an arc sine) needs no unwrapping.
     let b = (-r[(0, 1)]).clamp(-T::one(), T::one()).asin();
     let mut angles = [r[(2, 1)].atan2(r[(1, 1)]), b, r[(0, 2)].atan2(r[(0, 0)])];
-    for (x, range) in angles.iter_mut().zip(&ranges) {
-        if let Some(range) = range {
-            *x = near_middle(*x, *range);
+    for axis in [0, 2] {
+        if let Some(range) = ranges[axis] {
+            angles[axis] = near_middle(angles[axis], range);
         }
     }
     let share = fade(b);
@@ -320,15 +325,38 @@ mod tests {
     }
 
     #[test]
+    fn an_arm_drawn_across_the_body_stops_at_its_adduction_limit() {
+        // A shoulder's abduction range reaches overhead (180 degrees), past the stop's reach; its adduction limit
+        // (-30) is held, for either arm.
+        for j in [seg::UPPER_ARM_L, seg::UPPER_ARM_R] {
+            let [lo, hi] = joint_capacity(j).unwrap().range[1];
+            let mut least = f64::INFINITY;
+            let mut before = [30.0, 0.0, 10.0];
+            for k in 0..=100 {
+                let s = closed_form(j, |t| [30.0, -15.0 - 25.0 * t.sin(), 10.0], k as f64 * 0.02);
+                before = joint_angles(j, &s.q, before);
+                let after = joint_angles(j, &held_by_stops(j, &s).q, before);
+                assert!(after[1] > lo && after[1] < hi, "joint {j}: abduction {} (asked {})", after[1], before[1]);
+                least = least.min(after[1]);
+            }
+            assert!(least < lo + 0.1, "joint {j}: the arm reaches the stop ({least})");
+        }
+    }
+
+    #[test]
     fn the_held_rates_are_the_derivatives_of_the_held_rotation() {
         let h = 1e-5;
         // The elbow's stop at [0.31, 0.33, 0.55, 0.9, 2.0]; the knee's stops on every axis at 10 + [0.3, 0.6, 1.2,
         // 2.5]; the shoulder's fade at 20 + [0.35, 0.5, 0.65] (72, 75 and 78 degrees of abduction).
-        for t in [0.31, 0.33, 0.55, 0.9, 2.0, 10.3, 10.6, 11.2, 12.5, 20.35, 20.5, 20.65] {
+        // A shoulder's adduction stop at 30 + [0.6, 0.65, 0.7] (29 to 31 degrees across the body).
+        for t in [0.31, 0.33, 0.55, 0.9, 2.0, 10.3, 10.6, 11.2, 12.5, 20.35, 20.5, 20.65, 30.6, 30.65, 30.7] {
             let (j, at): (usize, fn(f64) -> JointState<f64>) = match t {
                 t if t < 9.0 => (seg::FOREARM_R, swing),
                 t if t < 19.0 => (seg::SHANK_R, |t| wrenched(t - 10.0)),
-                _ => (seg::UPPER_ARM_R, |t| abducting(t - 20.0)),
+                t if t < 29.0 => (seg::UPPER_ARM_R, |t| abducting(t - 20.0)),
+                _ => (seg::UPPER_ARM_L, |t| {
+                    closed_form(seg::UPPER_ARM_L, |t| [30.0, -15.0 - 25.0 * t.sin(), 10.0], t - 30.0)
+                }),
             };
             let held = |t: f64| held_by_stops(j, &at(t));
             let (m, s, p) = (held(t - h), held(t), held(t + h));
