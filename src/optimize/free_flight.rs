@@ -274,8 +274,8 @@ pub fn shoot(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]]) -> Sho
     );
     let h_fit = Vec3::new(fit.x[0], fit.x[1], fit.x[2]);
     let (h, landed, landing_iterations) = land(body, motion, design, h_fit);
-    let flight = fly(body, motion, motion.joint_states(0.0)[0].q, h);
-    let miss = keyframe_misses(body, motion, design, &h).last().expect("two keyframes or more").norm();
+    let flight = fly_on(body, &grid, grid.takeoff(), h);
+    let miss = flight_misses(motion, design, &flight).last().expect("two keyframes or more").norm();
     let status = if landed { ShotStatus::Converged } else { ShotStatus::Stalled };
     Shot { flight, status, iterations: fit.iterations + landing_iterations, landing_miss: miss }
 }

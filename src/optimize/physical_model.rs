@@ -11,8 +11,8 @@ use std::cell::RefCell;
 use nalgebra::DVector;
 
 use super::free_flight::{
-    design_angles, fly, free_motion, grid_misses, keyframe_misses, land, mean_momentum, twisting_start,
-    weighted_misses, JointGrid, FIT_STEPS_PER_SECOND, JACOBIAN_STEP,
+    design_angles, flight_misses, fly_on, free_motion, grid_misses, land, mean_momentum, twisting_start,
+    weighted_misses, JointGrid, FIT_STEPS_PER_SECOND, JACOBIAN_STEP, STEPS_PER_SECOND,
 };
 use super::least_squares::{levenberg_marquardt, FitEnd};
 use super::sqp::{Options, Progress, Status};
@@ -227,8 +227,10 @@ pub fn solve_physical(
         FitEnd::Stationary if landed => Status::Converged,
         FitEnd::Stationary => Status::Infeasible,
     };
-    let misses = keyframe_misses(body, &joints, &design, &h);
-    let flight = fly(body, &joints, joints.joint_states(0.0)[0].q, h);
+    // One grid of the landed motion for both its flight and its misses.
+    let grid = JointGrid::new(&joints, STEPS_PER_SECOND);
+    let flight = fly_on(body, &grid, grid.takeoff(), h);
+    let misses = flight_misses(&joints, &design, &flight);
     Ok(PhysicalOutcome {
         motion: free_motion(body, &joints, flight),
         momentum: h,
