@@ -36,25 +36,32 @@ export function warningText(w) {
 // core's English) where the page has no words for it. Segments keep their names too: the joint map is written
 // with them.
 export function captureProblemText(p, message = "") {
-  if (p.kind === "bvh") return fill(t("bvh_line"), { line: p.line, problem: bvhProblemText(p.problem, message) });
+  if (p.kind === "bvh") {
+    // The core's message names the line already: it stands whole where the page has no words for the problem.
+    const problem = bvhProblemText(p.problem);
+    return problem === null ? message : fill(t("bvh_line"), { line: p.line, problem });
+  }
   if (p.kind === "move") return moveProblemText(p.problem, message);
-  const key = `capture_problem_${p.kind}`;
-  if (!(key in WORDS.en)) return message;
+  return worded(`capture_problem_${p.kind}`, () => captureValues(p)) ?? message;
+}
+
+function captureValues(p) {
   const segment = (s) => (partName(s) === s ? s : `${partName(s)} (${s})`);
   const v = { ...rounded(p) };
   for (const k of ["segment", "first", "second"]) if (typeof p[k] === "string") v[k] = segment(p[k]);
   if (p.segments) v.segments = p.kind === "unmapped" ? p.segments.map(segment).join(", ") : p.segments.join(", ");
   if (p.joints) v.joints = p.joints.join(", ");
-  return fill(t(key), v);
+  return v;
 }
 
-// A BVH file's problem (the core's `BvhProblem`); what the parser was reading is itself data (`Item`).
-function bvhProblemText(p, message) {
-  const key = `bvh_${p.kind}`;
-  if (!(key in WORDS.en)) return message;
-  const v = { ...p };
-  for (const k of ["item", "expected"]) if (p[k] && typeof p[k] === "object") v[k] = bvhItemText(p[k]);
-  return fill(t(key), v);
+// A BVH file's problem (the core's `BvhProblem`), null where the page has no words for it; what the parser was
+// reading is itself data (`Item`).
+function bvhProblemText(p) {
+  return worded(`bvh_${p.kind}`, () => {
+    const v = { ...p };
+    for (const k of ["item", "expected"]) if (p[k] && typeof p[k] === "object") v[k] = bvhItemText(p[k]);
+    return v;
+  });
 }
 
 function bvhItemText(item) {
@@ -65,15 +72,23 @@ function bvhItemText(item) {
 // page has no words for it.
 export function moveProblemText(p, message = "") {
   if (p.kind === "times") return timesText(p.problem, message);
-  const v = { ...rounded(p), joint: p.joint ? partName(p.joint) : "", next: (p.keyframe ?? 0) + 1 };
-  if (p.kind === "turns_too_far") Object.assign(v, { from: p.from.join(", "), to: p.to.join(", ") });
-  const key = `move_${p.kind}`;
-  return key in WORDS.en ? fill(t(key), v) : message;
+  const values = () => {
+    const v = { ...rounded(p), joint: p.joint ? partName(p.joint) : "", next: (p.keyframe ?? 0) + 1 };
+    if (p.kind === "turns_too_far") Object.assign(v, { from: p.from.join(", "), to: p.to.join(", ") });
+    return v;
+  };
+  return worded(`move_${p.kind}`, values) ?? message;
 }
 
 function timesText(p, message) {
-  const key = `times_${p.kind}`;
-  return key in WORDS.en ? fill(t(key), { ...rounded(p), previous: p.keyframe - 1 }) : message;
+  return worded(`times_${p.kind}`, () => ({ ...rounded(p), previous: p.keyframe - 1 })) ?? message;
+}
+
+// The page's words for `key` filled with `values()`; null where the page has none (a problem kind newer than its
+// words), so that the caller can fall back to the core's English. The values are made only for words that exist:
+// an unknown kind's fields need not have the shape a known one's have.
+function worded(key, values) {
+  return key in WORDS.en ? fill(t(key), values()) : null;
 }
 
 // Every number of a problem to at most two decimals (170.00000000000003 degrees reads 170).

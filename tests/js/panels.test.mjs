@@ -232,7 +232,11 @@ test("a refused capture is worded from the core's problem in either language, li
   );
   assert.equal(captureProblemText({ kind: "new_kind" }, "the core's words"), "the core's words");
   const bvhKind = { kind: "bvh", line: 2, problem: { kind: "new_kind" } };
-  assert.equal(captureProblemText(bvhKind, "the core's words"), "line 2: the core's words");
+  assert.equal(
+    captureProblemText(bvhKind, "BVH line 2: the core's words"),
+    "BVH line 2: the core's words",
+    "the core's message, which names the line, stands whole",
+  );
   await inLanguage("zh", async () => {
     // The file's own words (OFFSET, joint and segment names) stay as the file and the joint map write them.
     const fileWords = /\b(OFFSET|zero|Chest|Hips|Femur_L|thigh_l|shank_l|pelvis|tail)\b/g;
