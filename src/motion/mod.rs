@@ -1,6 +1,7 @@
 //! Keyframes, moves and the assembled motion.
 
 pub mod angles;
+pub mod arm_action;
 pub mod com_path;
 pub mod contact;
 pub mod joint_stops;

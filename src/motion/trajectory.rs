@@ -6,6 +6,7 @@
 
 use std::sync::Arc;
 
+use super::arm_action::ArmAction;
 use super::com_path::ComPath;
 use super::joint_stops::held_by_stops;
 use super::move_file::{Move, MoveError, MoveProblem};
@@ -24,6 +25,8 @@ pub struct Motion<T: Real> {
     pub root_rule: Option<RootRule<T>>,
     /// When set, every joint's angles are held inside its range of motion by its end stops ([`held_by_stops`]).
     pub stops: bool,
+    /// When set, the arms swing sideways by this action on top of their curves (before the stops hold them).
+    pub arm_action: Option<Arc<ArmAction>>,
     /// The Jacobians the joints' curve fits last used (interpolated motions only), for refitting the same keys at
     /// nearby times ([`Motion::interpolate_near`]).
     pub fits: Option<Arc<[Option<FitJacobian>; NSEG]>>,
@@ -69,16 +72,25 @@ impl<T: Real> Motion<T> {
     /// A motion from keyframe times and each joint's curve (`times.len() + 2` control points each).
     pub fn new(times: Vec<T>, curves: [QuatCurve<T>; NSEG], com_path: ComPath<T>) -> Self {
         let knots = Knots::from_times(&times);
-        Self { times, knots, curves, com_path, root_rule: None, stops: false, fits: None }
+        Self { times, knots, curves, com_path, root_rule: None, stops: false, arm_action: None, fits: None }
     }
 
     pub fn flight_time(&self) -> T {
         self.times[self.times.len() - 1]
     }
 
+    /// The joints' states at time t before the stops hold them: the curves' with the arm action added.
+    pub fn unheld_states(&self, t: T) -> [JointState<T>; NSEG] {
+        let mut states = curve_states(&self.knots, &self.curves, t);
+        if let Some(action) = &self.arm_action {
+            action.apply(t, &mut states);
+        }
+        states
+    }
+
     /// The joints' states at time t.
     pub fn joint_states(&self, t: T) -> [JointState<T>; NSEG] {
-        let mut states = curve_states(&self.knots, &self.curves, t);
+        let mut states = self.unheld_states(t);
         if self.stops {
             for (j, s) in states.iter_mut().enumerate().skip(1) {
                 *s = held_by_stops(j, s);
