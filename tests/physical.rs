@@ -74,6 +74,14 @@ fn a_twisting_somersault_lands_with_its_somersault_and_twist() {
     let outside: Vec<_> = check.joint_ranges.iter().filter(|j| j.excess > 0.0).collect();
     assert!(outside.is_empty(), "{outside:?}");
     assert!(check.verdict.humanly_possible, "{:?}", check.verdict.reasons);
+    // A contact twist alone twists from take-off and misses an interior keyframe's orientation by 125 degrees;
+    // the arms swinging one up and one down (the tilt an athlete makes in the air) bring the twist nearer to
+    // where the keyframes have it.
+    let bumps = r.report.arm_action.as_ref().expect("M5's fit swings the arms");
+    assert!(bumps.iter().any(|b| b.abs() > 5.0), "{bumps:?}");
+    let n = check.keyframes.len();
+    let worst = check.keyframes[1..n - 1].iter().map(|k| k.root_degrees).fold(0.0, f64::max);
+    assert!(worst < 60.0, "the worst interior keyframe is missed by {worst} degrees");
 }
 
 #[test]

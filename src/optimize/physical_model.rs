@@ -7,6 +7,7 @@
 //! flight lasts until the landing pose reaches its surface (the keyframe times scaled to fit).
 
 use std::cell::RefCell;
+use std::sync::Arc;
 
 use nalgebra::DVector;
 
@@ -14,16 +15,17 @@ use super::free_flight::{
     design_angles, flight_misses, fly_on, free_motion, grid_misses, land, mean_momentum, twisting_start,
     weighted_misses, JointGrid, FIT_STEPS_PER_SECOND, JACOBIAN_STEP, STEPS_PER_SECOND,
 };
-use super::least_squares::{levenberg_marquardt, FitEnd};
+use super::least_squares::{levenberg_marquardt, Fit, FitEnd};
 use super::sqp::{Options, Progress, Status};
 use super::state::MotionState;
+use crate::check::{check_motion, PhysicsCheck};
 use crate::dynamics::{centre_of_mass, forward_pass, Gravity, Workspace};
 use crate::math::Vec3;
 use crate::model::capacity::joint_capacity;
 use crate::model::{Body, NSEG};
 use crate::motion::angles::joint_angles;
+use crate::motion::arm_action::ArmAction;
 use crate::motion::contact::{lowest_point, surfaces};
-use crate::motion::trajectory::curve_states;
 use crate::motion::{Motion, Move, MIN_KEYFRAME_GAP};
 
 /// Samples per second of flight at which the joints' range of motion is held.
@@ -40,7 +42,7 @@ fn range_excursions(motion: &Motion<f64>) -> impl Iterator<Item = f64> + '_ {
     let n = (t_end * RANGE_SAMPLES_PER_SECOND).ceil() as usize;
     let mut near = [[0.0; 3]; NSEG];
     (0..=n).flat_map(move |k| {
-        let states = curve_states(&motion.knots, &motion.curves, t_end * k as f64 / n as f64);
+        let states = motion.unheld_states(t_end * k as f64 / n as f64);
         let mut out = [0.0; 3 * (NSEG - 1)];
         for j in 1..NSEG {
             near[j] = joint_angles(j, &states[j].q, near[j]);
@@ -55,9 +57,22 @@ fn range_excursions(motion: &Motion<f64>) -> impl Iterator<Item = f64> + '_ {
 
 /// The joints' motion at some keyframe times, its range excursions and its states on the fit's flight grid.
 type Retimed = (Motion<f64>, Vec<f64>, JointGrid);
+/// The keyframe times and arm-action heights last asked for, and their [`Retimed`] (`None`: not allowed).
+type LastAsked = Option<(Vec<f64>, Vec<f64>, Option<Retimed>)>;
 
 /// Difference step of a keyframe time (s).
 const TIME_STEP: f64 = 1e-5;
+/// Bumps of the arm action ([`ArmAction`]) over the flight, ...
+const ARM_BUMPS: usize = 3;
+/// ... the weight of each bump's height (rad) against a keyframe's orientation missed (rad), ...
+const ARM_WEIGHT: f64 = 0.5;
+/// ... the difference step of a height (rad), ...
+const ARM_STEP: f64 = 1e-5;
+/// ... and how much lower the orientation misses must be for the motion with the action to be kept.
+const ARM_GAIN: f64 = 0.9;
+/// An arm action is tried where the first fit misses a keyframe's orientation by more than this (degrees, an
+/// eighth of a turn): a twist out of step with its keyframes, not a matter of timing.
+const ARM_TRY_DEGREES: f64 = 45.0;
 
 #[derive(Clone, Debug)]
 pub struct PhysicalOutcome {
@@ -74,6 +89,8 @@ pub struct PhysicalOutcome {
     /// The landing orientation missed (rad).
     pub landing_miss: f64,
     pub variables: usize,
+    /// The arm action's bump heights (degrees) where the fit swings the arms; `None` where it does not.
+    pub arm_action: Option<Vec<f64>>,
     /// The take-off centre of mass's height (m): the move's, and the one at which the take-off pose stands on its
     /// surface, which the flight starts from.
     pub takeoff_height_before: f64,
@@ -148,8 +165,148 @@ fn retimed_near(
 fn times_of(m: &Move, x: &DVector<f64>) -> Vec<f64> {
     let n = m.times.len();
     let mut t = m.times.clone();
-    t[1..n - 1].copy_from_slice(&x.as_slice()[3..]);
+    t[1..n - 1].copy_from_slice(&x.as_slice()[3..n + 1]);
     t
+}
+
+/// The arm action's bump heights in `x` (rad, after the momentum and the interior times; none in the first fit).
+fn amplitudes_of(m: &Move, x: &DVector<f64>) -> Vec<f64> {
+    x.as_slice()[m.times.len() + 1..].to_vec()
+}
+
+/// `motion` with its arms swung by bumps of these heights; as it is where there are none.
+fn with_action(mut motion: Motion<f64>, amplitudes: &[f64]) -> Motion<f64> {
+    if !amplitudes.is_empty() {
+        let action = ArmAction { amplitudes: amplitudes.to_vec(), flight_time: motion.flight_time() };
+        motion.arm_action = Some(Arc::new(action));
+    }
+    motion
+}
+
+/// What every fit of one move shares: the move scaled to its flight, its body, the design's root angles, the
+/// take-off's lift and the keyframe motion the first curve fits start from.
+struct Setup<'a> {
+    m: &'a Move,
+    body: &'a Body<f64>,
+    design: Vec<[f64; 3]>,
+    lift: f64,
+    joints0: Motion<f64>,
+}
+
+/// One fit and its landing.
+struct Stage {
+    fit: Fit,
+    /// The joints' motion at the fitted times and arm action.
+    joints: Motion<f64>,
+    momentum: Vec3<f64>,
+    landed: bool,
+    landing_iterations: usize,
+    /// The free flight of `joints` with `momentum`.
+    motion: Motion<f64>,
+    /// The weighted squared root-orientation misses (rad^2), the landing's and the largest (rad).
+    objective: f64,
+    landing_miss: f64,
+    worst_miss: f64,
+}
+
+impl Setup<'_> {
+    /// Fits the momentum, the interior times and as many arm bumps as `x0` holds past them, from `x0`; then lands.
+    fn stage(
+        &self,
+        x0: DVector<f64>,
+        options: &Options,
+        stopper: &dyn Fn() -> bool,
+        report: &mut dyn FnMut(usize, f64, &DVector<f64>),
+    ) -> Stage {
+        let (m, body, design, lift) = (self.m, self.body, &self.design, self.lift);
+        let n = m.times.len();
+        let mut steps = vec![JACOBIAN_STEP; 3];
+        steps.resize(n + 1, TIME_STEP);
+        steps.resize(x0.len(), ARM_STEP);
+        // The joints' curves, range excursions and grid states of the last times and action asked for: the
+        // momentum's Jacobian columns and the trial steps that keep them reuse these instead of refitting and
+        // re-evaluating the curves (each as costly as a flight); a change of the action alone keeps the curves.
+        let last: RefCell<LastAsked> = RefCell::new(None);
+        let residual = |x: &DVector<f64>| {
+            let (times, amplitudes) = (times_of(m, x), amplitudes_of(m, x));
+            let mut memo = last.borrow_mut();
+            if memo.as_ref().is_none_or(|(t, a, _)| *t != times || *a != amplitudes) {
+                let near = memo.as_ref().and_then(|(.., f)| f.as_ref()).map(|(motion, ..)| motion);
+                let same_times = near.is_some() && memo.as_ref().is_some_and(|(t, ..)| *t == times);
+                let curves = match near {
+                    Some(near) if same_times => Some(near.clone()),
+                    _ => retimed_near(m, body, &times, lift, Some(near.unwrap_or(&self.joints0))),
+                };
+                let fitted = curves.map(|motion| {
+                    let motion = with_action(motion, &amplitudes);
+                    let range: Vec<f64> = range_excursions(&motion).collect();
+                    let grid = JointGrid::new(&motion, FIT_STEPS_PER_SECOND);
+                    (motion, range, grid)
+                });
+                *memo = Some((times, amplitudes.clone(), fitted));
+            }
+            let (motion, range, grid) = memo.as_ref().and_then(|(.., f)| f.as_ref())?;
+            let h = Vec3::new(x[0], x[1], x[2]);
+            let misses = weighted_misses(&grid_misses(body, motion, grid, design, &h));
+            let size = misses.len() + range.len() + amplitudes.len();
+            let effort = amplitudes.iter().map(|a| ARM_WEIGHT * a);
+            Some(DVector::from_iterator(size, misses.iter().chain(range).copied().chain(effort)))
+        };
+        let fit = levenberg_marquardt(x0, &steps, residual, options.max_iterations, stopper, report);
+        let times = times_of(m, &fit.x);
+        let curves = retimed(m, body, &times, lift).expect("the fit keeps its times allowed");
+        let joints = with_action(curves, &amplitudes_of(m, &fit.x));
+        let h_fit = Vec3::new(fit.x[0], fit.x[1], fit.x[2]);
+        let (momentum, landed, landing_iterations) = land(body, &joints, design, h_fit);
+        // One grid of the landed motion for both its flight and its misses.
+        let grid = JointGrid::new(&joints, STEPS_PER_SECOND);
+        let flight = fly_on(body, &grid, grid.takeoff(), momentum);
+        let misses = flight_misses(&joints, design, &flight);
+        Stage {
+            motion: free_motion(body, &joints, flight),
+            objective: weighted_misses(&misses).norm_squared(),
+            landing_miss: misses.last().expect("two keyframes or more").norm(),
+            worst_miss: misses.iter().map(|m| m.norm()).fold(0.0, f64::max),
+            fit,
+            joints,
+            momentum,
+            landed,
+            landing_iterations,
+        }
+    }
+
+    /// Whether the fit with an arm action is the better motion: it lands where the one without does, keeps the
+    /// skill where that one does, asks no joint for more of its strength or range than that one (or than a human
+    /// has), and misses the keyframes' orientations clearly less.
+    fn arms_help(&self, plain: &Stage, armed: &Stage) -> bool {
+        let judged = |s: &Stage| check_motion(self.body, self.m, &s.motion).map(|c| Judged::of(&c));
+        let (Ok(before), Ok(after)) = (judged(plain), judged(armed)) else { return false };
+        armed.fit.end == FitEnd::Stationary
+            && armed.landed >= plain.landed
+            && after.skill_kept >= before.skill_kept
+            && after.strength <= before.strength.max(1.0)
+            && after.range_excess <= before.range_excess
+            && armed.objective < plain.objective * ARM_GAIN
+    }
+}
+
+/// What the choice between two fits weighs of their physics checks.
+struct Judged {
+    skill_kept: bool,
+    /// The largest joint moment as a share of its strength.
+    strength: f64,
+    /// The largest excursion past a joint's range (degrees).
+    range_excess: f64,
+}
+
+impl Judged {
+    fn of(c: &PhysicsCheck) -> Self {
+        Self {
+            skill_kept: c.verdict.skill_kept,
+            strength: c.joint_moments.iter().map(|j| j.ratio).fold(0.0, f64::max),
+            range_excess: c.joint_ranges.iter().map(|r| r.excess).fold(0.0, f64::max),
+        }
+    }
 }
 
 /// Runs the physical model on a move from its keyframe interpolation.
@@ -176,70 +333,59 @@ pub fn solve_physical(
     let mut x0 = DVector::zeros(3 + n - 2);
     x0.as_mut_slice()[..3].copy_from_slice(h0.as_slice());
     x0.as_mut_slice()[3..].copy_from_slice(&m.times[1..n - 1]);
-    let mut steps = vec![JACOBIAN_STEP; 3];
-    steps.resize(x0.len(), TIME_STEP);
-    // The joints' curves, range excursions and grid states of the last times asked for: the momentum's Jacobian
-    // columns and the trial steps that keep the times reuse them instead of refitting and re-evaluating the curves
-    // (each as costly as a flight).
-    let last_retimed: RefCell<Option<(Vec<f64>, Option<Retimed>)>> = RefCell::new(None);
-    let residual = |x: &DVector<f64>| {
-        let times = times_of(m, x);
-        let mut memo = last_retimed.borrow_mut();
-        if memo.as_ref().is_none_or(|(t, _)| *t != times) {
-            let near = memo.as_ref().and_then(|(_, f)| f.as_ref()).map(|(motion, ..)| motion).unwrap_or(&joints0);
-            let fitted = retimed_near(m, body, &times, lift, Some(near)).map(|motion| {
-                let range: Vec<f64> = range_excursions(&motion).collect();
-                let grid = JointGrid::new(&motion, FIT_STEPS_PER_SECOND);
-                (motion, range, grid)
-            });
-            *memo = Some((times, fitted));
-        }
-        let (motion, range, grid) = memo.as_ref().and_then(|(_, f)| f.as_ref())?;
-        let h = Vec3::new(x[0], x[1], x[2]);
-        let misses = weighted_misses(&grid_misses(body, motion, grid, &design, &h));
-        Some(DVector::from_iterator(misses.len() + range.len(), misses.iter().chain(range).copied()))
-    };
+    let setup = Setup { m, body, design, lift, joints0 };
     let stopper = options.stopper(started + options.time_budget);
+    let done = std::cell::Cell::new(0);
     let mut report = |iteration: usize, objective: f64, x: &DVector<f64>| {
-        if let Some(motion) = retimed(m, body, &times_of(m, x), lift) {
-            let state = MotionState::from_motion(&motion);
-            let elapsed = (options.clock)() - started;
-            progress(&Progress {
-                iteration,
-                objective,
-                max_violation: 0.0,
-                elapsed,
-                radius: 0.0,
-                mu: 0.0,
-                state: &state,
-            });
-        }
+        let Some(curves) = retimed(m, body, &times_of(m, x), lift) else { return };
+        let state = MotionState::from_motion(&curves);
+        let elapsed = (options.clock)() - started;
+        progress(&Progress {
+            iteration: done.get() + iteration,
+            objective,
+            max_violation: 0.0,
+            elapsed,
+            radius: 0.0,
+            mu: 0.0,
+            state: &state,
+        });
     };
-    let fit = levenberg_marquardt(x0, &steps, residual, options.max_iterations, &*stopper, &mut report);
-    let times = times_of(m, &fit.x);
-    let joints = retimed(m, body, &times, lift).expect("the fit keeps its times allowed");
-    let h_fit = Vec3::new(fit.x[0], fit.x[1], fit.x[2]);
-    let (h, landed, landing_iterations) = land(body, &joints, &design, h_fit);
-    let status = match fit.end {
+    let plain = setup.stage(x0.clone(), options, &*stopper, &mut report);
+    let mut iterations = plain.fit.iterations + plain.landing_iterations;
+    // Where a keyframe's orientation is missed by far, the arms may swing to tilt the body as an athlete does;
+    // that fit starts where this one did, the action at rest (from this one's end it stays in this one's basin).
+    let chosen = if plain.fit.end == FitEnd::Stationary && plain.worst_miss > ARM_TRY_DEGREES.to_radians() {
+        done.set(iterations);
+        let mut x = x0.as_slice().to_vec();
+        x.resize(x.len() + ARM_BUMPS, 0.0);
+        let armed = setup.stage(DVector::from_vec(x), options, &*stopper, &mut report);
+        iterations += armed.fit.iterations + armed.landing_iterations;
+        if setup.arms_help(&plain, &armed) {
+            armed
+        } else {
+            plain
+        }
+    } else {
+        plain
+    };
+    let status = match chosen.fit.end {
         FitEnd::Stopped if (options.cancel)() => Status::Cancelled,
         FitEnd::Stopped => Status::TimeLimit,
         FitEnd::IterationLimit => Status::IterationLimit,
-        FitEnd::Stationary if landed => Status::Converged,
+        FitEnd::Stationary if chosen.landed => Status::Converged,
         FitEnd::Stationary => Status::Infeasible,
     };
-    // One grid of the landed motion for both its flight and its misses.
-    let grid = JointGrid::new(&joints, STEPS_PER_SECOND);
-    let flight = fly_on(body, &grid, grid.takeoff(), h);
-    let misses = flight_misses(&joints, &design, &flight);
+    let arm_action = chosen.joints.arm_action.as_ref().map(|a| a.amplitudes.iter().map(|x| x.to_degrees()).collect());
     Ok(PhysicalOutcome {
-        motion: free_motion(body, &joints, flight),
-        momentum: h,
+        variables: chosen.fit.x.len(),
+        motion: chosen.motion,
+        momentum: chosen.momentum,
         status,
-        iterations: fit.iterations + landing_iterations,
+        iterations,
         seconds: (options.clock)() - started,
-        objective: weighted_misses(&misses).norm_squared(),
-        landing_miss: misses.last().expect("two keyframes or more").norm(),
-        variables: 3 + n - 2,
+        objective: chosen.objective,
+        landing_miss: chosen.landing_miss,
+        arm_action,
         takeoff_height_before: start.com_path.s0.y,
         takeoff_height_after: start.com_path.s0.y + lift,
     })

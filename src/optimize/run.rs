@@ -53,6 +53,10 @@ pub struct OptimizeReport {
     pub takeoff_height_before: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub takeoff_height_after: Option<f64>,
+    /// Physical model only, where the fit swings the arms sideways to tilt the body: each bump's height (degrees;
+    /// the left arm up, the right down where positive), evenly spaced over the flight.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub arm_action: Option<Vec<f64>>,
 }
 
 /// Which model to run.
@@ -158,6 +162,7 @@ pub fn optimize_move(
         effort_after: effort.map(|e| e.1),
         takeoff_height_before: None,
         takeoff_height_after: None,
+        arm_action: None,
     };
     ensure_finite("optimize", &report)?;
     Ok(OptimizeResult { report, before, after })
@@ -196,6 +201,7 @@ fn optimize_physical(
         effort_after: None,
         takeoff_height_before: Some(out.takeoff_height_before),
         takeoff_height_after: Some(out.takeoff_height_after),
+        arm_action: out.arm_action,
     };
     ensure_finite("optimize", &report)?;
     Ok(OptimizeResult { report, before, after: out.motion })

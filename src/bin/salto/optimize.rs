@@ -51,5 +51,9 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     if let (Some(before), Some(after)) = (r.takeoff_height_before, r.takeoff_height_after) {
         println!("  take-off height  {before:.3} -> {after:.3} m (the take-off pose standing on its surface)");
     }
+    if let Some(bumps) = &r.arm_action {
+        let heights = bumps.iter().map(|x| format!("{x:+.1}")).collect::<Vec<_>>().join(" ");
+        println!("  arm action       {heights} degrees (left arm up, right arm down; over the flight)");
+    }
     Ok(())
 }
