@@ -29,8 +29,15 @@ export function reportRows(b, a) {
   if (a) {
     rows.push([t("iterations"), "", a.iterations], [t("seconds"), "", a.seconds.toFixed(2)]);
     rows.push([t("max_violation"), "", fmt(a.max_violation)], [t("status"), "", statusWords(a.status)]);
+    if (a.arm_action) rows.push([t("arm_action"), "", armActionText(a.arm_action), "arms"]);
   }
   return rows;
+}
+
+// The physical model's arm action (its bump heights, degrees) as the largest swing.
+export function armActionText(bumps) {
+  const largest = Math.max(...bumps.map(Math.abs));
+  return fill(t("arm_action_value"), { degrees: largest.toFixed(0) });
 }
 
 // The turns done beside the design's, in turns with two decimals.

@@ -33,6 +33,13 @@ test("the report shows the solver's rows only after an optimisation, with its st
   assert.equal(rows.length, 10);
   assert.deepEqual(rows.at(-1).slice(1), ["", statusWords("stalled")]);
   assert.equal(rows.find((r) => r[3] === "objective")[2], "0.090");
+  assert.equal(
+    rows.find((r) => r[3] === "arms"),
+    undefined,
+    "no arm action, no row",
+  );
+  const armed = reportRows(before, { ...after, arm_action: [35.7, -7.2, 11.4] });
+  assert.match(armed.find((r) => r[3] === "arms")[2], /by up to 36°$/);
 });
 
 test("every status the core reports has its own words, and only converged claims the tolerances", () => {
