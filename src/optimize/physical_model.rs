@@ -2,9 +2,11 @@
 //! instead of an objective. The joints follow their keyframe curves; the root flies freely under its conserved
 //! angular momentum ([`super::free_flight`]). Variables: the take-off angular momentum and the interior keyframe
 //! times. Objective: the keyframes' root orientations missed, squared (the landing weighted). Last, Newton's
-//! method on the momentum lands the flight in the last keyframe's orientation where that is near enough. The
-//! take-off is raised or lowered until the take-off pose stands on its surface (the bed, or the platform), and the
-//! flight lasts until the landing pose reaches its surface (the keyframe times scaled to fit).
+//! method on the momentum lands the flight in the last keyframe's orientation where that is near enough. Where a
+//! keyframe is missed by far, a second fit adds an arm action ([`ArmAction`]) and its motion is kept where the
+//! physics check finds it better. The take-off is raised or lowered until the take-off pose stands on its surface
+//! (the bed, or the platform), and the flight lasts until the landing pose reaches its surface (the keyframe times
+//! scaled to fit).
 
 use std::cell::RefCell;
 use std::sync::Arc;
