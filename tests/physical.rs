@@ -143,3 +143,18 @@ fn a_design_past_a_hinge_on_every_axis_flies_held_inside_its_range() {
     assert_eq!(knee(&check), [0.0; 3]);
     assert!(check.residual.wrench_rms_over_weight < 1e-9, "{:?}", check.residual);
 }
+
+#[test]
+fn the_dive_twists_as_designed_with_its_arms_within_their_strength() {
+    // The dive's keyframes move both arms alike: from its take-off's contact twist alone it twists a tenth of a
+    // turn too far and lands 49 degrees from its last keyframe's orientation. An arm action (one arm up as the
+    // other comes down) tilts it back within the skill's tolerances, and the arm fit holds every joint within its
+    // strength, which swinging arms in a fast somersault would otherwise pass (the elbows by 2.3 times).
+    let body = Body::new(&ParameterSet::default()).unwrap();
+    let m = library_move("dive5m").unwrap();
+    let r = optimize_move(&m, &body, ModelChoice::Physical, &options(), &mut |_| {}).unwrap();
+    assert!(r.report.arm_action.is_some(), "the dive's fit swings the arms");
+    let check = check_motion(&body, &m, &r.after).unwrap();
+    assert!(check.verdict.newton, "{:?}", check.verdict.reasons);
+    assert!(check.verdict.skill_kept && check.verdict.humanly_possible, "{:?}", check.verdict.reasons);
+}

@@ -149,6 +149,11 @@ impl JointGrid {
     pub fn takeoff(&self) -> Quat<f64> {
         self.states[0][0].q
     }
+
+    /// The grid's k-th time and the joints' states there.
+    pub fn at(&self, k: usize) -> (f64, &[JointState<f64>; NSEG]) {
+        (self.times[k], &self.states[2 * k])
+    }
 }
 
 /// The root's orientation at each time of `grid` when the flight starts in `q0` with angular momentum `h`.

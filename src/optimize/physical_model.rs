@@ -14,20 +14,23 @@ use std::sync::Arc;
 use nalgebra::DVector;
 
 use super::free_flight::{
-    design_angles, flight_misses, fly_on, free_motion, grid_misses, land, mean_momentum, twisting_start,
-    weighted_misses, JointGrid, FIT_STEPS_PER_SECOND, JACOBIAN_STEP, STEPS_PER_SECOND,
+    design_angles, flight_misses, fly_on, free_motion, land, mean_momentum, twisting_start, weighted_misses, Flight,
+    JointGrid, FIT_STEPS_PER_SECOND, JACOBIAN_STEP, STEPS_PER_SECOND,
 };
 use super::least_squares::{levenberg_marquardt, Fit, FitEnd};
 use super::sqp::{Options, Progress, Status};
 use super::state::MotionState;
 use crate::check::{check_motion, PhysicsCheck};
-use crate::dynamics::{centre_of_mass, forward_pass, Gravity, Workspace};
+use crate::dynamics::{
+    centre_of_mass, forward_pass, rnea, root_acceleration_for_free_flight, root_rate_for_momentum, Gravity, Workspace,
+};
 use crate::math::Vec3;
-use crate::model::capacity::joint_capacity;
+use crate::model::capacity::{joint_capacity, STRENGTH_REFERENCE_MASS};
 use crate::model::{Body, NSEG};
-use crate::motion::angles::joint_angles;
+use crate::motion::angles::{anatomical_moment, joint_angles};
 use crate::motion::arm_action::ArmAction;
 use crate::motion::contact::{lowest_point, surfaces};
+use crate::motion::trajectory::complete_sample;
 use crate::motion::{Motion, Move, MIN_KEYFRAME_GAP};
 
 /// Samples per second of flight at which the joints' range of motion is held.
@@ -72,6 +75,14 @@ const ARM_WEIGHT: f64 = 0.5;
 const ARM_STEP: f64 = 1e-5;
 /// ... and how much lower the orientation misses must be for the motion with the action to be kept.
 const ARM_GAIN: f64 = 0.9;
+/// The arm fit holds every joint's moment within this share of its strength ...
+const STRENGTH_SHARE: f64 = 0.95;
+/// ... by a residual of this weight per share past it (against a keyframe's orientation missed, rad) ...
+const STRENGTH_WEIGHT: f64 = 10.0;
+/// ... at every this-many steps of the fit's flight (about 25 a second). Swinging arms load the shoulders, elbows
+/// and trunk; in the first fit the joints follow their keyframes, and a strength term over the times alone moved
+/// M7's lumbar load rather than lowering it (docs/benchmarks.md).
+const STRENGTH_STRIDE: usize = 4;
 /// An arm action is tried where the first fit misses a keyframe's orientation by more than this (degrees, an
 /// eighth of a turn): a twist out of step with its keyframes, not a matter of timing.
 const ARM_TRY_DEGREES: f64 = 45.0;
@@ -185,6 +196,33 @@ fn with_action(mut motion: Motion<f64>, amplitudes: &[f64]) -> Motion<f64> {
     motion
 }
 
+/// Every joint's moment past [`STRENGTH_SHARE`] of its strength (as a share of it, per axis), weighted
+/// [`STRENGTH_WEIGHT`], at every [`STRENGTH_STRIDE`]-th time of `grid` flown as `flight`: full inverse dynamics of
+/// the free flight, as the physics check does it.
+fn strength_excess(body: &Body<f64>, motion: &Motion<f64>, grid: &JointGrid, flight: &Flight) -> Vec<f64> {
+    let mass_scale = body.total_mass / STRENGTH_REFERENCE_MASS;
+    let mut ws = Workspace::default();
+    let mut out = Vec::new();
+    for k in (0..flight.times.len()).step_by(STRENGTH_STRIDE) {
+        let (t, states) = grid.at(k);
+        let mut joints = *states;
+        joints[0].q = flight.orientations[k];
+        joints[0].omega = root_rate_for_momentum(body, joints, &flight.momentum, &mut ws);
+        joints[0].omega_dot = root_acceleration_for_free_flight(body, joints, &mut ws);
+        let s = complete_sample(body, joints, &motion.com_path, t, &mut ws);
+        rnea(body, &s, &mut ws);
+        for j in 1..NSEG {
+            let cap = joint_capacity(j).expect("every joint has an envelope");
+            let along = anatomical_moment(j, &ws.joint_wrench(j).moment);
+            for a in 0..3 {
+                let share = along[a].abs() / cap.limit(a, along[a], mass_scale);
+                out.push(STRENGTH_WEIGHT * (share - STRENGTH_SHARE).max(0.0));
+            }
+        }
+    }
+    out
+}
+
 /// What every fit of one move shares: the move scaled to its flight, its body, the design's root angles, the
 /// take-off's lift and the keyframe motion the first curve fits start from.
 struct Setup<'a> {
@@ -249,10 +287,13 @@ impl Setup<'_> {
             }
             let (motion, range, grid) = memo.as_ref().and_then(|(.., f)| f.as_ref())?;
             let h = Vec3::new(x[0], x[1], x[2]);
-            let misses = weighted_misses(&grid_misses(body, motion, grid, design, &h));
-            let size = misses.len() + range.len() + amplitudes.len();
+            let flight = fly_on(body, grid, grid.takeoff(), h);
+            let misses = weighted_misses(&flight_misses(motion, design, &flight));
+            let strength =
+                if amplitudes.is_empty() { Vec::new() } else { strength_excess(body, motion, grid, &flight) };
+            let size = misses.len() + range.len() + amplitudes.len() + strength.len();
             let effort = amplitudes.iter().map(|a| ARM_WEIGHT * a);
-            Some(DVector::from_iterator(size, misses.iter().chain(range).copied().chain(effort)))
+            Some(DVector::from_iterator(size, misses.iter().chain(range).copied().chain(effort).chain(strength)))
         };
         let fit = levenberg_marquardt(x0, &steps, residual, options.max_iterations, stopper, report);
         let times = times_of(m, &fit.x);
