@@ -236,12 +236,10 @@ struct Setup<'a> {
 /// One fit and its landing.
 struct Stage {
     fit: Fit,
-    /// The joints' motion at the fitted times and arm action.
-    joints: Motion<f64>,
     momentum: Vec3<f64>,
     landed: bool,
     landing_iterations: usize,
-    /// The free flight of `joints` with `momentum`.
+    /// The free flight of the joints' motion at the fitted times and arm action, with `momentum`.
     motion: Motion<f64>,
     /// The weighted squared root-orientation misses (rad^2), the landing's and the largest (rad).
     objective: f64,
@@ -311,7 +309,6 @@ impl Setup<'_> {
             landing_miss: misses.last().expect("two keyframes or more").norm(),
             worst_miss: misses.iter().map(|m| m.norm()).fold(0.0, f64::max),
             fit,
-            joints,
             momentum,
             landed,
             landing_iterations,
@@ -418,7 +415,7 @@ pub fn solve_physical(
         FitEnd::Stationary if chosen.landed => Status::Converged,
         FitEnd::Stationary => Status::Infeasible,
     };
-    let arm_action = chosen.joints.arm_action.as_ref().map(|a| a.amplitudes.iter().map(|x| x.to_degrees()).collect());
+    let arm_action = chosen.motion.arm_action.as_ref().map(|a| a.amplitudes.iter().map(|x| x.to_degrees()).collect());
     Ok(PhysicalOutcome {
         variables: chosen.fit.x.len(),
         motion: chosen.motion,
