@@ -158,3 +158,19 @@ fn the_dive_twists_as_designed_with_its_arms_within_their_strength() {
     assert!(check.verdict.newton, "{:?}", check.verdict.reasons);
     assert!(check.verdict.skill_kept && check.verdict.humanly_possible, "{:?}", check.verdict.reasons);
 }
+
+#[test]
+fn a_design_whose_fit_changes_its_flight_grid_is_fitted_to_the_end() {
+    // M7 with its lower back rounded in the tuck: the arm fit moves its keyframe times far enough that its flights
+    // take a different number of integration steps, while its strength term must keep one length.
+    let body = Body::new(&ParameterSet::default()).unwrap();
+    let mut spec = library_move("M7").unwrap().spec;
+    for k in spec.keyframes.iter_mut().filter(|k| (0.3..0.7).contains(&k.t)) {
+        k.joints.insert("lumbar".into(), [20.0, 0.0, 0.0]);
+    }
+    let m = salto::motion::Move::from_spec(spec).unwrap();
+    let r = optimize_move(&m, &body, ModelChoice::Physical, &options(), &mut |_| {}).unwrap();
+    assert!(["converged", "infeasible"].contains(&r.report.status.as_str()), "{}", r.report.status);
+    let check = check_motion(&body, &m, &r.after).unwrap();
+    assert!(check.verdict.newton, "{:?}", check.verdict.reasons);
+}

@@ -74,6 +74,11 @@ pub fn flight_times(keyframe_times: &[f64]) -> Vec<f64> {
     flight_times_at(keyframe_times, STEPS_PER_SECOND)
 }
 
+/// [`flight_times`] at [`FIT_STEPS_PER_SECOND`]: the times of the fit's flights.
+pub fn fit_flight_times(keyframe_times: &[f64]) -> Vec<f64> {
+    flight_times_at(keyframe_times, FIT_STEPS_PER_SECOND)
+}
+
 /// [`flight_times`] at `rate` steps per second.
 fn flight_times_at(keyframe_times: &[f64], rate: f64) -> Vec<f64> {
     let mut out = vec![keyframe_times[0]];

@@ -14,8 +14,8 @@ use std::sync::Arc;
 use nalgebra::DVector;
 
 use super::free_flight::{
-    design_angles, flight_misses, fly_on, free_motion, land, mean_momentum, twisting_start, weighted_misses, Flight,
-    JointGrid, FIT_STEPS_PER_SECOND, JACOBIAN_STEP, STEPS_PER_SECOND,
+    design_angles, fit_flight_times, flight_misses, fly_on, free_motion, land, mean_momentum, twisting_start,
+    weighted_misses, Flight, JointGrid, FIT_STEPS_PER_SECOND, JACOBIAN_STEP, STEPS_PER_SECOND,
 };
 use super::least_squares::{levenberg_marquardt, Fit, FitEnd};
 use super::sqp::{Options, Progress, Status};
@@ -196,14 +196,27 @@ fn with_action(mut motion: Motion<f64>, amplitudes: &[f64]) -> Motion<f64> {
     motion
 }
 
+/// The grid steps at which [`strength_excess`] samples a flight of `steps` steps: every [`STRENGTH_STRIDE`]-th,
+/// `count` of them, the last step repeated where the grid is shorter. The grid's step count changes with the
+/// keyframe times; the least-squares residual must keep its length.
+fn strength_samples(steps: usize, count: usize) -> impl Iterator<Item = usize> {
+    (0..count).map(move |i| (i * STRENGTH_STRIDE).min(steps - 1))
+}
+
 /// Every joint's moment past [`STRENGTH_SHARE`] of its strength (as a share of it, per axis), weighted
-/// [`STRENGTH_WEIGHT`], at every [`STRENGTH_STRIDE`]-th time of `grid` flown as `flight`: full inverse dynamics of
-/// the free flight, as the physics check does it.
-fn strength_excess(body: &Body<f64>, motion: &Motion<f64>, grid: &JointGrid, flight: &Flight) -> Vec<f64> {
+/// [`STRENGTH_WEIGHT`], at `count` [`strength_samples`] of `grid` flown as `flight`: full inverse dynamics of the
+/// free flight, as the physics check does it.
+fn strength_excess(
+    body: &Body<f64>,
+    motion: &Motion<f64>,
+    grid: &JointGrid,
+    flight: &Flight,
+    count: usize,
+) -> Vec<f64> {
     let mass_scale = body.total_mass / STRENGTH_REFERENCE_MASS;
     let mut ws = Workspace::default();
     let mut out = Vec::new();
-    for k in (0..flight.times.len()).step_by(STRENGTH_STRIDE) {
+    for k in strength_samples(flight.times.len(), count) {
         let (t, states) = grid.at(k);
         let mut joints = *states;
         joints[0].q = flight.orientations[k];
@@ -261,6 +274,8 @@ impl Setup<'_> {
         let mut steps = vec![JACOBIAN_STEP; 3];
         steps.resize(n + 1, TIME_STEP);
         steps.resize(x0.len(), ARM_STEP);
+        // As many strength samples in every flight of the fit as in its first.
+        let strength_count = fit_flight_times(&times_of(m, &x0)).len().div_ceil(STRENGTH_STRIDE);
         // The joints' curves, range excursions and grid states of the last times and action asked for: the
         // momentum's Jacobian columns and the trial steps that keep them reuse these instead of refitting and
         // re-evaluating the curves (each as costly as a flight); a change of the action alone keeps the curves.
@@ -287,8 +302,11 @@ impl Setup<'_> {
             let h = Vec3::new(x[0], x[1], x[2]);
             let flight = fly_on(body, grid, grid.takeoff(), h);
             let misses = weighted_misses(&flight_misses(motion, design, &flight));
-            let strength =
-                if amplitudes.is_empty() { Vec::new() } else { strength_excess(body, motion, grid, &flight) };
+            let strength = if amplitudes.is_empty() {
+                Vec::new()
+            } else {
+                strength_excess(body, motion, grid, &flight, strength_count)
+            };
             let size = misses.len() + range.len() + amplitudes.len() + strength.len();
             let effort = amplitudes.iter().map(|a| ARM_WEIGHT * a);
             Some(DVector::from_iterator(size, misses.iter().chain(range).copied().chain(effort).chain(strength)))
@@ -429,4 +447,21 @@ pub fn solve_physical(
         takeoff_height_before: start.com_path.s0.y,
         takeoff_height_after: start.com_path.s0.y + lift,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_strength_term_samples_as_many_instants_whatever_the_grid() {
+        // Retimed keyframes change the grid's step count; the least-squares residual must keep its length.
+        let count = 52;
+        for steps in [2, 7, 200, 204, 205, 229] {
+            let k: Vec<usize> = strength_samples(steps, count).collect();
+            assert_eq!(k.len(), count, "{steps} steps");
+            assert!(k.iter().all(|&k| k < steps) && k[0] == 0, "{k:?}");
+            assert!(k.windows(2).all(|w| w[0] <= w[1] && w[1] - w[0] <= STRENGTH_STRIDE), "{k:?}");
+        }
+    }
 }
