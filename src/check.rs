@@ -11,10 +11,11 @@ use serde::Serialize;
 use crate::dynamics::{centre_of_mass, centroidal_momentum, rnea, Workspace};
 use crate::finite::ensure_finite;
 use crate::math::{rotation_angle_between, Vec3};
-use crate::model::capacity::{joint_capacity, AXES, STRENGTH_REFERENCE_MASS};
+use crate::model::capacity::{joint_capacity, AXES, GRIP_STRENGTH, STRENGTH_REFERENCE_MASS};
 use crate::model::{Body, JOINT_NAMES, NSEG};
-use crate::motion::angles::{anatomical_moment, joint_angles, root_angles};
+use crate::motion::angles::{joint_angles, root_angles};
 use crate::motion::contact::{lowest_point, surfaces};
+use crate::motion::grip::joint_loads;
 use crate::motion::{Motion, Move};
 use crate::objective::evaluate;
 
@@ -46,8 +47,10 @@ pub struct PhysicsCheck {
     pub residual: Residual,
     pub angular_momentum: AngularMomentum,
     pub contact: Contact,
-    /// One entry per joint, the root excluded.
+    /// One entry per joint, the root excluded: the joints' share of the load where the hands hold the shins.
     pub joint_moments: Vec<JointMoment>,
+    /// Each hand's hold on its shin: left, right.
+    pub grips: Vec<GripHold>,
     /// One entry per joint and axis.
     pub joint_ranges: Vec<JointRange>,
     pub keyframes: Vec<KeyframeError>,
@@ -119,6 +122,21 @@ pub struct JointMoment {
     pub time: f64,
 }
 
+/// A hand's hold on its shin in a tuck ([`crate::motion::grip`]): how long the hand holds it, and the largest force
+/// between them against the grip's strength for this body's mass.
+#[derive(Clone, Debug, Serialize)]
+pub struct GripHold {
+    /// "left" or "right".
+    pub hand: &'static str,
+    /// Seconds of the flight with the hand on the shin and pulling (0: never).
+    pub held_seconds: f64,
+    /// N.
+    pub peak_force: f64,
+    pub limit: f64,
+    pub ratio: f64,
+    pub time: f64,
+}
+
 /// A joint's angle about one anatomical axis over the flight against its range.
 #[derive(Clone, Debug, Serialize)]
 pub struct JointRange {
@@ -178,6 +196,8 @@ pub enum Finding {
     Momentum { change_percent: f64, limit_percent: f64 },
     /// A joint moment (N m, its direction in anatomical words) past the strength envelope's limit (N m).
     JointMoment { joint: &'static str, direction: &'static str, moment: f64, time: f64, ratio: f64, limit: f64 },
+    /// A hand's pull on its shin (N) past the grip's strength (N).
+    Grip { hand: &'static str, force: f64, time: f64, ratio: f64, limit: f64 },
     /// A joint axis's angles (degrees) past its range of motion by `excess`.
     JointRange { joint: &'static str, axis: &'static str, least: f64, greatest: f64, excess: f64, range: [f64; 2] },
     /// The lowest point's clearance above (positive) or below the surface at take-off or landing (m).
@@ -203,6 +223,9 @@ impl Finding {
             Finding::JointMoment { joint, direction, moment, time, ratio, limit } => format!(
                 "{joint}: {direction} moment {:.0} N m at {time:.2} s, {ratio:.1} times its limit {limit:.0} N m",
                 moment.abs()
+            ),
+            Finding::Grip { hand, force, time, ratio, limit } => format!(
+                "{hand} hand on its shin: {force:.0} N at {time:.2} s, {ratio:.1} times its grip {limit:.0} N"
             ),
             Finding::JointRange { joint, axis, least, greatest, excess, range } => format!(
                 "{joint} {axis}: {least:.1} to {greatest:.1} degrees, {excess:.1} degrees outside its range {:.0} to {:.0}",
@@ -258,6 +281,14 @@ pub fn check_motion(body: &Body, m: &Move, motion: &Motion<f64>) -> Result<Physi
             time: t0,
         })
         .collect();
+    let mut holds = ["left", "right"].map(|hand| GripHold {
+        hand,
+        held_seconds: 0.0,
+        peak_force: 0.0,
+        limit: GRIP_STRENGTH * mass_scale,
+        ratio: 0.0,
+        time: t0,
+    });
     let mut angles = [[0.0; 3]; NSEG];
     let mut extremes = [[Extremes { least: f64::INFINITY, greatest: f64::NEG_INFINITY }; 3]; NSEG];
     for n in 0..CHECK_SAMPLES {
@@ -288,13 +319,22 @@ pub fn check_motion(body: &Body, m: &Move, motion: &Motion<f64>) -> Result<Physi
         if n == CHECK_SAMPLES - 1 {
             clearance[1] = lowest_point(body, &ws.kin) - landing_surface.level;
         }
+        let loads = joint_loads(body, &ws, mass_scale);
+        for (hold, force) in holds.iter_mut().zip(&loads.grips) {
+            let f = force.norm();
+            if f > 0.0 {
+                hold.held_seconds += duration / (CHECK_SAMPLES - 1) as f64;
+            }
+            if f > hold.peak_force {
+                (hold.peak_force, hold.ratio, hold.time) = (f, f / hold.limit, t);
+            }
+        }
         for j in 1..NSEG {
             let cap = joint_capacity(j).expect("every joint has an envelope");
-            let mv = ws.joint_wrench(j).moment;
             // Components about the flexion (x), abduction (z) and rotation (y) axes, signed as the angles.
-            let along = anatomical_moment(j, &mv);
+            let along = loads.moments[j];
             let entry = &mut moments[j - 1];
-            entry.peak = entry.peak.max(mv.norm());
+            entry.peak = entry.peak.max(Vec3::from(along).norm());
             for a in 0..3 {
                 let side = usize::from(along[a] > 0.0);
                 let limit = cap.limit(a, along[a], mass_scale);
@@ -356,7 +396,7 @@ pub fn check_motion(body: &Body, m: &Move, motion: &Motion<f64>) -> Result<Physi
     let followed = followed_root_angles(m, motion);
     let keyframes = keyframe_errors(m, motion, &followed);
     let turns = turns(m, &followed);
-    let mut verdict = verdict(&residual, &angular_momentum, &contact, &moments, &ranges, weight);
+    let mut verdict = verdict(&residual, &angular_momentum, &contact, &moments, &holds, &ranges, weight);
     skill_verdict(&turns, keyframes.last().expect("a move has keyframes"), &mut verdict);
     let report = PhysicsCheck {
         flight_time: duration,
@@ -367,6 +407,7 @@ pub fn check_motion(body: &Body, m: &Move, motion: &Motion<f64>) -> Result<Physi
         angular_momentum,
         contact,
         joint_moments: moments,
+        grips: holds.to_vec(),
         joint_ranges: ranges,
         keyframes,
         turns,
@@ -473,6 +514,7 @@ fn verdict(
     momentum: &AngularMomentum,
     contact: &Contact,
     moments: &[JointMoment],
+    grips: &[GripHold],
     ranges: &[JointRange],
     weight: f64,
 ) -> Verdict {
@@ -503,6 +545,15 @@ fn verdict(
             time: j.time,
             ratio: j.ratio,
             limit: j.limit,
+        });
+    }
+    for g in grips.iter().filter(|g| g.ratio > 1.0) {
+        human_findings.push(Finding::Grip {
+            hand: g.hand,
+            force: g.peak_force,
+            time: g.time,
+            ratio: g.ratio,
+            limit: g.limit,
         });
     }
     for r in ranges.iter().filter(|r| r.excess > 0.0) {

@@ -111,6 +111,7 @@ export const WORDS = {
       "the spin (angular momentum) changes by {change} % in the air, where nothing can change it (at most {limit} %)",
     finding_joint_moment:
       "{joint}: {direction} needs {moment} N m at {time} s, {ratio}× what a strong athlete has ({limit} N m)",
+    finding_grip: "{hand} hand on its shin: pulls {force} N at {time} s, {ratio}× a firm grip ({limit} N)",
     finding_joint_range: "{joint} {axis}: {least}° to {greatest}°, {excess}° past its range {lo}° to {hi}°",
     finding_contact: "{when}: the lowest point is {clearance} m {side} the {surface} (at most {limit} m)",
     finding_turns: "{what}: {done} turns from take-off to landing, the design {design} (within {tolerance}°)",
@@ -122,6 +123,8 @@ export const WORDS = {
     word_water: "water",
     word_above: "above",
     word_below: "below",
+    word_left: "left",
+    word_right: "right",
     word_somersault: "somersault",
     word_twist: "twist",
     word_flexion: "flexion",
@@ -506,6 +509,7 @@ export const WORDS = {
     finding_momentum: "空中角动量变化了 {change} %，而空中没有什么能改变它（至多 {limit} %）",
     finding_joint_moment:
       "{joint}：{direction}需要 {moment} N·m（{time} 秒），是强壮运动员能力（{limit} N·m）的 {ratio} 倍",
+    finding_grip: "{hand}手抱小腿：{time} 秒时拉力 {force} N，是有力握持（{limit} N）的 {ratio} 倍",
     finding_joint_range: "{joint}{axis}：{least}° 至 {greatest}°，超出活动范围 {lo}° 至 {hi}° 达 {excess}°",
     finding_contact: "{when}：最低点在{surface}{side} {clearance} 米（至多 {limit} 米）",
     finding_turns: "{what}：从起跳到落地 {done} 周，设计为 {design} 周（容差 {tolerance}°）",
@@ -517,6 +521,8 @@ export const WORDS = {
     word_water: "水面",
     word_above: "上方",
     word_below: "下方",
+    word_left: "左",
+    word_right: "右",
     word_somersault: "空翻",
     word_twist: "转体",
     word_flexion: "屈",

@@ -83,6 +83,14 @@ export function findingText(f) {
         ratio: f.ratio.toFixed(1),
         limit: f.limit.toFixed(0),
       });
+    case "grip":
+      return fill(t("finding_grip"), {
+        hand: word(f.hand),
+        force: f.force.toFixed(0),
+        time: f.time.toFixed(2),
+        ratio: f.ratio.toFixed(1),
+        limit: f.limit.toFixed(0),
+      });
     case "joint_range":
       return fill(t("finding_joint_range"), {
         joint: partName(f.joint),

@@ -131,6 +131,12 @@ pub fn com_fraction(i: usize) -> f64 {
     }
 }
 
+/// The centre of the hand (its centre of mass) as a fraction of the forearm-and-hand segment's length from the
+/// elbow: where a hand holds what it grips.
+pub fn hand_centre_fraction() -> f64 {
+    (FOREARM_LENGTH + HAND_COM_FRACTION * HAND_LENGTH) / (FOREARM_LENGTH + HAND_LENGTH)
+}
+
 /// Combined centre of mass of forearm and hand, as a fraction of their summed length from the elbow.
 fn forearm_hand_com_fraction() -> f64 {
     let forearm = FOREARM_MASS_FRACTION * FOREARM_COM_FRACTION * FOREARM_LENGTH;

@@ -24,6 +24,8 @@ pub struct Body<T: Real = f64> {
     /// Semi-axes of each segment's solid ([`super::solids`]), segment axes: the body's outline, as the page draws it
     /// and as contact with the bed is measured.
     pub solids: [[f64; 3]; NSEG],
+    /// Each segment's length (m), from its proximal joint.
+    pub lengths: [f64; NSEG],
 }
 
 /// Which way a segment extends from its proximal joint in the reference pose.
@@ -76,6 +78,7 @@ impl Body<f64> {
             gravity: Vec3::from(p.gravity),
             total_mass: mass.iter().sum(),
             solids: segment_semi_axes(p),
+            lengths: len,
         })
     }
 
@@ -91,6 +94,7 @@ impl Body<f64> {
             gravity: v(&self.gravity),
             total_mass: U::from(self.total_mass),
             solids: self.solids,
+            lengths: self.lengths,
         }
     }
 }

@@ -11,6 +11,11 @@ pub const AXES: [&str; 3] = ["flexion", "abduction", "rotation"];
 /// Body mass (kg) the strength table is stated for.
 pub const STRENGTH_REFERENCE_MASS: f64 = 70.0;
 
+/// The largest force (N, at the reference mass) a hand holding a shin in a tuck exerts on it, in any direction:
+/// four fifths of the median peak grip of adult men, 51 kg (Dodds et al., PLoS ONE 9:e113637, 2014), since a hand
+/// round a shin pulls with its fingers hooked rather than squeezing a dynamometer.
+pub const GRIP_STRENGTH: f64 = 400.0;
+
 /// One joint's envelope.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct JointCapacity {

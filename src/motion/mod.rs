@@ -4,6 +4,7 @@ pub mod angles;
 pub mod arm_action;
 pub mod com_path;
 pub mod contact;
+pub mod grip;
 pub mod joint_stops;
 pub mod library;
 pub mod move_file;

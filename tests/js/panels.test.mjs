@@ -127,9 +127,12 @@ test("each finding of the check is worded with its joint, direction and numbers,
   assert.match(findingText(knee), /^left knee flexion: -20\.0° to 10\.0°, 15\.0° past its range -5° to 150°$/);
   const bed = { kind: "contact", when: "take-off", surface: "bed", clearance: -0.07, limit: 0.03 };
   assert.equal(findingText(bed), "take-off: the lowest point is 0.07 m below the bed (at most 0.03 m)");
+  const grip = { kind: "grip", hand: "left", force: 512.4, time: 0.41, ratio: 1.28, limit: 400 };
+  assert.equal(findingText(grip), "left hand on its shin: pulls 512 N at 0.41 s, 1.3× a firm grip (400 N)");
   await inLanguage("zh", async () => {
     assert.match(findingText(hip), /^右髋：伸需要 378 N·m/);
     assert.ok(!/[A-Za-z]{3,}/.test(findingText(bed)), findingText(bed));
+    assert.equal(findingText(grip), "左手抱小腿：0.41 秒时拉力 512 N，是有力握持（400 N）的 1.3 倍");
   });
 });
 
