@@ -83,6 +83,12 @@ fn print_text(name: &str, r: &PhysicsCheck) {
             j.time
         );
     }
+    for g in r.grips.iter().filter(|g| g.held_seconds > 0.0) {
+        println!(
+            "  grip                  {} hand on its shin for {:.2} s, up to {:.0} N of {:.0} N ({:.2}) at {:.2} s",
+            g.hand, g.held_seconds, g.peak_force, g.limit, g.ratio, g.time
+        );
+    }
     let worst = r.keyframes.iter().max_by(|a, b| a.worst_joint_degrees.total_cmp(&b.worst_joint_degrees));
     if let Some(k) = worst {
         println!(
