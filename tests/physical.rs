@@ -94,6 +94,10 @@ fn a_double_somersault_with_a_rudolph_keeps_its_skill() {
     let r = optimize_move(&m, &body, ModelChoice::Physical, &options(), &mut |_| {}).unwrap();
     let check = check_motion(&body, &m, &r.after).unwrap();
     assert!(check.verdict.newton && check.verdict.skill_kept, "{:?} {:?}", check.turns, check.verdict.reasons);
+    // The tuck's spin pulls the legs out; the hands on the shins share holding them with the hip and trunk
+    // flexors, which alone would need more than their strength.
+    assert!(check.verdict.humanly_possible, "{:?}", check.verdict.reasons);
+    assert!(check.grips.iter().all(|g| g.held_seconds > 0.1 && g.ratio < 1.0), "{:?}", check.grips);
     if r.report.status != "converged" {
         assert_eq!(r.report.status, "infeasible", "stationary but not landed");
     }

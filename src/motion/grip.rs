@@ -160,18 +160,11 @@ mod tests {
     use super::*;
     use crate::dynamics::{point_acceleration, rnea};
     use crate::model::ParameterSet;
-    use crate::motion::{library_move, Motion, Move};
+    use crate::motion::{library_move, Motion};
 
     /// M7's tuck with the hands on the shins, as inverse dynamics leaves it at its middle keyframe.
     fn tucked(body: &Body<f64>) -> Workspace<f64> {
-        let mut spec = library_move("M7").unwrap().spec;
-        for k in spec.keyframes.iter_mut().filter(|k| (0.3..0.7).contains(&k.t)) {
-            for (joint, angles) in [("shoulder", [30.0, -5.0, 0.0]), ("elbow", [60.0, 0.0, 0.0])] {
-                k.joints.insert(format!("{joint}_l"), angles);
-                k.joints.insert(format!("{joint}_r"), angles);
-            }
-        }
-        let m = Move::from_spec(spec).unwrap();
+        let m = library_move("M7").unwrap();
         let tuck = m.spec.keyframes.iter().position(|k| k.t > 0.5).unwrap();
         let motion = Motion::interpolate(&m, body).unwrap();
         let mut ws = Workspace::default();
