@@ -337,8 +337,7 @@ pub fn check_motion(body: &Body, m: &Move, motion: &Motion<f64>) -> Result<Physi
             entry.peak = entry.peak.max(Vec3::from(along).norm());
             for a in 0..3 {
                 let side = usize::from(along[a] > 0.0);
-                let limit = cap.limit(a, along[a], mass_scale);
-                let ratio = along[a].abs() / limit;
+                let (limit, ratio) = (cap.limit(a, along[a], mass_scale), cap.share(a, along[a], mass_scale));
                 if ratio > entry.ratio {
                     entry.axis = AXES[a];
                     entry.direction = direction_word(j, a, side);

@@ -71,6 +71,12 @@ impl JointCapacity {
         self.strength[a][usize::from(along > 0.0)] * mass_scale
     }
 
+    /// The share of its strength that a moment component `along` (N m) on axis `a` asks of the joint of a body of
+    /// `mass_scale` times the reference mass: above 1 past it.
+    pub fn share(&self, a: usize, along: f64, mass_scale: f64) -> f64 {
+        along.abs() / self.limit(a, along, mass_scale)
+    }
+
     /// How far (degrees) angles from `least` to `greatest` on axis `a` reach past its range; 0 inside.
     pub fn excess(&self, a: usize, least: f64, greatest: f64) -> f64 {
         let [lo, hi] = self.range[a];
@@ -103,6 +109,15 @@ pub fn joint_capacity(i: usize) -> Option<&'static JointCapacity> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_moments_share_is_taken_against_the_strength_of_its_own_direction() {
+        let hip = joint_capacity(seg::THIGH_L).unwrap();
+        // 200 N m of extension is within the hip extensors' 250, past the flexors' 150; a heavier body is stronger.
+        assert!((hip.share(0, -200.0, 1.0) - 0.8).abs() < 1e-12);
+        assert!((hip.share(0, 200.0, 1.0) - 200.0 / 150.0).abs() < 1e-12);
+        assert!((hip.share(0, 200.0, 2.0) - 100.0 / 150.0).abs() < 1e-12);
+    }
 
     #[test]
     fn every_joint_but_the_root_has_an_envelope_that_holds_the_standing_pose() {

@@ -56,8 +56,7 @@ impl JointLoads {
     /// The largest share of a strength: every joint's on each axis, and each hand's grip.
     pub fn largest_share(&self, mass_scale: f64) -> f64 {
         let joints = (1..NSEG).flat_map(|j| (0..3).map(move |a| (j, a))).map(|(j, a)| {
-            let m = self.moments[j][a];
-            m.abs() / joint_capacity(j).expect("every joint has an envelope").limit(a, m, mass_scale)
+            joint_capacity(j).expect("every joint has an envelope").share(a, self.moments[j][a], mass_scale)
         });
         let grips = self.grips.iter().map(|g| g.norm() / (GRIP_STRENGTH * mass_scale));
         joints.chain(grips).fold(0.0, f64::max)

@@ -27,9 +27,10 @@ use crate::dynamics::{
 use crate::math::Vec3;
 use crate::model::capacity::{joint_capacity, STRENGTH_REFERENCE_MASS};
 use crate::model::{Body, NSEG};
-use crate::motion::angles::{anatomical_moment, joint_angles};
+use crate::motion::angles::joint_angles;
 use crate::motion::arm_action::ArmAction;
 use crate::motion::contact::{lowest_point, surfaces};
+use crate::motion::grip::joint_loads;
 use crate::motion::trajectory::complete_sample;
 use crate::motion::{Motion, Move, MIN_KEYFRAME_GAP};
 
@@ -205,7 +206,7 @@ fn strength_samples(steps: usize, count: usize) -> impl Iterator<Item = usize> {
 
 /// Every joint's moment past [`STRENGTH_SHARE`] of its strength (as a share of it, per axis), weighted
 /// [`STRENGTH_WEIGHT`], at `count` [`strength_samples`] of `grid` flown as `flight`: full inverse dynamics of the
-/// free flight, as the physics check does it.
+/// free flight with the hands' grip on the shins, as the physics check does it.
 fn strength_excess(
     body: &Body<f64>,
     motion: &Motion<f64>,
@@ -224,11 +225,11 @@ fn strength_excess(
         joints[0].omega_dot = root_acceleration_for_free_flight(body, joints, &mut ws);
         let s = complete_sample(body, joints, &motion.com_path, t, &mut ws);
         rnea(body, &s, &mut ws);
+        let loads = joint_loads(body, &ws, mass_scale);
         for j in 1..NSEG {
             let cap = joint_capacity(j).expect("every joint has an envelope");
-            let along = anatomical_moment(j, &ws.joint_wrench(j).moment);
             for a in 0..3 {
-                let share = along[a].abs() / cap.limit(a, along[a], mass_scale);
+                let share = cap.share(a, loads.moments[j][a], mass_scale);
                 out.push(STRENGTH_WEIGHT * (share - STRENGTH_SHARE).max(0.0));
             }
         }
