@@ -178,3 +178,30 @@ fn a_design_whose_fit_changes_its_flight_grid_is_fitted_to_the_end() {
     let check = check_motion(&body, &m, &r.after).unwrap();
     assert!(check.verdict.newton, "{:?}", check.verdict.reasons);
 }
+
+#[test]
+fn a_move_that_keeps_its_flight_time_flies_it_and_lands_where_that_ends() {
+    // M6 lands on its back: from a standing take-off that takes longer than its 2.04 s. By default the physical
+    // model flies until the back reaches the bed; a move file that keeps its flight time flies 2.04 s and the
+    // check says where that leaves the body.
+    let body = Body::new(&ParameterSet::default()).unwrap();
+    let spec = library_move("M6").unwrap().spec;
+    assert!(!spec.keep_flight_time && !serde_json::to_string(&spec).unwrap().contains("keep_flight_time"));
+    let mut kept = spec.clone();
+    kept.keep_flight_time = true;
+    let text = serde_json::to_string(&kept).unwrap();
+    assert_eq!(serde_json::from_str::<salto::motion::MoveSpec>(&text).unwrap(), kept);
+    for (spec, keeps) in [(spec, false), (kept, true)] {
+        let m = salto::motion::Move::from_spec(spec).unwrap();
+        let r = optimize_move(&m, &body, ModelChoice::Physical, &options(), &mut |_| {}).unwrap();
+        let check = check_motion(&body, &m, &r.after).unwrap();
+        let landing = check.contact.landing_clearance;
+        if keeps {
+            assert!((r.after.flight_time() - m.flight_time()).abs() < 1e-12, "{}", r.after.flight_time());
+            assert!(landing > 0.5 && !check.verdict.humanly_possible, "lands {landing} m above the bed");
+        } else {
+            assert!(r.after.flight_time() > m.flight_time() + 0.05, "{}", r.after.flight_time());
+            assert!(landing.abs() < 0.03, "lands {landing} m from the bed");
+        }
+    }
+}

@@ -12,7 +12,8 @@ export function flightHeights(y0, vy, T, g) {
   return { peak: vy > 0 ? y0 + (vy * vy) / (2 * g) : y0, landing: y0 + vy * T - 0.5 * g * T * T };
 }
 
-// The move with a new take-off and flight time, its keyframe times scaled to the new flight; or {problem}.
+// The move with a new take-off and flight time, its keyframe times scaled to the new flight (a changed flight time
+// kept by the physical model); or {problem}.
 export function withTakeoff(spec, p, v, T) {
   if (![...p, ...v].every(Number.isFinite)) return { problem: "every take-off component must be a number" };
   if (!(T >= FLIGHT_RANGE[0] && T <= FLIGHT_RANGE[1])) {
@@ -23,6 +24,9 @@ export function withTakeoff(spec, p, v, T) {
   out.keyframes.forEach((k, i) => {
     k.t = i === out.keyframes.length - 1 ? T : k.t * scale;
   });
+  // A flight time the user sets is kept by the physical model, which otherwise flies until the landing pose
+  // reaches its surface.
+  if (T !== spec.flight_time) out.keep_flight_time = true;
   out.flight_time = T;
   out.takeoff = { com_position: p, com_velocity: v };
   return { spec: out };

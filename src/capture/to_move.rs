@@ -270,6 +270,7 @@ pub fn move_from_capture(
         name_zh: String::new(),
         description: format!("imported from a motion capture, frames {first} to {last}"),
         flight_time: time(last),
+        keep_flight_time: false,
         takeoff: Takeoff { com_position: vec_to_array(&p), com_velocity: vec_to_array(&v) },
         keyframes,
     };

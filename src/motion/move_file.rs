@@ -63,6 +63,10 @@ pub struct MoveSpec {
     pub description: String,
     /// s; the first keyframe is at 0 and the last at the flight time.
     pub flight_time: f64,
+    /// Whether the physical model keeps `flight_time` (true), or flies until the landing pose reaches its surface,
+    /// the keyframe times scaled to that flight (false, the default).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub keep_flight_time: bool,
     pub takeoff: Takeoff,
     pub keyframes: Vec<KeyframeSpec>,
 }

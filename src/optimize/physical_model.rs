@@ -6,7 +6,7 @@
 //! keyframe is missed by far, a second fit adds an arm action ([`ArmAction`]) and its motion is kept where the
 //! physics check finds it better. The take-off is raised or lowered until the take-off pose stands on its surface
 //! (the bed, or the platform), and the flight lasts until the landing pose reaches its surface (the keyframe times
-//! scaled to fit).
+//! scaled to fit), unless the move keeps its flight time.
 
 use std::cell::RefCell;
 use std::sync::Arc;
@@ -379,7 +379,9 @@ pub fn solve_physical(
     let design = design_angles(m);
     let start = Motion { stops: true, ..Motion::interpolate(m, body)? };
     let lift = standing_lift(body, m, &start);
-    let m = &scaled(m, landing_flight_time(body, m, &start, lift));
+    let flight_time =
+        if m.spec.keep_flight_time { m.flight_time() } else { landing_flight_time(body, m, &start, lift) };
+    let m = &scaled(m, flight_time);
     let Some(joints0) = retimed(m, body, &m.times, lift) else {
         return Err(format!(
             "move '{}': its keyframes do not fit a flight of {:.3} s, the time from standing take-off to landing",

@@ -302,6 +302,12 @@ test("a new take-off rescales every keyframe time to the new flight; bad values 
     [0, 0.375, 1.5],
   );
   assert.equal(r.spec.flight_time, 1.5);
+  assert.equal(r.spec.keep_flight_time, true, "a flight time the user sets is kept");
+  assert.equal(
+    withTakeoff(spec, [0, 1, 0], [0, 8, 0], 2).spec.keep_flight_time,
+    undefined,
+    "only the velocity changed",
+  );
   assert.equal(spec.flight_time, 2, "the move in use is not changed");
   assert.match(withTakeoff(spec, [0, Number.NaN, 0], [0, 9, 0], 1.5).problem, /number/);
   assert.ok(withTakeoff(spec, [0, 1, 0], [0, 9, 0], FLIGHT_RANGE[1]).spec, "the longest flight is allowed");
