@@ -205,3 +205,23 @@ fn a_move_that_keeps_its_flight_time_flies_it_and_lands_where_that_ends() {
         }
     }
 }
+
+#[test]
+fn every_move_optimised_obeys_newton_and_a_human_could_do_it_with_its_skill() {
+    // The physical model's promise on every shipped move, judged by the physics check's own inverse dynamics and
+    // momentum: Newton's laws to rounding, every joint within its range and strength (the hands' grip included),
+    // the take-off standing on its surface and the landing reaching its own, the designed somersaults and twists.
+    let body = Body::new(&ParameterSet::default()).unwrap();
+    for id in salto::motion::move_ids() {
+        let m = library_move(id).unwrap();
+        let r = optimize_move(&m, &body, ModelChoice::Physical, &options(), &mut |_| {}).unwrap();
+        assert!(["converged", "infeasible"].contains(&r.report.status.as_str()), "{id}: {}", r.report.status);
+        let check = check_motion(&body, &m, &r.after).unwrap();
+        assert!(check.residual.wrench_rms_over_weight < 1e-9, "{id}: {:?}", check.residual);
+        assert!(check.angular_momentum.change_percent < 1e-6, "{id}: {:?}", check.angular_momentum);
+        let v = &check.verdict;
+        assert!(v.newton && v.humanly_possible && v.skill_kept, "{id}: {:?}", v.reasons);
+        let c = &check.contact;
+        assert!(c.takeoff_clearance.abs() < 0.03 && c.landing_clearance.abs() < 0.03, "{id}: {c:?}");
+    }
+}
