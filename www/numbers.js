@@ -123,6 +123,34 @@ export function findingText(f) {
   }
 }
 
+// The humanly-possible verdict with the joint nearest its strength and, where the hands hold the shins, how long and
+// how hard: what a coach asks next of a "yes".
+function humanText(check) {
+  const v = check.verdict;
+  const parts = [t(v.humanly_possible ? "human_yes" : "human_no")];
+  const hardest = (check.joint_moments ?? []).reduce((a, j) => (!a || j.ratio > a.ratio ? j : a), null);
+  if (v.humanly_possible && hardest) {
+    parts.push(
+      fill(t("hardest_joint"), {
+        joint: partName(hardest.joint),
+        direction: word(hardest.direction),
+        moment: Math.abs(hardest.moment).toFixed(0),
+        pct: (100 * hardest.ratio).toFixed(0),
+      }),
+    );
+  }
+  const held = (check.grips ?? []).filter((g) => g.held_seconds > 0);
+  if (held.length) {
+    parts.push(
+      fill(t("grip_held"), {
+        seconds: Math.max(...held.map((g) => g.held_seconds)).toFixed(2),
+        force: Math.max(...held.map((g) => g.peak_force)).toFixed(0),
+      }),
+    );
+  }
+  return parts.join("; ");
+}
+
 // Reasons shown before the rest are folded into a count.
 const SHOWN_REASONS = 6;
 
@@ -137,7 +165,7 @@ export function verdictLines(check) {
     `${t("momentum_change")} ${h.change_percent.toFixed(2)} %`;
   const lines = [
     { key: "newton", ok: v.newton, text: newton },
-    { key: "human", ok: v.humanly_possible, text: t(v.humanly_possible ? "human_yes" : "human_no") },
+    { key: "human", ok: v.humanly_possible, text: humanText(check) },
     {
       key: "skill",
       ok: v.skill_kept,

@@ -100,6 +100,38 @@ test("the physics check reads as three verdicts with the numbers that decide the
   assert.deepEqual(verdictLines(undefined).lines, []);
 });
 
+test("a humanly possible verdict names the hardest joint and the hands' hold on the shins", async () => {
+  const check = {
+    residual: { wrench_rms: 0, wrench_rms_over_weight: 0 },
+    angular_momentum: { change_percent: 0 },
+    turns: { somersault: 720, twist: 540, design_somersault: 720, design_twist: 540 },
+    verdict: { newton: true, humanly_possible: true, skill_kept: true, findings: [] },
+    joint_moments: [
+      { joint: "lumbar", direction: "flexion", moment: 96.2, ratio: 0.64 },
+      { joint: "neck", direction: "flexion", moment: 25.6, ratio: 0.641 },
+    ],
+    grips: [
+      { hand: "left", held_seconds: 0.24, peak_force: 114.2 },
+      { hand: "right", held_seconds: 0.22, peak_force: 148.6 },
+    ],
+  };
+  const human = () => verdictLines(check).lines[1].text;
+  assert.match(
+    human(),
+    /^Humanly possible: .*; the hardest joint, neck flexion, needs 26 N m \(64 % of a strong athlete's\); the hands hold the shins for 0\.24 s, pulling up to 149 N$/,
+  );
+  await inLanguage("zh", async () => {
+    assert.match(
+      human(),
+      /最吃力的关节为颈屈，需要 26 N·m（强壮运动员能力的 64 %）；?.*双手抱小腿 0\.24 秒，拉力至多 149 N$/,
+    );
+  });
+  check.grips = [{ hand: "left", held_seconds: 0, peak_force: 0 }];
+  assert.ok(!human().includes("shins"), human());
+  check.verdict.humanly_possible = false;
+  assert.equal(human(), "Not humanly possible as it stands");
+});
+
 test("each finding of the check is worded with its joint, direction and numbers, in either language", async () => {
   const { findingText } = await import("../../www/numbers.js");
   const hip = {
