@@ -58,6 +58,44 @@ pub struct PhysicsCheck {
     pub verdict: Verdict,
 }
 
+/// The check in brief, as `salto optimize --json` gives it beside its report: the verdict and the numbers that
+/// decide it most often.
+#[derive(Clone, Debug, Serialize)]
+pub struct CheckSummary {
+    pub newton: bool,
+    pub humanly_possible: bool,
+    pub skill_kept: bool,
+    pub residual_over_weight: f64,
+    pub momentum_change_percent: f64,
+    /// The joint nearest its strength (as in `joint_moments`).
+    pub hardest_joint: Option<JointMoment>,
+    /// The landing orientation's distance from the last keyframe's (degrees).
+    pub landing_degrees: f64,
+    /// The interior keyframe whose root orientation is missed most, and by how much (degrees).
+    pub worst_keyframe: Option<usize>,
+    pub worst_keyframe_degrees: f64,
+    pub reasons: Vec<String>,
+}
+
+impl PhysicsCheck {
+    pub fn summary(&self) -> CheckSummary {
+        let interior = &self.keyframes[1..self.keyframes.len().saturating_sub(1).max(1)];
+        let worst = interior.iter().max_by(|a, b| a.root_degrees.total_cmp(&b.root_degrees));
+        CheckSummary {
+            newton: self.verdict.newton,
+            humanly_possible: self.verdict.humanly_possible,
+            skill_kept: self.verdict.skill_kept,
+            residual_over_weight: self.residual.wrench_rms_over_weight,
+            momentum_change_percent: self.angular_momentum.change_percent,
+            hardest_joint: self.joint_moments.iter().max_by(|a, b| a.ratio.total_cmp(&b.ratio)).cloned(),
+            landing_degrees: self.keyframes.last().map_or(0.0, |k| k.root_degrees),
+            worst_keyframe: worst.map(|k| k.keyframe),
+            worst_keyframe_degrees: worst.map_or(0.0, |k| k.root_degrees),
+            reasons: self.verdict.reasons.clone(),
+        }
+    }
+}
+
 /// The somersault and twist turned from take-off to landing (degrees, followed continuously through the flight),
 /// beside the design's (the move's first and last keyframes).
 #[derive(Clone, Debug, Serialize)]

@@ -193,6 +193,11 @@ fn optimize_reports_the_contracted_fields_and_improves_m1() {
     }
     assert_eq!(v["model"], "paper");
     assert_eq!(v["converged"], true);
+    // Beside the report, the physics check of the motion returned: the paper's model leaves the momentum drifting.
+    let check = &v["check"];
+    assert_eq!(check["newton"], false);
+    assert!(check["momentum_change_percent"].as_f64().unwrap() > 0.1, "{check}");
+    assert!(check["reasons"].as_array().unwrap().iter().any(|r| r.as_str().unwrap().contains("angular momentum")));
     assert!(v["objective_after"].as_f64().unwrap() * 10.0 < v["objective_before"].as_f64().unwrap());
     let times: Vec<f64> = v["keyframe_times_after"].as_array().unwrap().iter().map(|t| t.as_f64().unwrap()).collect();
     assert_eq!(times.len(), 5);
@@ -225,6 +230,15 @@ fn the_physical_models_export_needs_no_root_wrench() {
     assert!(worst < 1e-9, "largest root wrench component {worst}");
     let t = json(&["optimize", "M1", "--model", "physical", "--json"]);
     assert_eq!((t["model"].as_str(), t["status"].as_str()), (Some("physical"), Some("converged")));
+    let check = &t["check"];
+    assert_eq!(
+        (&check["newton"], &check["humanly_possible"], &check["skill_kept"]),
+        (&true.into(), &true.into(), &true.into())
+    );
+    assert!(
+        check["residual_over_weight"].as_f64().unwrap() < 1e-9 && check["landing_degrees"].as_f64().unwrap() < 1e-6
+    );
+    assert!(check["hardest_joint"]["ratio"].as_f64().unwrap() < 1.0 && check["reasons"].as_array().unwrap().is_empty());
     assert!(t["takeoff_height_after"].as_f64().unwrap() > t["takeoff_height_before"].as_f64().unwrap());
 }
 

@@ -1,7 +1,9 @@
 //! `salto optimize`: one move optimised under the paper's, the classic or the physical model; progress lines on
 //! stderr.
 
-use salto::optimize::run::optimize_move;
+use salto::check::{check_motion, CheckSummary};
+use salto::optimize::run::{optimize_move, OptimizeReport};
+use serde::Serialize;
 
 use crate::common::{
     fail, load_move, make_body, print_json, print_progress, usage, Failure, IterArg, ParamsArg, MOVE_HELP,
@@ -27,14 +29,24 @@ pub struct Args {
     json: bool,
 }
 
+/// The report with the physics check of the optimised motion in brief beside it.
+#[derive(Serialize)]
+struct Report<'a> {
+    #[serde(flatten)]
+    report: &'a OptimizeReport,
+    check: &'a CheckSummary,
+}
+
 pub fn run(a: &Args) -> Result<(), Failure> {
     let choice = salto::api::model_choice(a.model.as_deref(), a.epsilon)
         .or_else(|e| usage(format!("--model/--epsilon: {e}")))?;
     let body = make_body(&a.params.load()?)?;
     let m = load_move(&a.move_name)?;
-    let r = optimize_move(&m, &body, choice, &a.iterations.options(), &mut print_progress).or_else(fail)?.report;
+    let out = optimize_move(&m, &body, choice, &a.iterations.options(), &mut print_progress).or_else(fail)?;
+    let check = check_motion(&body, &m, &out.after).or_else(fail)?.summary();
+    let r = out.report;
     if a.json {
-        print_json(&r);
+        print_json(&Report { report: &r, check: &check });
         return Ok(());
     }
     println!("{} ({}), {} model: {}", m.spec.name, r.move_id, r.model, r.status);
@@ -54,6 +66,23 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     if let Some(bumps) = &r.arm_action {
         let heights = bumps.iter().map(|x| format!("{x:+.1}")).collect::<Vec<_>>().join(" ");
         println!("  arm action       {heights} degrees (left arm up, right arm down; over the flight)");
+    }
+    let yes = |b: bool| if b { "yes" } else { "no" };
+    println!(
+        "  check            obeys Newton's laws: {}; humanly possible: {}; the designed skill kept: {}",
+        yes(check.newton),
+        yes(check.humanly_possible),
+        yes(check.skill_kept)
+    );
+    if let Some(j) = &check.hardest_joint {
+        println!("                   hardest joint {} {} at {:.2} of its strength", j.joint, j.direction, j.ratio);
+    }
+    println!(
+        "                   landing {:.1} degrees from the last keyframe's orientation, worst interior keyframe {:.1}",
+        check.landing_degrees, check.worst_keyframe_degrees
+    );
+    for reason in &check.reasons {
+        println!("                   - {reason}");
     }
     Ok(())
 }
