@@ -621,3 +621,38 @@ fn verdict(
         findings,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_hand_pulling_past_its_grip_makes_a_motion_not_humanly_possible() {
+        let residual = Residual {
+            wrench_rms: 0.0,
+            wrench_rms_over_weight: 0.0,
+            force_rms: 0.0,
+            force_peak: 0.0,
+            moment_rms: 0.0,
+            moment_peak: 0.0,
+            peak_time: 0.0,
+        };
+        let momentum =
+            AngularMomentum { takeoff: [0.0; 3], landing: [0.0; 3], change_percent: 0.0, max_drift_percent: 0.0 };
+        let contact =
+            Contact { takeoff_surface: "bed", landing_surface: "bed", takeoff_clearance: 0.0, landing_clearance: 0.0 };
+        let hold = |ratio: f64| GripHold {
+            hand: "right",
+            held_seconds: 0.2,
+            peak_force: 400.0 * ratio,
+            limit: 400.0,
+            ratio,
+            time: 0.4,
+        };
+        let within = verdict(&residual, &momentum, &contact, &[], &[hold(0.9)], &[], 686.0);
+        assert!(within.humanly_possible && within.findings.is_empty());
+        let past = verdict(&residual, &momentum, &contact, &[], &[hold(1.3)], &[], 686.0);
+        assert!(past.newton && !past.humanly_possible);
+        assert_eq!(past.reasons, ["right hand on its shin: 520 N at 0.40 s, 1.3 times its grip 400 N"]);
+    }
+}
