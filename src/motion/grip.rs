@@ -84,14 +84,19 @@ fn grip_effect(kin: &Kinematics<f64>, side: usize, point: &Vec3<f64>, force: &Ve
     out
 }
 
+/// The joints' moments as inverse dynamics of the open chain in `ws` leaves them, no grip.
+fn open_chain_loads(ws: &Workspace<f64>) -> JointLoads {
+    let mut moments = [[0.0; 3]; NSEG];
+    for (j, m) in moments.iter_mut().enumerate().skip(1) {
+        *m = anatomical_moment(j, &ws.joint_wrench(j).moment);
+    }
+    JointLoads { moments, grips: [Vec3::zeros(); 2] }
+}
+
 /// The joints' moments after inverse dynamics in `ws` ([`crate::dynamics::rnea`]), with the hands' grip on the
 /// shins where they reach them (module docs), for a body of `mass_scale` times the strength table's mass.
 pub fn joint_loads(body: &Body<f64>, ws: &Workspace<f64>, mass_scale: f64) -> JointLoads {
-    let mut open = [[0.0; 3]; NSEG];
-    for (j, m) in open.iter_mut().enumerate().skip(1) {
-        *m = anatomical_moment(j, &ws.joint_wrench(j).moment);
-    }
-    let open = JointLoads { moments: open, grips: [Vec3::zeros(); 2] };
+    let open = open_chain_loads(ws);
     let holds: Vec<(usize, Vec3<f64>)> =
         (0..2).filter_map(|side| grip_point(body, &ws.kin, side).map(|p| (side, p))).collect();
     if holds.is_empty() {
@@ -235,11 +240,6 @@ mod tests {
         }
         // The grip lowers the largest share of a strength below the open chain's, where the hip and trunk flexors
         // hold the tuck alone.
-        let mut open = [[0.0; 3]; NSEG];
-        for (j, m) in open.iter_mut().enumerate().skip(1) {
-            *m = anatomical_moment(j, &ws.joint_wrench(j).moment);
-        }
-        let open = JointLoads { moments: open, grips: [Vec3::zeros(); 2] };
-        assert!(loads.largest_share(1.0) < 0.9 * open.largest_share(1.0), "{loads:?}");
+        assert!(loads.largest_share(1.0) < 0.9 * open_chain_loads(&ws).largest_share(1.0), "{loads:?}");
     }
 }
