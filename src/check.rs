@@ -78,6 +78,11 @@ pub struct CheckSummary {
 }
 
 impl PhysicsCheck {
+    /// The joint nearest its strength.
+    pub fn hardest_joint(&self) -> Option<&JointMoment> {
+        self.joint_moments.iter().max_by(|a, b| a.ratio.total_cmp(&b.ratio))
+    }
+
     pub fn summary(&self) -> CheckSummary {
         let interior = &self.keyframes[1..self.keyframes.len().saturating_sub(1).max(1)];
         let worst = interior.iter().max_by(|a, b| a.root_degrees.total_cmp(&b.root_degrees));
@@ -87,7 +92,7 @@ impl PhysicsCheck {
             skill_kept: self.verdict.skill_kept,
             residual_over_weight: self.residual.wrench_rms_over_weight,
             momentum_change_percent: self.angular_momentum.change_percent,
-            hardest_joint: self.joint_moments.iter().max_by(|a, b| a.ratio.total_cmp(&b.ratio)).cloned(),
+            hardest_joint: self.hardest_joint().cloned(),
             landing_degrees: self.keyframes.last().map_or(0.0, |k| k.root_degrees),
             worst_keyframe: worst.map(|k| k.keyframe),
             worst_keyframe_degrees: worst.map_or(0.0, |k| k.root_degrees),

@@ -71,8 +71,7 @@ fn print_text(name: &str, r: &PhysicsCheck) {
         "  lowest point          {:+.3} m from the {} at take-off, {:+.3} m from the {} at landing",
         c.takeoff_clearance, c.takeoff_surface, c.landing_clearance, c.landing_surface
     );
-    let strongest = r.joint_moments.iter().max_by(|a, b| a.ratio.total_cmp(&b.ratio));
-    if let Some(j) = strongest {
+    if let Some(j) = r.hardest_joint() {
         println!(
             "  hardest joint         {} {} {:.0} N m of {:.0} N m ({:.2} of its strength) at {:.2} s",
             j.joint,
