@@ -13,7 +13,7 @@ use crate::finite::ensure_finite;
 use crate::math::{rotation_angle_between, Vec3};
 use crate::model::capacity::{grip_limit, joint_capacity, AXES, STRENGTH_REFERENCE_MASS};
 use crate::model::{Body, JOINT_NAMES, NSEG};
-use crate::motion::angles::{joint_angles, root_angles};
+use crate::motion::angles::{joint_angles, range_reading, root_angles};
 use crate::motion::contact::{lowest_point, surfaces};
 use crate::motion::grip::joint_loads;
 use crate::motion::{Motion, Move};
@@ -191,6 +191,9 @@ pub struct JointRange {
     pub range: [f64; 2],
     /// Degrees outside the range at the worst instant (0 when inside).
     pub excess: f64,
+    /// Samples at which the angle was read: all of them but, for flexion and rotation, those within
+    /// [`crate::motion::angles::LOCK_ABDUCTION_DEG`] of 90 degrees of abduction, where the two are not defined apart.
+    pub samples_read: usize,
 }
 
 /// How far the motion passes from one keyframe's pose.
@@ -290,11 +293,12 @@ impl Finding {
     }
 }
 
-/// Running extremes of one joint axis's angle.
+/// Running extremes of one joint axis's angle, and at how many samples it was read.
 #[derive(Clone, Copy)]
 struct Extremes {
     least: f64,
     greatest: f64,
+    read: usize,
 }
 
 /// Checks `motion` (the motion of move `m` on `body`).
@@ -333,7 +337,7 @@ pub fn check_motion(body: &Body, m: &Move, motion: &Motion<f64>) -> Result<Physi
         time: t0,
     });
     let mut angles = [[0.0; 3]; NSEG];
-    let mut extremes = [[Extremes { least: f64::INFINITY, greatest: f64::NEG_INFINITY }; 3]; NSEG];
+    let mut extremes = [[Extremes { least: f64::INFINITY, greatest: f64::NEG_INFINITY, read: 0 }; 3]; NSEG];
     for n in 0..CHECK_SAMPLES {
         let t = t0 + duration * n as f64 / (CHECK_SAMPLES - 1) as f64;
         let s = motion.sample(body, t, &mut ws);
@@ -388,10 +392,10 @@ pub fn check_motion(body: &Body, m: &Move, motion: &Motion<f64>) -> Result<Physi
                 }
             }
             angles[j] = joint_angles(j, &s.joints[j].q, angles[j]);
-            for a in 0..3 {
-                let e = &mut extremes[j][a];
-                e.least = e.least.min(angles[j][a]);
-                e.greatest = e.greatest.max(angles[j][a]);
+            for (e, x) in extremes[j].iter_mut().zip(range_reading(angles[j], cap)) {
+                if let Some(x) = x {
+                    (e.least, e.greatest, e.read) = (e.least.min(x), e.greatest.max(x), e.read + 1);
+                }
             }
         }
     }
@@ -424,14 +428,16 @@ pub fn check_motion(body: &Body, m: &Move, motion: &Motion<f64>) -> Result<Physi
         for a in 0..3 {
             let [lo, hi] = cap.range[a];
             let e = extremes[j][a];
-            let excess = cap.excess(a, e.least, e.greatest);
+            // An angle never read (flexion or rotation at a gimbal lock all flight) reports 0, inside every range.
+            let (least, greatest) = if e.read == 0 { (0.0, 0.0) } else { (e.least, e.greatest) };
             ranges.push(JointRange {
                 joint: JOINT_NAMES[j],
                 axis: AXES[a],
-                least: e.least,
-                greatest: e.greatest,
+                least,
+                greatest,
                 range: [lo, hi],
-                excess,
+                excess: cap.excess(a, least, greatest),
+                samples_read: e.read,
             });
         }
     }

@@ -225,3 +225,19 @@ fn every_move_optimised_obeys_newton_and_a_human_could_do_it_with_its_skill() {
         assert!(c.takeoff_clearance.abs() < 0.03 && c.landing_clearance.abs() < 0.03, "{id}: {c:?}");
     }
 }
+
+#[test]
+fn a_joint_keyframed_at_a_gimbal_lock_flies_exact_and_is_judged_out_of_its_range() {
+    // A hip at exactly 90 degrees of abduction (40 past its range): cos(90 degrees) in the stop's rates.
+    let body = Body::new(&ParameterSet::default()).unwrap();
+    let mut spec = library_move("M1").unwrap().spec;
+    for k in &mut spec.keyframes[1..4] {
+        k.joints.insert("hip_l".into(), [0.0, 90.0, 0.0]);
+    }
+    let m = salto::motion::Move::from_spec(spec).unwrap();
+    let r = optimize_move(&m, &body, ModelChoice::Physical, &options(), &mut |_| {}).unwrap();
+    let check = check_motion(&body, &m, &r.after).unwrap();
+    assert!(check.verdict.newton, "{:?}", check.verdict.reasons);
+    let hip = check.joint_ranges.iter().find(|j| j.joint == "hip_l" && j.axis == "abduction").unwrap();
+    assert!(hip.greatest > 89.0 && hip.excess > 39.0 && !check.verdict.humanly_possible, "{hip:?}");
+}

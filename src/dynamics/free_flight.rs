@@ -59,9 +59,11 @@ pub fn root_acceleration_for_free_flight(
     r0.transpose() * -solve_spd(&composite_inertia(body, &ws.kin, &com), &moment)
 }
 
-/// x with a x = b for a symmetric positive definite 3x3 `a` (an inertia).
+/// x with a x = b for a symmetric positive definite 3x3 `a` (an inertia). A body's composite inertia is positive
+/// definite for every finite pose; where a pose is not finite the factorisation fails and x is NaN, which the
+/// flight carries to its end and the physical model refuses with an error (a panic here would end the worker).
 fn solve_spd(a: &Mat3<f64>, b: &Vec3<f64>) -> Vec3<f64> {
-    a.cholesky().expect("a body's composite inertia is positive definite").solve(b)
+    a.cholesky().map_or_else(|| Vec3::repeat(f64::NAN), |c| c.solve(b))
 }
 
 #[cfg(test)]

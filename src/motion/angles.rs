@@ -14,7 +14,13 @@
 //! axis, the twist about the body's long axis (Yeadon's somersault-tilt-twist angles).
 
 use crate::math::{axis_rotation, rotation_matrix, Quat, Vec3};
+use crate::model::capacity::JointCapacity;
 use crate::model::segments::seg;
+
+/// Abduction (degrees) past which a joint's flexion and rotation are not told apart: towards 90 degrees (gimbal
+/// lock) only their sum or difference is defined, and a limb circling a few degrees round the lock winds each of
+/// them a whole turn. The joints' stops let go of a joint there, and its range is not judged on them.
+pub const LOCK_ABDUCTION_DEG: f64 = 80.0;
 
 /// A joint moment (the joint's own axes) as its components towards positive flexion, abduction and rotation.
 pub fn anatomical_moment(joint: usize, moment: &Vec3<f64>) -> [f64; 3] {
@@ -88,6 +94,21 @@ pub fn joint_angles(joint: usize, q: &Quat<f64>, near: [f64; 3]) -> [f64; 3] {
     [sx * a, sz * b, sy * c]
 }
 
+/// A joint's angles (degrees) as its range of motion judges them, from angles followed from sample to sample
+/// ([`joint_angles`], which keeps the choice between equivalent triples continuous): each within half a turn of
+/// the middle of its range, so no reading spans more than a turn; flexion and rotation `None` where the
+/// abduction is within [`LOCK_ABDUCTION_DEG`] of 90 degrees, where they are not defined apart.
+pub fn range_reading(followed: [f64; 3], cap: &JointCapacity) -> [Option<f64>; 3] {
+    let locked = followed[1].to_radians().cos().abs() < LOCK_ABDUCTION_DEG.to_radians().cos();
+    std::array::from_fn(|a| {
+        let [lo, hi] = cap.range[a];
+        let middle = 0.5 * (lo + hi);
+        let x = followed[a] - middle;
+        let wrapped = middle + x - 360.0 * (x / 360.0).round();
+        (a == 1 || !locked).then_some(wrapped)
+    })
+}
+
 /// Angles [a, b, c] (degrees) with q = Rx(a) Rz(b) Ry(c) (BVH channels "Xrotation Zrotation Yrotation"), nearest
 /// `near`.
 pub fn xzy_angles(q: &Quat<f64>, near: [f64; 3]) -> [f64; 3] {
@@ -155,6 +176,31 @@ mod tests {
         let q = root_quaternion(30.0, 90.0, 20.0);
         let b = root_angles(&q, [0.0; 3]);
         assert!(rotation_angle_between(&q, &root_quaternion(b[0], b[1], b[2])) < 1e-7);
+    }
+
+    #[test]
+    fn a_limb_circling_near_the_gimbal_lock_reads_inside_a_turn() {
+        use crate::model::capacity::joint_capacity;
+        // Rx(-a) Rz(89) Ry(-a) (the left shoulder at [a, 89, a]) for a over a turn: the arm wobbles a degree round
+        // its sideways pose while the followed flexion and rotation each wind a whole turn.
+        let j = seg::UPPER_ARM_L;
+        let cap = joint_capacity(j).unwrap();
+        let mut followed = [45.0, 89.0, 45.0];
+        let (mut least, mut greatest) = (f64::INFINITY, f64::NEG_INFINITY);
+        for k in 0..=360 {
+            let a = 45.0 + k as f64;
+            let q = joint_quaternion(j, [a, 89.0, a]);
+            followed = joint_angles(j, &q, followed);
+            let read = range_reading(followed, cap);
+            assert!(read[0].is_none() && read[2].is_none(), "flexion and rotation are not read at the lock");
+            let abduction = read[1].unwrap();
+            (least, greatest) = (least.min(abduction), greatest.max(abduction));
+        }
+        assert!(followed[0] > 400.0, "the followed flexion winds a turn ({followed:?})");
+        assert!((least - 89.0).abs() < 1e-6 && (greatest - 89.0).abs() < 1e-6, "{least} {greatest}");
+        // Clear of the lock every angle is read, within half a turn of its range's middle.
+        let read = range_reading([45.0 + 720.0, 30.0, -370.0], cap);
+        assert_eq!(read.map(|x| x.map(|x| (x * 1e9).round() / 1e9)), [Some(45.0), Some(30.0), Some(-10.0)]);
     }
 
     #[test]

@@ -15,9 +15,12 @@
 //!
 //! A shoulder's flexion reaches overhead (180 degrees): angles are read within half a turn of their range's middle.
 //! Where a joint is abducted towards 90 degrees (a shoulder's arm raised sideways) its flexion and rotation become
-//! ill-defined: from [`FADE_ABDUCTION_DEG`] to [`MAX_ABDUCTION_DEG`] their corrections fade out smoothly (C2), and
-//! past that the stop leaves them. Abduction itself is held at the limits clear of that: every joint's, and a
-//! shoulder's adduction across the body, but not its abduction overhead.
+//! ill-defined: from [`FADE_ABDUCTION_DEG`] to [`MAX_ABDUCTION_DEG`] every correction fades out smoothly (C2), and
+//! past that the stop leaves the joint as its curve has it. Near 90 degrees the angles' rates divide by cos(b),
+//! and at 90 even abduction's own rate is undefined (the arc sine's kink), so no angle is held there: a joint
+//! keyframed that far past its abduction range is left to the physics check, which says so. Abduction itself is
+//! held at the limits clear of that: every joint's, and a shoulder's adduction across the body, but not its
+//! abduction overhead.
 
 use std::sync::OnceLock;
 
@@ -25,17 +28,17 @@ use crate::dynamics::JointState;
 use crate::math::{c, rotation_matrix, Quat, Real, Vec3};
 use crate::model::capacity::joint_capacity;
 use crate::model::NSEG;
-use crate::motion::angles::signs;
+use crate::motion::angles::{signs, LOCK_ABDUCTION_DEG};
 
 /// Width (degrees) of the band inside each limit where the stop eases the joint in; keyframes further inside are
 /// met exactly.
 pub const STOP_MARGIN_DEG: f64 = 2.0;
 /// How far inside each limit (degrees) the stop holds the joint, so that rounding never puts it past.
 const STOP_CLEARANCE_DEG: f64 = 0.01;
-/// From this abduction (degrees) the corrections of flexion and rotation fade out ...
+/// From this abduction (degrees) the stop's corrections fade out ...
 const FADE_ABDUCTION_DEG: f64 = 70.0;
 /// ... until this one, beyond which their rates are ill-defined (gimbal lock) and the joint is left as it is.
-const MAX_ABDUCTION_DEG: f64 = 80.0;
+const MAX_ABDUCTION_DEG: f64 = LOCK_ABDUCTION_DEG;
 
 /// The range the joint's stop holds its raw angle of `axis` in (rad; 0, 1, 2: a, b, c of R = Rx(a) Rz(b) Ry(c)),
 /// or `None` where that axis has no stop.
@@ -89,7 +92,7 @@ fn ease<T: Real>(a: T, [lo, hi]: [f64; 2]) -> (T, T, T) {
     }
 }
 
-/// The share of the flexion's and rotation's corrections at abduction `b` (rad), 1 up to [`FADE_ABDUCTION_DEG`] and
+/// The share of the stop's corrections at abduction `b` (rad), 1 up to [`FADE_ABDUCTION_DEG`] and
 /// 0 from [`MAX_ABDUCTION_DEG`] on, a quintic smoothstep between, and its first and second derivative with respect
 /// to `b`.
 fn fade<T: Real>(b: T) -> (T, T, T) {
@@ -159,10 +162,11 @@ pub fn held_by_stops<T: Real>(joint: usize, s: &JointState<T>) -> JointState<T> 
         }
     }
     let share = fade(b);
-    let inside = |axis: usize| {
-        let faded = axis != 1 && share.0 == T::zero();
-        ranges[axis].is_none_or(|range| faded || ease(angles[axis], range).1 == T::one())
-    };
+    // Past the fade (and at a gimbal lock, where the rates below divide by cos b = 0) the joint is left as it is.
+    if share.0 == T::zero() {
+        return *s;
+    }
+    let inside = |axis: usize| ranges[axis].is_none_or(|range| ease(angles[axis], range).1 == T::one());
     if (0..3).all(inside) {
         return *s;
     }
@@ -182,9 +186,8 @@ pub fn held_by_stops<T: Real>(joint: usize, s: &JointState<T>) -> JointState<T> 
     let tracks = [[angles[0], a1, a2], [b, b1, b2], [angles[2], c1, c2]];
     let (f, fb, fbb) = share;
     let faded = [f, fb * b1, fbb * b1 * b1 + fb * b2];
-    let whole = [T::one(), T::zero(), T::zero()];
     let held_tracks: [Track<T>; 3] = std::array::from_fn(|axis| match ranges[axis] {
-        Some(range) => held(tracks[axis], range, if axis == 1 { whole } else { faded }),
+        Some(range) => held(tracks[axis], range, faded),
         None => tracks[axis],
     });
     let (q, omega, omega_dot) = composed(held_tracks);
@@ -298,6 +301,42 @@ mod tests {
     }
 
     #[test]
+    fn every_joint_at_and_around_a_gimbal_lock_keeps_finite_rates() {
+        // cos(abduction) is about 6e-17 at 90 degrees: the angles' rates would divide by it.
+        for j in 1..NSEG {
+            for b in [-90.01, -90.0, -89.99, -80.0, 80.0, 89.99, 90.0, 90.01] {
+                let s = closed_form(j, |t| [10.0 + 20.0 * t, b + 5.0 * t * t, -5.0 + 10.0 * t], 0.0);
+                let h = held_by_stops(j, &s);
+                let finite = |v: &Vec3<f64>| v.iter().all(|x| x.is_finite());
+                assert!(h.q.coords.iter().all(|x| x.is_finite()), "joint {j} at {b}: {:?}", h.q);
+                assert!(finite(&h.omega) && finite(&h.omega_dot), "joint {j} at {b}: {h:?}");
+            }
+        }
+    }
+
+    /// A hip abducting from 60 to 85 degrees, past its range (50), through the stop's fade.
+    fn splitting(t: f64) -> JointState<f64> {
+        closed_form(seg::THIGH_L, |t| [20.0 + 10.0 * t, 60.0 + 25.0 * t, 10.0 - 5.0 * t], t)
+    }
+
+    #[test]
+    fn a_joint_abducted_through_the_fade_moves_without_a_jump() {
+        let j = seg::THIGH_L;
+        let held = |t: f64| joint_angles(j, &held_by_stops(j, &splitting(t)).q, [20.0, 60.0, 10.0]);
+        let [_, hi] = joint_capacity(j).unwrap().range[1];
+        assert!(held(0.0)[1] < hi, "below the fade the abduction is held: {:?}", held(0.0));
+        assert!((held(1.0)[1] - 85.0).abs() < 1e-9, "past the fade the curve's: {:?}", held(1.0));
+        let mut largest = 0.0_f64;
+        for k in 0..1000 {
+            let (x, y) = (held(k as f64 / 1000.0), held((k + 1) as f64 / 1000.0));
+            largest = (0..3).map(|a| (y[a] - x[a]).abs()).fold(largest, f64::max);
+        }
+        // Through the fade the held abduction climbs from its limit (50) to the curve's (80) in 10 degrees: steep
+        // (a slope of up to 1 + 1.875 x 30 / 10), never a jump.
+        assert!(largest < 0.2, "a step of {largest} degrees in 0.025 degrees of abduction");
+    }
+
+    #[test]
     fn a_joint_past_its_range_on_every_axis_is_held_inside_each() {
         let j = seg::SHANK_R;
         let cap = joint_capacity(j).unwrap();
@@ -348,12 +387,15 @@ mod tests {
         let h = 1e-5;
         // The elbow's stop at [0.31, 0.33, 0.55, 0.9, 2.0]; the knee's stops on every axis at 10 + [0.3, 0.6, 1.2,
         // 2.5]; the shoulder's fade at 20 + [0.35, 0.5, 0.65] (72, 75 and 78 degrees of abduction).
-        // A shoulder's adduction stop at 30 + [0.6, 0.65, 0.7] (29 to 31 degrees across the body).
-        for t in [0.31, 0.33, 0.55, 0.9, 2.0, 10.3, 10.6, 11.2, 12.5, 20.35, 20.5, 20.65, 30.6, 30.65, 30.7] {
+        // A shoulder's adduction stop at 30 + [0.6, 0.65, 0.7] (29 to 31 degrees across the body). A hip's
+        // abduction through the fade at 40 + [0.5, 0.6, 0.7] (72.5 to 77.5 degrees).
+        let times = [0.31, 0.33, 0.55, 0.9, 2.0, 10.3, 10.6, 11.2, 12.5, 20.35, 20.5, 20.65, 30.6, 30.65, 30.7];
+        for t in times.into_iter().chain([40.5, 40.6, 40.7]) {
             let (j, at): (usize, fn(f64) -> JointState<f64>) = match t {
                 t if t < 9.0 => (seg::FOREARM_R, swing),
                 t if t < 19.0 => (seg::SHANK_R, |t| wrenched(t - 10.0)),
                 t if t < 29.0 => (seg::UPPER_ARM_R, |t| abducting(t - 20.0)),
+                t if t > 39.0 => (seg::THIGH_L, |t| splitting(t - 40.0)),
                 _ => (seg::UPPER_ARM_L, |t| {
                     closed_form(seg::UPPER_ARM_L, |t| [30.0, -15.0 - 25.0 * t.sin(), 10.0], t - 30.0)
                 }),

@@ -27,7 +27,7 @@ use crate::dynamics::{
 use crate::math::Vec3;
 use crate::model::capacity::{joint_capacity, STRENGTH_REFERENCE_MASS};
 use crate::model::{Body, NSEG};
-use crate::motion::angles::joint_angles;
+use crate::motion::angles::{joint_angles, range_reading};
 use crate::motion::arm_action::ArmAction;
 use crate::motion::contact::{lowest_point, surfaces};
 use crate::motion::grip::joint_loads;
@@ -53,8 +53,8 @@ fn range_excursions(motion: &Motion<f64>) -> impl Iterator<Item = f64> + '_ {
         for j in 1..NSEG {
             near[j] = joint_angles(j, &states[j].q, near[j]);
             let cap = joint_capacity(j).expect("every joint has a range");
-            for a in 0..3 {
-                out[3 * (j - 1) + a] = RANGE_WEIGHT * cap.excess(a, near[j][a], near[j][a]).to_radians();
+            for (a, x) in range_reading(near[j], cap).into_iter().enumerate() {
+                out[3 * (j - 1) + a] = x.map_or(0.0, |x| RANGE_WEIGHT * cap.excess(a, x, x).to_radians());
             }
         }
         out
