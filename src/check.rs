@@ -37,6 +37,10 @@ pub const LANDING_ORIENTATION_TOLERANCE_DEG: f64 = 20.0;
 pub const ANGLE_STEPS_PER_SECOND: f64 = 100.0;
 /// The take-off pose stands on its surface, and the landing pose touches its surface, within this (m).
 pub const CONTACT_TOLERANCE: f64 = 0.03;
+/// The fastest take-off of the centre of mass a human gives (m/s): the highest trampoline flights last about 2.2 s,
+/// a vertical speed of g T / 2 = 10.8 m/s, and no take-off of a jump is faster than a sprinter's top speed (about
+/// 12 m/s). docs/physics-check.md.
+pub const MAX_HUMAN_TAKEOFF_SPEED: f64 = 11.0;
 #[derive(Clone, Debug, Serialize)]
 pub struct PhysicsCheck {
     pub flight_time: f64,
@@ -44,6 +48,7 @@ pub struct PhysicsCheck {
     /// N.
     pub body_weight: f64,
     pub samples: usize,
+    pub takeoff: TakeoffSpeed,
     pub residual: Residual,
     pub angular_momentum: AngularMomentum,
     pub contact: Contact,
@@ -109,6 +114,17 @@ pub struct Turns {
     pub twist: f64,
     pub design_somersault: f64,
     pub design_twist: f64,
+}
+
+/// The centre of mass's take-off against the fastest a human gives.
+#[derive(Clone, Debug, Serialize)]
+pub struct TakeoffSpeed {
+    /// m/s, in all and upward.
+    pub speed: f64,
+    pub vertical_speed: f64,
+    /// How high the centre of mass rises above its take-off height (m; 0 for a take-off downward).
+    pub rise: f64,
+    pub limit: f64,
 }
 
 /// The wrench the surroundings would have to apply at the root.
@@ -246,6 +262,8 @@ pub enum Finding {
     Grip { hand: &'static str, force: f64, time: f64, ratio: f64, limit: f64 },
     /// A joint axis's angles (degrees) past its range of motion by `excess`.
     JointRange { joint: &'static str, axis: &'static str, least: f64, greatest: f64, excess: f64, range: [f64; 2] },
+    /// The take-off speed of the centre of mass (m/s) past a human's fastest.
+    TakeoffSpeed { speed: f64, rise: f64, limit: f64 },
     /// The lowest point's clearance above (positive) or below the surface at take-off or landing (m).
     Contact { when: &'static str, surface: &'static str, clearance: f64, limit: f64 },
     /// Somersault or twist done from take-off to landing against the design (degrees).
@@ -276,6 +294,10 @@ impl Finding {
             Finding::JointRange { joint, axis, least, greatest, excess, range } => format!(
                 "{joint} {axis}: {least:.1} to {greatest:.1} degrees, {excess:.1} degrees outside its range {:.0} to {:.0}",
                 range[0], range[1]
+            ),
+            Finding::TakeoffSpeed { speed, rise, limit } => format!(
+                "take-off: the centre of mass leaves at {speed:.1} m/s and rises {rise:.1} m, faster than a human \
+                 takes off (at most {limit} m/s)"
             ),
             Finding::Contact { when, surface, clearance, limit } => {
                 let side = if clearance > 0.0 { "above" } else { "below" };
@@ -441,16 +463,25 @@ pub fn check_motion(body: &Body, m: &Move, motion: &Motion<f64>) -> Result<Physi
             });
         }
     }
+    let v0 = motion.com_path.v0;
+    let g = body.gravity.norm();
+    let takeoff = TakeoffSpeed {
+        speed: v0.norm(),
+        vertical_speed: v0.y,
+        rise: v0.y.max(0.0).powi(2) / (2.0 * g),
+        limit: MAX_HUMAN_TAKEOFF_SPEED,
+    };
     let followed = followed_root_angles(m, motion);
     let keyframes = keyframe_errors(m, motion, &followed);
     let turns = turns(m, &followed);
-    let mut verdict = verdict(&residual, &angular_momentum, &contact, &moments, &holds, &ranges, weight);
+    let mut verdict = verdict(&residual, &angular_momentum, &takeoff, &contact, &moments, &holds, &ranges, weight);
     skill_verdict(&turns, keyframes.last().expect("a move has keyframes"), &mut verdict);
     let report = PhysicsCheck {
         flight_time: duration,
         body_mass: body.total_mass,
         body_weight: weight,
         samples: CHECK_SAMPLES,
+        takeoff,
         residual,
         angular_momentum,
         contact,
@@ -557,9 +588,11 @@ fn skill_verdict(turns: &Turns, landing: &KeyframeError, v: &mut Verdict) {
     v.findings.extend(found);
 }
 
+#[allow(clippy::too_many_arguments)]
 fn verdict(
     residual: &Residual,
     momentum: &AngularMomentum,
+    takeoff: &TakeoffSpeed,
     contact: &Contact,
     moments: &[JointMoment],
     grips: &[GripHold],
@@ -585,6 +618,9 @@ fn verdict(
         });
     }
     let mut human_findings = vec![];
+    if takeoff.speed > takeoff.limit {
+        human_findings.push(Finding::TakeoffSpeed { speed: takeoff.speed, rise: takeoff.rise, limit: takeoff.limit });
+    }
     for j in moments.iter().filter(|j| j.ratio > 1.0) {
         human_findings.push(Finding::JointMoment {
             joint: j.joint,
@@ -660,9 +696,10 @@ mod tests {
             ratio,
             time: 0.4,
         };
-        let within = verdict(&residual, &momentum, &contact, &[], &[hold(0.9)], &[], 686.0);
+        let takeoff = TakeoffSpeed { speed: 10.0, vertical_speed: 10.0, rise: 5.1, limit: MAX_HUMAN_TAKEOFF_SPEED };
+        let within = verdict(&residual, &momentum, &takeoff, &contact, &[], &[hold(0.9)], &[], 686.0);
         assert!(within.humanly_possible && within.findings.is_empty());
-        let past = verdict(&residual, &momentum, &contact, &[], &[hold(1.3)], &[], 686.0);
+        let past = verdict(&residual, &momentum, &takeoff, &contact, &[], &[hold(1.3)], &[], 686.0);
         assert!(past.newton && !past.humanly_possible);
         assert_eq!(past.reasons, ["right hand on its shin: 520 N at 0.40 s, 1.3 times its grip 400 N"]);
     }

@@ -165,3 +165,30 @@ fn a_twist_short_by_a_whole_turn_is_not_the_designed_skill() {
     assert!(!r.verdict.skill_kept);
     assert!(r.verdict.reasons.iter().any(|s| s.starts_with("twist: 0.50 turns") && s.contains("design 1.50")));
 }
+
+#[test]
+fn a_take_off_faster_than_a_humans_is_not_humanly_possible() {
+    use salto::check::MAX_HUMAN_TAKEOFF_SPEED;
+    // The take-off pose held through a flight of 5.1 s (25 m/s upward, a rise of 32 m): Newton holds, a human
+    // cannot take off so.
+    let still = |speed: f64| {
+        let mut s = spec("M1");
+        let flight = 2.0 * speed / 9.81;
+        let mut last = s.keyframes[0].clone();
+        last.t = flight;
+        s.keyframes = vec![s.keyframes[0].clone(), last];
+        s.flight_time = flight;
+        s.takeoff.com_velocity = [0.0, speed, 0.0];
+        s
+    };
+    let (fast, ..) = check(still(25.0));
+    assert!((fast.takeoff.rise - 25.0 * 25.0 / (2.0 * 9.81)).abs() < 1e-9, "{:?}", fast.takeoff);
+    assert!(!fast.verdict.humanly_possible);
+    assert!(fast.verdict.findings.iter().any(|f| matches!(f, Finding::TakeoffSpeed { speed, .. } if *speed == 25.0)));
+    let (just_past, ..) = check(still(MAX_HUMAN_TAKEOFF_SPEED * 1.02));
+    assert!(just_past.verdict.findings.iter().any(|f| matches!(f, Finding::TakeoffSpeed { .. })));
+    // M1's take-off, 10 m/s (a 2.04 s flight), is within it.
+    let (m1, ..) = check(spec("M1"));
+    assert!(m1.takeoff.speed < MAX_HUMAN_TAKEOFF_SPEED);
+    assert!(!m1.verdict.findings.iter().any(|f| matches!(f, Finding::TakeoffSpeed { .. })));
+}

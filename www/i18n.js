@@ -113,6 +113,8 @@ export const WORDS = {
       "{joint}: {direction} needs {moment} N m at {time} s, {ratio}× what a strong athlete has ({limit} N m)",
     finding_grip: "{hand} hand on its shin: pulls {force} N at {time} s, {ratio}× a firm grip ({limit} N)",
     finding_joint_range: "{joint} {axis}: {least}° to {greatest}°, {excess}° past its range {lo}° to {hi}°",
+    finding_takeoff_speed:
+      "take-off: the centre of mass leaves at {speed} m/s and rises {rise} m, faster than a human takes off (at most {limit} m/s)",
     finding_contact: "{when}: the lowest point is {clearance} m {side} the {surface} (at most {limit} m)",
     finding_turns: "{what}: {done} turns from take-off to landing, the design {design} (within {tolerance}°)",
     finding_landing: "landing: {degrees}° from the last keyframe's orientation (within {tolerance}°)",
@@ -514,6 +516,7 @@ export const WORDS = {
       "{joint}：{direction}需要 {moment} N·m（{time} 秒），是强壮运动员能力（{limit} N·m）的 {ratio} 倍",
     finding_grip: "{hand}手抱小腿：{time} 秒时拉力 {force} N，是有力握持（{limit} N）的 {ratio} 倍",
     finding_joint_range: "{joint}{axis}：{least}° 至 {greatest}°，超出活动范围 {lo}° 至 {hi}° 达 {excess}°",
+    finding_takeoff_speed: "起跳：重心以 {speed} 米/秒离开、升高 {rise} 米，快于人的起跳（至多 {limit} 米/秒）",
     finding_contact: "{when}：最低点在{surface}{side} {clearance} 米（至多 {limit} 米）",
     finding_turns: "{what}：从起跳到落地 {done} 周，设计为 {design} 周（容差 {tolerance}°）",
     finding_landing: "落地：姿态与最后一个关键帧相差 {degrees}°（容差 {tolerance}°）",

@@ -101,6 +101,12 @@ export function findingText(f) {
         lo: f.range[0].toFixed(0),
         hi: f.range[1].toFixed(0),
       });
+    case "takeoff_speed":
+      return fill(t("finding_takeoff_speed"), {
+        speed: f.speed.toFixed(1),
+        rise: f.rise.toFixed(1),
+        limit: f.limit,
+      });
     case "contact":
       return fill(t("finding_contact"), {
         when: word(f.when),

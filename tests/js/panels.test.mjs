@@ -161,7 +161,13 @@ test("each finding of the check is worded with its joint, direction and numbers,
   assert.equal(findingText(bed), "take-off: the lowest point is 0.07 m below the bed (at most 0.03 m)");
   const grip = { kind: "grip", hand: "left", force: 512.4, time: 0.41, ratio: 1.28, limit: 400 };
   assert.equal(findingText(grip), "left hand on its shin: pulls 512 N at 0.41 s, 1.3× a firm grip (400 N)");
+  const jump = { kind: "takeoff_speed", speed: 25.04, rise: 31.9, limit: 11 };
+  assert.equal(
+    findingText(jump),
+    "take-off: the centre of mass leaves at 25.0 m/s and rises 31.9 m, faster than a human takes off (at most 11 m/s)",
+  );
   await inLanguage("zh", async () => {
+    assert.equal(findingText(jump), "起跳：重心以 25.0 米/秒离开、升高 31.9 米，快于人的起跳（至多 11 米/秒）");
     assert.match(findingText(hip), /^右髋：伸需要 378 N·m/);
     assert.ok(!/[A-Za-z]{3,}/.test(findingText(bed)), findingText(bed));
     assert.equal(findingText(grip), "左手抱小腿：0.41 秒时拉力 512 N，是有力握持（400 N）的 1.3 倍");
