@@ -447,9 +447,9 @@ fn joint_name(words: &mut Words, line: usize) -> Result<String, BvhError> {
     Ok(name)
 }
 
-/// Parses a BVH file. Every failure names its line.
+/// Parses a BVH file (a leading byte-order mark skipped). Every failure names its line.
 pub fn parse(text: &str) -> Result<Bvh, BvhError> {
-    let mut words = Words::new(text);
+    let mut words = Words::new(crate::text::without_bom(text));
     words.expect("HIERARCHY")?;
     let root_line = words.expect("ROOT")?;
     let root_name = joint_name(&mut words, root_line)?;

@@ -15,6 +15,7 @@ pub mod curve;
 pub mod dynamics;
 pub mod finite;
 pub mod io;
+pub mod json;
 pub mod limits;
 pub mod math;
 pub mod model;
@@ -22,6 +23,7 @@ pub mod motion;
 pub mod objective;
 pub mod optimize;
 pub mod spatial;
+pub mod text;
 pub mod view;
 #[cfg(target_arch = "wasm32")]
 pub mod web;

@@ -29,8 +29,9 @@ pub const MAX_SEGMENT_MASS: f64 = 200.0;
 pub const MAX_SEGMENT_INERTIA: f64 = 100.0;
 /// Largest segment length, hip width or shoulder width (m).
 pub const MAX_SEGMENT_LENGTH: f64 = 3.0;
-/// Largest magnitude of gravity (m/s^2): ten times the Earth's.
-pub const MAX_GRAVITY: f64 = 100.0;
+/// Magnitudes gravity may have (m/s^2), both ends included: from below the Moon's (1.62) to ten times the Earth's.
+/// It points straight down (-y): the surfaces, the flight's height and the verdict are stated for that.
+pub const GRAVITY_RANGE: (f64, f64) = (1.0, 100.0);
 /// Largest magnitude of a keyframe's root angle (degrees): twenty turns.
 pub const MAX_ROOT_ANGLE_DEG: f64 = 7200.0;
 /// Largest magnitude of a keyframe's joint angle (degrees): two turns, beyond any joint's range.

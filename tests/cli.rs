@@ -478,6 +478,77 @@ fn a_long_flight_is_refused_before_its_export_is_sized() {
     std::fs::write(&file, serde_json::to_string(&spec).unwrap()).unwrap();
     let (code, err) = failure(&["export", file.to_str().unwrap(), "--bvh", "--fps", "1"]);
     assert_eq!(code, 1, "{err}");
-    assert!(err.contains("flight_time") && err.contains("1000000000"), "{err}");
+    assert!(err.contains("flight_time") && err.contains("got 1e9"), "{err}");
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// A scratch folder of this test run.
+fn scratch(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("salto-cli-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// M1's move file with `edit` applied, written to `dir/name`.
+fn edited_m1(dir: &std::path::Path, name: &str, edit: impl FnOnce(&mut Value)) -> String {
+    let mut v: Value = serde_json::from_str(include_str!("../moves/m1.json")).unwrap();
+    edit(&mut v);
+    let path = dir.join(name);
+    std::fs::write(&path, v.to_string()).unwrap();
+    path.to_str().unwrap().to_owned()
+}
+
+#[test]
+fn a_moves_text_is_printed_with_its_control_characters_escaped() {
+    let dir = scratch("control");
+    let file = edited_m1(&dir, "escape.json", |v| {
+        v["name"] = "evil\u{1b}]0;owned\u{7}\u{1b}[2J".into();
+        v["id"] = "E\u{1b}[2J".into();
+    });
+    let out = salto(&["eval", &file]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(!text.contains('\u{1b}') && !text.contains('\u{7}'), "{text:?}");
+    assert!(text.starts_with("evil\\u{1b}]0;owned\\u{7}\\u{1b}[2J (E\\u{1b}[2J)"), "{text}");
+    // An error quoting the id is escaped the same way.
+    let file = edited_m1(&dir, "escape-bad.json", |v| {
+        v["id"] = "E\u{1b}[2J".into();
+        v["flight_time"] = (-1.0).into();
+    });
+    let err = one_line_error(&["eval", &file]);
+    assert!(!err.contains('\u{1b}') && err.contains("E\\u{1b}[2J"), "{err:?}");
+}
+
+#[test]
+fn a_move_the_physical_model_cannot_fly_says_why_naming_the_take_off() {
+    let dir = scratch("takeoff");
+    // The take-off pose held to the end, so only the take-off is in question.
+    let still = |v: &mut Value, speed: f64| {
+        let first = v["keyframes"][0].clone();
+        let mut last = first.clone();
+        last["t"] = v["flight_time"].clone();
+        v["keyframes"] = Value::Array(vec![first, last]);
+        v["takeoff"]["com_velocity"] = serde_json::json!([0.0, speed, 0.0]);
+    };
+    let standing = edited_m1(&dir, "standing.json", |v| still(v, 0.0));
+    let err = one_line_error(&["optimize", &standing, "--model", "physical"]);
+    assert!(err.contains("0 m/s upward flies 0.000 s") && err.contains("from 0.1 to 10 s"), "{err}");
+    let rocket = edited_m1(&dir, "rocket.json", |v| {
+        v["flight_time"] = 10.0.into();
+        still(v, 49.9);
+    });
+    let err = one_line_error(&["optimize", &rocket, "--model", "physical"]);
+    assert!(err.contains("49.9 m/s upward flies 10.17") && err.contains("from 0.1 to 10 s"), "{err}");
+}
+
+#[test]
+fn a_motion_problem_of_a_move_file_names_the_file() {
+    let dir = scratch("named");
+    // The root turns 175 degrees between two keyframes: past the curve's step, the file's problem.
+    let file = edited_m1(&dir, "far.json", |v| {
+        let before = v["keyframes"][1]["root"]["somersault"].as_f64().unwrap_or(0.0);
+        v["keyframes"][2]["root"]["somersault"] = (before - 175.0).into();
+    });
+    let err = one_line_error(&["eval", &file]);
+    assert!(err.contains("far.json': move 'M1': the root's orientation: keyframes 2 and 3"), "{err}");
 }

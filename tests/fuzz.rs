@@ -216,3 +216,89 @@ fn mutated_worker_requests_give_finite_numbers_or_a_named_error() {
     }
     assert!(answered > 0, "some mutations leave an answerable request");
 }
+
+/// Whether a joint's state is finite and its rates within what any designed motion has: keyframes 0.04 s apart
+/// and 170 degrees apart ask about 75 rad/s and 1e4 rad/s^2; a rate divided by cos(90 degrees) is 1e16.
+fn held(s: &salto::dynamics::JointState<f64>) -> bool {
+    let finite = s.q.coords.iter().chain(&s.omega).chain(&s.omega_dot).all(|x| x.is_finite());
+    finite && s.omega.norm() < 1e4 && s.omega_dot.norm() < 1e8
+}
+
+/// Abductions at and around the gimbal lock (degrees): where flexion's and rotation's rates divide by cos(90).
+const NEAR_LOCK: [f64; 9] = [90.0, -90.0, 89.99, -89.99, 90.01, -90.01, 90.0 + 1e-9, 85.0, 80.0];
+
+#[test]
+fn moves_near_a_gimbal_lock_at_the_gap_bound_under_any_gravity_fly_with_bounded_rates() {
+    use salto::dynamics::{root_acceleration_for_free_flight, root_rate_for_momentum, Workspace};
+    use salto::limits::GRAVITY_RANGE;
+    use salto::model::{Body, JOINT_NAMES, NSEG};
+    use salto::motion::{Motion, MoveSpec, MIN_KEYFRAME_GAP};
+    let base: MoveSpec = serde_json::from_str(include_str!("../moves/m1.json")).unwrap();
+    let mut rng = Lcg(14);
+    let angle = |rng: &mut Lcg| rng.below(361) as f64 - 180.0;
+    let (mut flown, mut bodies) = (0, 0);
+    // Each case samples a whole motion's free-flight rates: a tenth of the cases keeps the run short.
+    for _ in 0..cases().div_ceil(10) {
+        // Gravity of any direction: only straight down, within its range, makes a body.
+        let dir = [angle(&mut rng), angle(&mut rng), angle(&mut rng)].map(|x| if rng.below(3) == 0 { 0.0 } else { x });
+        let norm = dir.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let size = [GRAVITY_RANGE.0, 9.81, GRAVITY_RANGE.1, 0.0][rng.below(4)];
+        let gravity = match rng.below(2) {
+            0 => [0.0, -[GRAVITY_RANGE.0, 9.81, GRAVITY_RANGE.1][rng.below(3)], 0.0],
+            _ if norm > 0.0 => dir.map(|x| x * size / norm),
+            _ => dir,
+        };
+        let params = ParameterSet { gravity, ..ParameterSet::default() };
+        let down = gravity[0] == 0.0 && gravity[2] == 0.0 && gravity[1] < 0.0;
+        let valid = down && (GRAVITY_RANGE.0..=GRAVITY_RANGE.1).contains(&-gravity[1]);
+        let body = match Body::new(&params) {
+            Ok(body) => body,
+            Err(e) => {
+                assert!(!valid && e.to_string().contains("gravity"), "{gravity:?}: {e}");
+                continue;
+            }
+        };
+        assert!(valid, "gravity {gravity:?} accepted");
+        bodies += 1;
+        // One joint at or around 90 degrees of abduction at a run of keyframes, the rest of its angles anything.
+        let mut spec = base.clone();
+        let j = 1 + rng.below(NSEG - 1);
+        let b = NEAR_LOCK[rng.below(NEAR_LOCK.len())];
+        let first = 1 + rng.below(spec.keyframes.len() - 2);
+        for k in first..=first + rng.below(spec.keyframes.len() - 1 - first) {
+            let a = [angle(&mut rng) / 4.0, b, angle(&mut rng) / 4.0];
+            spec.keyframes[k].joints.insert(JOINT_NAMES[j].into(), a);
+        }
+        // Keyframe times at the gap bound, written as decimals are.
+        if rng.below(2) == 0 {
+            let k = 1 + rng.below(spec.keyframes.len() - 2);
+            let t = (spec.keyframes[k - 1].t * 100.0).round() / 100.0 + 0.04;
+            if spec.keyframes[k + 1].t - t >= MIN_KEYFRAME_GAP {
+                spec.keyframes[k].t = (t * 100.0).round() / 100.0;
+            }
+        }
+        let m = match Move::from_spec(spec) {
+            Ok(m) => m,
+            Err(e) => {
+                assert!(!e.to_string().contains("apart; keyframes must be"), "the gap bound refused: {e}");
+                continue;
+            }
+        };
+        let Ok(mut motion) = Motion::interpolate(&m, &body) else { continue };
+        motion.stops = true;
+        let mut ws = Workspace::default();
+        let h = salto::math::Vec3::new(40.0, 5.0, -3.0);
+        let times = m.times.iter().copied().chain(m.times.windows(2).map(|w| 0.5 * (w[0] + w[1])));
+        for t in times {
+            let mut joints = motion.joint_states(t);
+            for (i, s) in joints.iter().enumerate() {
+                assert!(held(s), "joint {i} at t {t}, {} abducted {b}: {s:?}", JOINT_NAMES[j]);
+            }
+            joints[0].omega = root_rate_for_momentum(&body, joints, &h, &mut ws);
+            joints[0].omega_dot = root_acceleration_for_free_flight(&body, joints, &mut ws);
+            assert!(held(&joints[0]), "the root's rates at t {t}, {} abducted {b}: {:?}", JOINT_NAMES[j], joints[0]);
+        }
+        flown += 1;
+    }
+    assert!(flown > 0 && bodies > 0, "some cases fly ({flown}) and some gravities make a body ({bodies})");
+}

@@ -33,7 +33,7 @@ fn masses_must_be_positive_and_finite() {
 
 #[test]
 fn sizes_past_any_body_are_refused_by_field_before_they_overflow_the_numbers() {
-    use salto::limits::{MAX_GRAVITY, MAX_SEGMENT_INERTIA, MAX_SEGMENT_LENGTH, MAX_SEGMENT_MASS};
+    use salto::limits::{GRAVITY_RANGE, MAX_SEGMENT_INERTIA, MAX_SEGMENT_LENGTH, MAX_SEGMENT_MASS};
     // 1e308 used to pass and turn the objective into a JSON null.
     for (field, edit) in [
         ("mass", Box::new(|s: &mut salto::model::SegmentParams| s.mass = 1e308) as Box<dyn Fn(&mut _)>),
@@ -47,8 +47,20 @@ fn sizes_past_any_body_are_refused_by_field_before_they_overflow_the_numbers() {
     }
     let p = ParameterSet { hip_width: 1e308, ..ParameterSet::default() };
     assert!(error_of(&p).contains("hip_width"));
-    let p = ParameterSet { gravity: [0.0, -MAX_GRAVITY * 1.001, 0.0], ..ParameterSet::default() };
-    assert!(error_of(&p).contains("gravity"));
+    let (g_lo, g_hi) = GRAVITY_RANGE;
+    // Too strong, too weak, none, up, sideways or slanted: each refused, naming the field.
+    for g in [
+        [0.0, -g_hi * 1.001, 0.0],
+        [0.0, -g_lo * 0.999, 0.0],
+        [0.0, 0.0, 0.0],
+        [0.0, 9.81, 0.0],
+        [9.81, 0.0, 0.0],
+        [0.0, 0.0, -9.81],
+        [0.5, -9.8, 0.0],
+    ] {
+        let e = error_of(&ParameterSet { gravity: g, ..ParameterSet::default() });
+        assert!(e.contains("gravity") && (e.contains("down") || e.contains("magnitude")), "{g:?}: {e}");
+    }
     let mut p = ParameterSet::default();
     for s in &mut p.segments {
         s.mass = 1e155;
@@ -56,7 +68,9 @@ fn sizes_past_any_body_are_refused_by_field_before_they_overflow_the_numbers() {
     assert!(error_of(&p).contains("mass"));
     // The limits themselves are allowed.
     let mut p = with_segment("thorax", |s| s.mass = MAX_SEGMENT_MASS);
-    p.gravity = [0.0, -MAX_GRAVITY, 0.0];
+    p.gravity = [0.0, -g_hi, 0.0];
+    p.validate().unwrap();
+    p.gravity = [0.0, -g_lo, 0.0];
     p.validate().unwrap();
 }
 
@@ -177,6 +191,57 @@ fn keyframes_closer_than_the_format_allows_are_refused_when_the_move_loads() {
 }
 
 #[test]
+fn keyframes_at_the_minimum_gap_written_in_decimal_load() {
+    // 0.12 - 0.08 is 0.03999999999999999 in binary: still the documented minimum.
+    let mut s = m1_spec();
+    (s.keyframes[1].t, s.keyframes[2].t) = (0.08, 0.12);
+    Move::from_spec(s).unwrap();
+    let e = move_error(|s| (s.keyframes[1].t, s.keyframes[2].t) = (0.08, 0.1199));
+    assert!(e.contains("keyframes 2 and 3") && e.contains("at least 0.04"), "{e}");
+}
+
+#[test]
+fn objects_and_triples_are_required_where_the_format_says_so() {
+    let text = include_str!("../moves/m1.json");
+    let mut v: serde_json::Value = serde_json::from_str(text).unwrap();
+    use serde_json::json;
+    let variants = [
+        ("{somersault, tilt, twist}", "/keyframes/1/root", json!([0, 10, 0])),
+        ("{com_position, com_velocity}", "/takeoff", json!([[0, 1, 0], [0, 10, 0]])),
+        ("{t, root, joints}", "/keyframes/1", json!([0.5, {}, {}])),
+        ("4 numbers where three", "/keyframes/1/joints/lumbar", json!([1, 2, 3, 4])),
+        ("2 numbers where three", "/takeoff/com_velocity", json!([0, 10])),
+    ];
+    for (said, at, value) in variants {
+        let mut bad = v.clone();
+        *bad.pointer_mut(at).unwrap() = value;
+        let e = Move::from_json(&bad.to_string()).unwrap_err().to_string();
+        assert!(e.contains(said) && e.contains("line 1"), "{said}: {e}");
+    }
+    // A whole move given as an array is no move either; the file itself still loads.
+    v = serde_json::Value::Array(v.as_object().unwrap().values().cloned().collect());
+    assert!(Move::from_json(&v.to_string()).unwrap_err().to_string().contains("expected an object"));
+    Move::from_json(text).unwrap();
+    let p = ParameterSet::default().to_json().replacen("\"gravity\": [", "\"gravity\": [0, ", 1);
+    assert!(ParameterSet::from_json(&p).unwrap_err().to_string().contains("4 numbers where three"), "{p}");
+}
+
+#[test]
+fn a_file_with_a_byte_order_mark_loads_as_without() {
+    let text = include_str!("../moves/m1.json");
+    Move::from_json(&format!("\u{feff}{text}")).unwrap();
+    ParameterSet::from_json(&format!("\u{feff}{}", ParameterSet::default().to_json())).unwrap();
+}
+
+#[test]
+fn huge_numbers_in_messages_are_written_short() {
+    let e = move_error(|s| s.keyframes[1].root.twist = 1e300);
+    assert!(e.contains("1e300") && e.len() < 120, "{e}");
+    let e = error_of(&with_segment("thorax", |s| s.mass = 1e300));
+    assert!(e.contains("1e300") && e.len() < 120, "{e}");
+}
+
+#[test]
 fn flight_times_and_keyframe_counts_past_the_limits_are_refused() {
     use salto::limits::{FLIGHT_TIME_RANGE, MAX_KEYFRAMES};
     // The flight a move gives sizes every export: 1e9 s at one frame per second was a 24 GB allocation.
@@ -221,6 +286,9 @@ fn keyframes_too_far_apart_name_the_joint() {
     // 210 degrees of somersault in one step would be read as 150 degrees the other way.
     let e = move_error(|s| s.keyframes[2].root.somersault = -300.0);
     assert!(e.contains("keyframes 2 and 3") && e.contains("'root'") && e.contains("add a keyframe"), "{e}");
+    // A step past the curve's 170 degrees is the file's problem, and the root is no joint.
+    let e = move_error(|s| s.keyframes[2].root.somersault = s.keyframes[1].root.somersault - 175.0);
+    assert!(e.starts_with("move 'M1': the root's orientation: keyframes 2 and 3 are 175.00 degrees"), "{e}");
     let e = move_error(|s| {
         s.keyframes[3].joints.insert("knee_r".into(), [200.0, 0.0, 0.0]);
     });

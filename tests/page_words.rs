@@ -95,6 +95,7 @@ fn every_capture_and_bvh_problem_the_core_gives_has_words_in_each_language() {
         SharedJoint { joint: s(), first: s(), second: s() },
         HeadAtPelvis,
         NoLegs,
+        TooFewFrames { frames: 0 },
         FrameRange { first: 0, last: 0, max: 0 },
         FlightTooShort { frames: 0, min: 0.0 },
         FlightTooLong { first: 0, last: 0, seconds: 0.0, max: 0.0 },
@@ -106,7 +107,8 @@ fn every_capture_and_bvh_problem_the_core_gives_has_words_in_each_language() {
     // their own problems (below, and the move's test above).
     let listed = |p: &CaptureProblem| match p {
         FileTooLarge { .. } | Params { .. } | UnknownSegment { .. } | NoSuchJoint { .. } | Unmapped { .. } => true,
-        SharedJoint { .. } | HeadAtPelvis | NoLegs | FrameRange { .. } | FlightTooShort { .. } => true,
+        SharedJoint { .. } | HeadAtPelvis | NoLegs | TooFewFrames { .. } | FrameRange { .. } => true,
+        FlightTooShort { .. } => true,
         FlightTooLong { .. } | TooFewKeyframes { .. } | KeyframesOutOfOrder { .. } | KeyframesTooClose { .. } => true,
         Bvh { .. } | Move { .. } => false,
     };

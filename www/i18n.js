@@ -330,6 +330,7 @@ export const WORDS = {
     capture_problem_head_at_pelvis:
       "the capture's head and pelvis are at the same place in its rest pose: check the joint map",
     capture_problem_no_legs: "the capture's legs have no length: check the joint map",
+    capture_problem_too_few_frames: "the capture holds {frames} frames; a flight needs at least two",
     capture_problem_frame_range: "frames {first} to {last} must lie within 0 to {max} and hold at least two frames",
     capture_problem_flight_too_short: "the capture's flight ({frames} frames) is shorter than {min} s",
     capture_problem_flight_too_long:
@@ -729,6 +730,7 @@ export const WORDS = {
     capture_problem_shared_joint: "捕捉关节“{joint}”同时驱动{first}和{second}；请给出关节映射",
     capture_problem_head_at_pelvis: "捕捉数据的静止姿势中头部与骨盆位置相同：请检查关节映射",
     capture_problem_no_legs: "捕捉数据的腿长为零：请检查关节映射",
+    capture_problem_too_few_frames: "捕捉数据只有 {frames} 帧；腾空至少需要两帧",
     capture_problem_frame_range: "第 {first} 到 {last} 帧必须在 0 到 {max} 之内，且至少包含两帧",
     capture_problem_flight_too_short: "捕捉的腾空（{frames} 帧）短于 {min} 秒",
     capture_problem_flight_too_long:

@@ -50,6 +50,10 @@ pub enum CaptureProblem {
     },
     HeadAtPelvis,
     NoLegs,
+    /// The capture holds fewer than two frames: no flight to take.
+    TooFewFrames {
+        frames: usize,
+    },
     /// Frames `first..=last` are not a range of at least two of the capture's frames `0..=max`.
     FrameRange {
         first: usize,
@@ -119,6 +123,13 @@ impl fmt::Display for CaptureProblem {
                 write!(f, "the capture's head and pelvis coincide in its rest pose: check the joint map")
             }
             NoLegs => write!(f, "the capture's legs have zero length: check the joint map"),
+            TooFewFrames { frames } => {
+                write!(
+                    f,
+                    "the capture holds {frames} frame{}; a flight needs at least two",
+                    if *frames == 1 { "" } else { "s" }
+                )
+            }
             FrameRange { first, last, max } => {
                 write!(f, "frame range {first}..{last} must lie within 0..{max} and hold at least two frames")
             }

@@ -14,7 +14,7 @@ use crate::limits::FLIGHT_TIME_RANGE;
 use crate::math::{rotation_angle_between, vec_to_array, Quat, Vec3};
 use crate::model::{JOINT_NAMES, NSEG};
 use crate::motion::move_file::{
-    KeyframeSpec, Move, MoveProblem, MoveSpec, RootAngles, Takeoff, MIN_KEYFRAME_GAP, MOVE_FORMAT,
+    too_close, KeyframeSpec, Move, MoveProblem, MoveSpec, RootAngles, Takeoff, MIN_KEYFRAME_GAP, MOVE_FORMAT,
 };
 
 /// Largest rotation (degrees) of any joint between the capture and the suggested keyframes' interpolation.
@@ -96,6 +96,9 @@ fn fit_errors_at(c: &Capture, keys: &[usize], frames: &[usize]) -> Result<Vec<f6
 /// The capture's frame range `first..=last` is usable: in range and long enough for two keyframes.
 fn check_range(c: &Capture, first: usize, last: usize) -> Result<(), CaptureProblem> {
     let n = c.frame_count();
+    if n < 2 {
+        return Err(CaptureProblem::TooFewFrames { frames: n });
+    }
     if first >= last || last >= n {
         return Err(CaptureProblem::FrameRange { first, last, max: n - 1 });
     }
@@ -245,7 +248,7 @@ pub fn move_from_capture(
     }
     let (first, last) = (frames[0], frames[frames.len() - 1]);
     check_range(c, first, last)?;
-    if let Some(w) = frames.windows(2).find(|w| ((w[1] - w[0]) as f64 * c.frame_time) < MIN_KEYFRAME_GAP) {
+    if let Some(w) = frames.windows(2).find(|w| too_close((w[1] - w[0]) as f64 * c.frame_time)) {
         let gap = (w[1] - w[0]) as f64 * c.frame_time;
         return Err(CaptureProblem::KeyframesTooClose { first: w[0], second: w[1], gap, min: MIN_KEYFRAME_GAP });
     }

@@ -1,6 +1,8 @@
 //! The parameter set: everything about the body a user may change, in one validated, serialisable value.
 
-use crate::limits::{MAX_GRAVITY, MAX_SEGMENT_INERTIA, MAX_SEGMENT_LENGTH, MAX_SEGMENT_MASS};
+use crate::json;
+use crate::limits::{GRAVITY_RANGE, MAX_SEGMENT_INERTIA, MAX_SEGMENT_LENGTH, MAX_SEGMENT_MASS};
+use crate::text::{short, without_bom};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -21,6 +23,7 @@ pub struct SegmentParams {
     /// kg
     pub mass: f64,
     /// kg m^2, about the segment's x (left), y (along the segment), z (forward) axes through its centre of mass.
+    #[serde(deserialize_with = "json::three")]
     pub inertia: [f64; 3],
     /// m, from the proximal joint to the distal end (for the foot: heel to toe).
     pub length: f64,
@@ -32,12 +35,14 @@ pub struct SegmentParams {
 pub struct ParameterSet {
     pub format: String,
     /// m/s^2, world frame (y up).
+    #[serde(deserialize_with = "json::three")]
     pub gravity: [f64; 3],
     /// m, between the hip joint centres.
     pub hip_width: f64,
     /// m, between the shoulder joint centres.
     pub shoulder_width: f64,
     /// One entry per segment, in the tree order of `SEGMENT_NAMES`.
+    #[serde(deserialize_with = "json::objects")]
     pub segments: Vec<SegmentParams>,
 }
 
@@ -96,7 +101,7 @@ fn sized(segment: Option<&str>, field: &str, x: f64, max: f64, unit: &'static st
     positive(segment, field, x)?;
     if x > max {
         let reason = ParamReason::TooLarge { value: x, max, unit };
-        return Err(err_for(segment, field, format!("must be at most {max} {unit}, got {x}"), reason));
+        return Err(err_for(segment, field, format!("must be at most {max} {unit}, got {}", short(x)), reason));
     }
     Ok(())
 }
@@ -105,7 +110,12 @@ fn positive(segment: Option<&str>, field: &str, x: f64) -> Result<(), ParamError
     if !x.is_finite() {
         Err(err_for(segment, field, format!("must be a finite number, got {x}"), ParamReason::NotFinite))
     } else if x <= 0.0 {
-        Err(err_for(segment, field, format!("must be positive, got {x}"), ParamReason::NotPositive { value: x }))
+        Err(err_for(
+            segment,
+            field,
+            format!("must be positive, got {}", short(x)),
+            ParamReason::NotPositive { value: x },
+        ))
     } else {
         Ok(())
     }
@@ -137,7 +147,10 @@ impl Default for ParameterSet {
 impl ParameterSet {
     /// Parses and validates a parameter file. Segments may be listed in any order; each must appear once.
     pub fn from_json(text: &str) -> Result<Self, ParamError> {
-        let mut p: Self = serde_json::from_str(text).map_err(|e| err(None, "parameter file", e.to_string()))?;
+        let not_json = |e: serde_json::Error| err(None, "parameter file", e.to_string());
+        let mut reader = serde_json::Deserializer::from_str(without_bom(text));
+        let mut p: Self = json::object(&mut reader).map_err(not_json)?;
+        reader.end().map_err(not_json)?;
         p.sort_segments()?;
         p.validate()?;
         Ok(p)
@@ -174,9 +187,21 @@ impl ParameterSet {
         if let Some(g) = self.gravity.iter().find(|g| !g.is_finite()) {
             return Err(err(None, "gravity", format!("must be finite, got {g}")));
         }
-        let g = self.gravity.iter().map(|g| g * g).sum::<f64>().sqrt();
-        if g > MAX_GRAVITY {
-            return Err(err(None, "gravity", format!("must be at most {MAX_GRAVITY} m/s^2 in magnitude, got {g}")));
+        let [gx, gy, gz] = self.gravity;
+        if gx != 0.0 || gz != 0.0 || gy >= 0.0 {
+            return Err(err(
+                None,
+                "gravity",
+                format!("must point straight down, [0, -g, 0], got [{}, {}, {}]", short(gx), short(gy), short(gz)),
+            ));
+        }
+        let (lo, hi) = GRAVITY_RANGE;
+        if !(lo..=hi).contains(&-gy) {
+            return Err(err(
+                None,
+                "gravity",
+                format!("must be from {lo} to {hi} m/s^2 in magnitude, got {}", short(-gy)),
+            ));
         }
         sized(None, "hip_width", self.hip_width, MAX_SEGMENT_LENGTH, "m")?;
         sized(None, "shoulder_width", self.shoulder_width, MAX_SEGMENT_LENGTH, "m")?;

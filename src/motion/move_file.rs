@@ -7,17 +7,28 @@ use std::fmt;
 use super::angles::{joint_quaternion, root_quaternion};
 use crate::curve::fit::{check_times, MAX_KEYFRAME_STEP};
 use crate::curve::{FitError, TimesProblem};
+use crate::json;
 use crate::limits::{
     FLIGHT_TIME_RANGE, MAX_JOINT_ANGLE_DEG, MAX_KEYFRAMES, MAX_MOVE_FILE_BYTES, MAX_ROOT_ANGLE_DEG,
     MAX_TAKEOFF_POSITION, MAX_TAKEOFF_SPEED,
 };
 use crate::math::{exp_rv, log_rv, rotation_angle_between, Quat, Vec3};
 use crate::model::{joint_index, JOINT_NAMES, NSEG};
+use crate::text::{short, without_bom};
 
 pub const MOVE_FORMAT: &str = "salto-move/1";
 /// Smallest time between neighbouring keyframes (s): a rule of the format, which every loader and the optimiser's
 /// timing constraint keep (closer keyframes ask for joint speeds no curve through them can have smoothly).
 pub const MIN_KEYFRAME_GAP: f64 = 0.04;
+/// How far below [`MIN_KEYFRAME_GAP`] a gap may be and still count as that gap (s): the difference of two times
+/// written in decimal (0.12 - 0.08 = 0.03999999999999999) or left at the bound by an optimiser, far below any
+/// time a move file gives.
+const GAP_SLACK: f64 = 1e-9;
+
+/// Whether neighbouring keyframes `gap` (s) apart are closer than the format allows.
+pub fn too_close(gap: f64) -> bool {
+    gap < MIN_KEYFRAME_GAP - GAP_SLACK
+}
 /// Keyframe times within this of the flight's ends count as on them (s).
 const TIME_SLACK: f64 = 1e-9;
 
@@ -35,9 +46,10 @@ pub struct RootAngles {
 pub struct KeyframeSpec {
     /// s from take-off.
     pub t: f64,
+    #[serde(deserialize_with = "json::object")]
     pub root: RootAngles,
     /// [flexion, abduction, rotation] in degrees by joint name; joints left out stay in the reference pose.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "json::three_by_name")]
     pub joints: BTreeMap<String, [f64; 3]>,
 }
 
@@ -45,8 +57,10 @@ pub struct KeyframeSpec {
 #[serde(deny_unknown_fields)]
 pub struct Takeoff {
     /// Centre of mass at take-off, m (world, y up).
+    #[serde(deserialize_with = "json::three")]
     pub com_position: [f64; 3],
     /// Centre-of-mass velocity at take-off, m/s.
+    #[serde(deserialize_with = "json::three")]
     pub com_velocity: [f64; 3],
 }
 
@@ -67,7 +81,9 @@ pub struct MoveSpec {
     /// the keyframe times scaled to that flight (false, the default).
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub keep_flight_time: bool,
+    #[serde(deserialize_with = "json::object")]
     pub takeoff: Takeoff,
+    #[serde(deserialize_with = "json::objects")]
     pub keyframes: Vec<KeyframeSpec>,
 }
 
@@ -187,13 +203,14 @@ impl fmt::Display for MoveProblem {
             FileTooLarge { bytes, max } => write!(f, "move file: {bytes} bytes; at most {max} are read"),
             NotJson { detail } => write!(f, "move file: {detail}"),
             Format { got } => write!(f, "format must be \"{MOVE_FORMAT}\", got \"{got}\""),
-            FlightTime { got, lo, hi } => write!(f, "flight_time must be from {lo} to {hi} s, got {got}"),
+            FlightTime { got, lo, hi } => write!(f, "flight_time must be from {lo} to {hi} s, got {}", short(*got)),
             TooManyKeyframes { count, max } => write!(f, "{count} keyframes; a move has at most {max}"),
             TakeoffNotFinite => write!(f, "take-off position and velocity must be finite numbers"),
             TakeoffTooFar { distance, speed, max_distance, max_speed } => write!(
                 f,
-                "take-off centre of mass {distance} m from the origin at {speed} m/s; at most {max_distance} m and \
-                 {max_speed} m/s"
+                "take-off centre of mass {} m from the origin at {} m/s; at most {max_distance} m and {max_speed} m/s",
+                short(*distance),
+                short(*speed)
             ),
             Times { problem } => write!(f, "{problem}"),
             TooClose { keyframe, gap, min } => write!(
@@ -201,13 +218,19 @@ impl fmt::Display for MoveProblem {
                 "keyframes {keyframe} and {} are {gap:.4} s apart; keyframes must be at least {min} s apart",
                 keyframe + 1
             ),
-            FirstNotAtTakeoff { time } => write!(f, "the first keyframe must be at take-off (t = 0), got {time} s"),
+            FirstNotAtTakeoff { time } => {
+                write!(f, "the first keyframe must be at take-off (t = 0), got {} s", short(*time))
+            }
             LastNotAtEnd { time, flight_time } => {
-                write!(f, "the last keyframe must be at the end of the flight ({flight_time} s), got {time} s")
+                write!(
+                    f,
+                    "the last keyframe must be at the end of the flight ({flight_time} s), got {} s",
+                    short(*time)
+                )
             }
             RootNotFinite { keyframe } => write!(f, "keyframe {keyframe}: root angles must be finite"),
             RootTooLarge { keyframe, angle, max } => {
-                write!(f, "keyframe {keyframe}: root angle {angle} degrees; at most {max}")
+                write!(f, "keyframe {keyframe}: root angle {} degrees; at most {max}", short(*angle))
             }
             UnknownJoint { keyframe, name } => write!(
                 f,
@@ -216,7 +239,7 @@ impl fmt::Display for MoveProblem {
             ),
             JointNotFinite { keyframe, joint } => write!(f, "keyframe {keyframe}: angles of '{joint}' must be finite"),
             JointTooLarge { keyframe, joint, angle, max } => {
-                write!(f, "keyframe {keyframe}: '{joint}' angle {angle} degrees; at most {max}")
+                write!(f, "keyframe {keyframe}: '{joint}' angle {} degrees; at most {max}", short(*angle))
             }
             TurnsTooFar { keyframe, joint, from, to } => write!(
                 f,
@@ -226,7 +249,12 @@ impl fmt::Display for MoveProblem {
             ),
             // The curve fit's own words for the fit's problems.
             StepTooLarge { keyframe, joint, degrees, .. } => {
-                write!(f, "joint '{joint}': {}", FitError::StepTooLarge { index: keyframe - 1, degrees: *degrees })
+                let step = FitError::StepTooLarge { index: keyframe - 1, degrees: *degrees };
+                if joint == JOINT_NAMES[0] {
+                    write!(f, "the root's orientation: {step}")
+                } else {
+                    write!(f, "joint '{joint}': {step}")
+                }
             }
             NoFit { joint, residual } => write!(f, "joint '{joint}': {}", FitError::NoConvergence(*residual)),
         }
@@ -292,6 +320,26 @@ fn check_paths(spec: &MoveSpec, keys: &[[Quat<f64>; NSEG]]) -> Result<(), MovePr
     Ok(())
 }
 
+/// A curve step turns each joint (and the root) by at most [`MAX_KEYFRAME_STEP`] between neighbouring keyframes, as
+/// the curve fit requires: checked here so that a file's steps are refused as the file's problem, before any fit.
+fn check_steps(keys: &[[Quat<f64>; NSEG]]) -> Result<(), MoveProblem> {
+    for (k, w) in keys.windows(2).enumerate() {
+        for j in 0..NSEG {
+            let step = rotation_angle_between(&w[0][j], &w[1][j]);
+            if step > MAX_KEYFRAME_STEP {
+                let (joint, degrees) = (JOINT_NAMES[j].into(), step.to_degrees());
+                return Err(MoveProblem::StepTooLarge {
+                    keyframe: k + 1,
+                    joint,
+                    degrees,
+                    max: MAX_KEYFRAME_STEP.to_degrees(),
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
 /// A checked move with its keyframes converted to quaternions.
 #[derive(Clone, Debug)]
 pub struct Move {
@@ -328,8 +376,10 @@ impl Move {
         if text.len() > MAX_MOVE_FILE_BYTES {
             return Err(file(MoveProblem::FileTooLarge { bytes: text.len(), max: MAX_MOVE_FILE_BYTES }));
         }
-        let spec: MoveSpec =
-            serde_json::from_str(text).map_err(|e| file(MoveProblem::NotJson { detail: e.to_string() }))?;
+        let not_json = |e: serde_json::Error| file(MoveProblem::NotJson { detail: e.to_string() });
+        let mut reader = serde_json::Deserializer::from_str(without_bom(text));
+        let spec: MoveSpec = json::object(&mut reader).map_err(not_json)?;
+        reader.end().map_err(not_json)?;
         Self::from_spec(spec)
     }
 
@@ -370,7 +420,7 @@ impl Move {
         }
         let times: Vec<f64> = spec.keyframes.iter().map(|k| k.t).collect();
         check_times(&times).map_err(|problem| Times { problem })?;
-        if let Some(k) = times.windows(2).position(|w| w[1] - w[0] < MIN_KEYFRAME_GAP) {
+        if let Some(k) = times.windows(2).position(|w| too_close(w[1] - w[0])) {
             return Err(TooClose { keyframe: k + 1, gap: times[k + 1] - times[k], min: MIN_KEYFRAME_GAP });
         }
         if times[0].abs() > TIME_SLACK {
@@ -407,6 +457,7 @@ impl Move {
             keys.push(q);
         }
         check_paths(spec, &keys)?;
+        check_steps(&keys)?;
         Ok((times, keys))
     }
 }

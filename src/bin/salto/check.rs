@@ -2,6 +2,7 @@
 
 use salto::check::{check_motion, PhysicsCheck};
 use salto::optimize::run::optimize_move;
+use salto::text::printable;
 
 use crate::common::{fail, print_json, print_progress, setup, usage, Failure, IterArg, ParamsArg, MOVE_HELP};
 
@@ -35,7 +36,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     if a.json {
         print_json(&r);
     } else {
-        print_text(&m.spec.name, &r);
+        print_text(&printable(&m.spec.name), &r);
     }
     Ok(())
 }

@@ -5,10 +5,10 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Instant;
 
-use salto::limits::{MAX_ITERATIONS, MAX_MOVE_FILE_BYTES, MAX_PARAMS_FILE_BYTES};
+use salto::limits::{MAX_ITERATIONS, MAX_MOVE_FILE_BYTES, MAX_PARAMS_FILE_BYTES, SOLVE_TIME_BUDGET};
 use salto::model::{Body, ParameterSet};
 use salto::motion::{library_move, Motion, Move};
-use salto::optimize::run::{DEFAULT_MAX_ITERATIONS, DEFAULT_TIME_BUDGET};
+use salto::optimize::run::DEFAULT_MAX_ITERATIONS;
 use salto::optimize::sqp::{Options, Progress};
 use salto::optimize::MotionState;
 use serde::Serialize;
@@ -66,7 +66,7 @@ pub fn options_with(max_iterations: usize) -> Options {
     let start = Instant::now();
     Options {
         max_iterations,
-        time_budget: DEFAULT_TIME_BUDGET,
+        time_budget: SOLVE_TIME_BUDGET,
         clock: Arc::new(move || start.elapsed().as_secs_f64()),
         cancel: Arc::new(|| false),
     }
@@ -103,11 +103,25 @@ pub fn make_body(params: &ParameterSet) -> Result<Body, Failure> {
     Body::new(params).or_else(|e| fail(e.to_string()))
 }
 
+/// Whether a MOVE argument names a file rather than a library move.
+fn is_file(name: &str) -> bool {
+    name.ends_with(".json") || name.contains('/')
+}
+
+/// "'FILE': " before a message about a move file; nothing for a library move.
+pub fn file_prefix(name: &str) -> String {
+    if is_file(name) {
+        format!("'{name}': ")
+    } else {
+        String::new()
+    }
+}
+
 /// A library move by id, or a move file by path.
 pub fn load_move(name: &str) -> Result<Move, Failure> {
-    if name.ends_with(".json") || name.contains('/') {
+    if is_file(name) {
         let text = read_text(Path::new(name), MAX_MOVE_FILE_BYTES, "move file")?;
-        Move::from_json(&text).or_else(|e| fail(format!("'{name}': {e}")))
+        Move::from_json(&text).or_else(|e| fail(format!("{}{e}", file_prefix(name))))
     } else {
         library_move(name).or_else(fail)
     }
@@ -117,7 +131,7 @@ pub fn load_move(name: &str) -> Result<Move, Failure> {
 pub fn setup(params: &ParameterSet, move_name: &str) -> Result<(Move, Body, Motion<f64>), Failure> {
     let body = make_body(params)?;
     let m = load_move(move_name)?;
-    let motion = Motion::interpolate(&m, &body).or_else(fail)?;
+    let motion = Motion::interpolate(&m, &body).or_else(|e| fail(format!("{}{e}", file_prefix(move_name))))?;
     Ok((m, body, motion))
 }
 

@@ -1,5 +1,6 @@
 //! `salto compare`: one joint's force and moment over a move for two bodies.
 
+use salto::text::printable;
 use std::path::PathBuf;
 
 use salto::analysis::{compare_loads, joint_by_name, joint_load, LoadSample, LoadSummary};
@@ -79,7 +80,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     }
     let s = &r.summary;
     let kind = if r.optimized { "optimised" } else { "interpolated" };
-    println!("{} ({}), joint {} ({kind} motion)", m.spec.name, r.move_id, r.joint);
+    println!("{} ({}), joint {} ({kind} motion)", printable(&m.spec.name), printable(&r.move_id), r.joint);
     println!(
         "  force  mean {:.1} -> {:.1} N (x{:.3}), peak {:.1} -> {:.1} N",
         s.mean_force_a, s.mean_force_b, s.ratio_mean_force, s.peak_force_a, s.peak_force_b

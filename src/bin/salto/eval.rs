@@ -1,6 +1,7 @@
 //! `salto eval`: the objective of a move's keyframe-interpolated motion.
 
 use salto::api::eval_report;
+use salto::text::printable;
 
 use crate::common::{fail, print_json, setup, Failure, ParamsArg, MOVE_HELP};
 
@@ -21,7 +22,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     if a.json {
         print_json(&r);
     } else {
-        println!("{} ({}), keyframe interpolation", m.spec.name, r.move_id);
+        println!("{} ({}), keyframe interpolation", printable(&m.spec.name), printable(&r.move_id));
         println!("  keyframes {}, variables {}, constraints {}", r.keyframes, r.variables, r.constraints);
         println!("  objective (integral of |root wrench|^2)  {:.4e}", r.objective);
         println!(

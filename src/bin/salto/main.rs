@@ -14,6 +14,7 @@ mod params;
 mod robustness;
 mod table1;
 
+use salto::text::printable;
 use std::process::ExitCode;
 
 use clap::error::ErrorKind;
@@ -82,7 +83,7 @@ fn one_line(e: &clap::Error) -> String {
 /// Exit 1 for bad input, 2 for bad usage, with one line on stderr.
 fn report(f: &Failure) -> ExitCode {
     let hint = if f.usage { " (see 'salto help COMMAND')" } else { "" };
-    eprintln!("salto: error: {}{hint}", f.message);
+    eprintln!("salto: error: {}{hint}", printable(&f.message));
     ExitCode::from(if f.usage { 2 } else { 1 })
 }
 

@@ -3,6 +3,7 @@
 
 use salto::check::{check_motion, CheckSummary};
 use salto::optimize::run::{optimize_move, OptimizeReport};
+use salto::text::printable;
 use serde::Serialize;
 
 use crate::common::{
@@ -49,7 +50,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         print_json(&Report { report: &r, check: &check });
         return Ok(());
     }
-    println!("{} ({}), {} model: {}", m.spec.name, r.move_id, r.model, r.status);
+    println!("{} ({}), {} model: {}", printable(&m.spec.name), printable(&r.move_id), r.model, r.status);
     println!(
         "  iterations {}, {:.2} s, variables {}, constraints {}",
         r.iterations, r.seconds, r.variables, r.constraints
