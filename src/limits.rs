@@ -17,6 +17,9 @@ pub const MAX_KEYFRAMES: usize = 100;
 pub const FLIGHT_TIME_RANGE: (f64, f64) = (0.1, 10.0);
 /// Most samples of a motion a request may ask for.
 pub const MAX_SAMPLES: usize = 100_000;
+/// Seconds one solve may run, on the command line and in the page's worker alike: a solve past it ends with the
+/// status `time_limit` and the best motion so far (the shipped moves take about a second).
+pub const SOLVE_TIME_BUDGET: f64 = 120.0;
 /// Most solver iterations one command-line run may ask for (each costs a fraction of a second to a few seconds).
 pub const MAX_ITERATIONS: usize = 100_000;
 /// Most trials per move and model of the robustness study.

@@ -9,6 +9,7 @@ use std::sync::Arc;
 use wasm_bindgen::prelude::*;
 
 use crate::api;
+use crate::limits::SOLVE_TIME_BUDGET;
 use crate::optimize::run::DEFAULT_MAX_ITERATIONS;
 use crate::optimize::sqp::{Options, Progress};
 use crate::optimize::MotionState;
@@ -21,11 +22,12 @@ fn to_js<T: serde::Serialize>(value: Result<T, String>) -> Result<String, JsErro
     serde_json::to_string(&v).map_err(|e| JsError::new(&e.to_string()))
 }
 
-/// Solver options in the worker: no time budget (the page's Cancel terminates the worker), the browser's clock.
+/// Solver options in the worker: the command line's time budget (the page's Cancel terminates the worker sooner),
+/// the browser's clock.
 fn browser_options() -> Options {
     Options {
         max_iterations: DEFAULT_MAX_ITERATIONS,
-        time_budget: f64::INFINITY,
+        time_budget: SOLVE_TIME_BUDGET,
         clock: Arc::new(|| js_sys::Date::now() / 1000.0),
         cancel: Arc::new(|| false),
     }

@@ -24,6 +24,7 @@ use crate::check::{check_motion, PhysicsCheck};
 use crate::dynamics::{
     centre_of_mass, forward_pass, rnea, root_acceleration_for_free_flight, root_rate_for_momentum, Gravity, Workspace,
 };
+use crate::limits::FLIGHT_TIME_RANGE;
 use crate::math::Vec3;
 use crate::model::capacity::{joint_capacity, STRENGTH_REFERENCE_MASS};
 use crate::model::{Body, NSEG};
@@ -32,7 +33,8 @@ use crate::motion::arm_action::ArmAction;
 use crate::motion::contact::{lowest_point, surfaces};
 use crate::motion::grip::joint_loads;
 use crate::motion::trajectory::complete_sample;
-use crate::motion::{Motion, Move, MIN_KEYFRAME_GAP};
+use crate::motion::{too_close, Motion, Move, MIN_KEYFRAME_GAP};
+use crate::text::{printable, short};
 
 /// Samples per second of flight at which the joints' range of motion is held.
 const RANGE_SAMPLES_PER_SECOND: f64 = 50.0;
@@ -124,22 +126,41 @@ fn heights(body: &Body<f64>, motion: &Motion<f64>, t: f64) -> (f64, f64) {
     (lowest_point(body, &ws.kin), centre_of_mass(body, &ws.kin)[0].y)
 }
 
+/// Rounding allowed in the landing's discriminant (m^2/s^2).
+const DISCRIMINANT_ROUNDING: f64 = 1e-9;
+
 /// The flight time at which the ballistic centre of mass, leaving `lift` higher than the move says, brings the
 /// landing pose's lowest point to the surface it lands on: the later root of
-/// y0 + vy T + g T^2 / 2 = level + (centre of mass above lowest point). The move's own time where none exists
-/// (the landing surface is never reached).
-fn landing_flight_time(body: &Body<f64>, m: &Move, start: &Motion<f64>, lift: f64) -> f64 {
-    let t_end = start.flight_time();
-    let (lowest, com) = heights(body, start, t_end);
-    let above = com - lowest;
-    let target = surfaces(m.takeoff_position().y).1.level + above;
+/// y0 + vy T + g T^2 / 2 = level + (centre of mass above lowest point), gravity pointing down (the parameter set's
+/// rule). An error naming the take-off where no such flight is one a move may have ([`FLIGHT_TIME_RANGE`]).
+fn landing_flight_time(body: &Body<f64>, m: &Move, start: &Motion<f64>, lift: f64) -> Result<f64, String> {
+    let (lowest, com) = heights(body, start, start.flight_time());
+    let landing = surfaces(m.takeoff_position().y).1;
+    let target = landing.level + (com - lowest);
     let (y0, vy, g) = (start.com_path.s0.y + lift, start.com_path.v0.y, body.gravity.y);
+    let takeoff = format!("move '{}': a take-off at {} m/s upward", printable(m.id()), short(vy));
     // g T^2 / 2 + vy T + (y0 - target) = 0 with g < 0: the later root.
+    // A discriminant below zero by rounding alone (a standing take-off that lands at once) is zero.
     let disc = vy * vy - 2.0 * g * (y0 - target);
-    if g >= 0.0 || disc < 0.0 {
-        return t_end;
+    if disc < -DISCRIMINANT_ROUNDING {
+        return Err(format!(
+            "{takeoff} rises {:.3} m, short of the {:.3} m at which the landing pose's lowest point reaches the {}",
+            vy * vy / (-2.0 * g),
+            target - y0,
+            landing.name
+        ));
     }
-    (-vy - disc.sqrt()) / g
+    let t = (-vy - disc.max(0.0).sqrt()) / g;
+    let (lo, hi) = FLIGHT_TIME_RANGE;
+    if !(lo..=hi).contains(&t) {
+        return Err(format!(
+            "{takeoff} flies {t:.3} s from standing take-off until the landing pose reaches the {}; a flight lasts \
+             from {lo} to {hi} s (set keep_flight_time to fly the move's own {} s)",
+            landing.name,
+            m.flight_time()
+        ));
+    }
+    Ok(t)
 }
 
 /// The move with every keyframe time scaled so that the flight lasts `flight_time`.
@@ -164,7 +185,7 @@ fn retimed_near(
     lift: f64,
     near: Option<&Motion<f64>>,
 ) -> Option<Motion<f64>> {
-    if times.windows(2).any(|w| w[1] - w[0] < MIN_KEYFRAME_GAP) {
+    if times.windows(2).any(|w| too_close(w[1] - w[0])) {
         return None;
     }
     let mut moved = m.clone();
@@ -380,12 +401,19 @@ pub fn solve_physical(
     let start = Motion { stops: true, ..Motion::interpolate(m, body)? };
     let lift = standing_lift(body, m, &start);
     let flight_time =
-        if m.spec.keep_flight_time { m.flight_time() } else { landing_flight_time(body, m, &start, lift) };
+        if m.spec.keep_flight_time { m.flight_time() } else { landing_flight_time(body, m, &start, lift)? };
     let m = &scaled(m, flight_time);
     let Some(joints0) = retimed(m, body, &m.times, lift) else {
+        let gap = m.times.windows(2).map(|w| w[1] - w[0]).fold(f64::INFINITY, f64::min);
+        let why = match Motion::interpolate(m, body) {
+            Err(e) if !too_close(gap) => e.problem.to_string(),
+            _ => {
+                format!("its closest keyframes would be {gap:.3} s apart, under the {MIN_KEYFRAME_GAP} s a move allows")
+            }
+        };
         return Err(format!(
-            "move '{}': its keyframes do not fit a flight of {:.3} s, the time from standing take-off to landing",
-            m.id(),
+            "move '{}': its keyframes do not fit a flight of {:.3} s, the time from standing take-off to landing: {why}",
+            printable(m.id()),
             m.flight_time()
         ));
     };

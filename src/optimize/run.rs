@@ -15,8 +15,6 @@ use crate::optimize::paper_model_size;
 
 /// Default iteration budget (the paper stopped at 80 SQP iterations).
 pub const DEFAULT_MAX_ITERATIONS: usize = 80;
-/// Default time budget (s).
-pub const DEFAULT_TIME_BUDGET: f64 = 120.0;
 
 #[derive(Clone, Debug, Serialize)]
 pub struct OptimizeReport {
