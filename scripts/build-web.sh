@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the page into dist/: the core's wasm for the web worker and the renderer's wasm for the page (two separate
-# modules, so the worker carries no renderer), wasm-bindgen glue, wasm-opt -Os, the HTML/JS/CSS and uPlot.
+# modules, so the worker carries no renderer), wasm-bindgen glue, wasm-opt -Os, the HTML/JS/CSS, uPlot and the video
+# muxers.
 # Installs the wasm32 target, wasm-bindgen-cli and the npm packages when missing. Prints both modules' sizes.
 # SALTO_WASM_OPT=0 skips wasm-opt (faster, larger).
 set -euo pipefail
@@ -24,7 +25,13 @@ for built in release/salto web-render/salto_render; do
 done
 cp index.html dist.tmp/
 cp www/*.js www/*.css dist.tmp/www/
-cp node_modules/uplot/dist/uPlot.esm.js node_modules/uplot/dist/uPlot.min.css node_modules/uplot/LICENSE dist.tmp/vendor/
+cp node_modules/uplot/dist/uPlot.esm.js node_modules/uplot/dist/uPlot.min.css dist.tmp/vendor/
+cp node_modules/uplot/LICENSE dist.tmp/vendor/uPlot.LICENSE
+# The video muxers, loaded only when a video is made (www/recorder.js).
+for muxer in mp4-muxer webm-muxer; do
+  cp "node_modules/$muxer/build/$muxer.mjs" dist.tmp/vendor/
+  cp "node_modules/$muxer/LICENSE" "dist.tmp/vendor/$muxer.LICENSE"
+done
 node scripts/preloads.mjs dist.tmp
 rm -rf dist && mv dist.tmp dist
 

@@ -8,12 +8,20 @@ import { Core } from "./core.js";
 import { $, withDetail } from "./dom.js";
 import { Editor } from "./editor.js";
 import { ForcesPanel } from "./forces.js";
-import { language, setLanguage, t } from "./i18n.js";
+import { fill, language, setLanguage, t } from "./i18n.js";
 import { iterationCount, NumbersPanel, statusWords } from "./numbers.js";
 import { Playback } from "./playback.js";
 import { downloadBlob, onPlotSeek, setPlayhead } from "./plots.js";
 import { moveProblemText, paramProblemText } from "./problems.js";
-import { recordCanvas, videoExtension, videoType } from "./recorder.js";
+import {
+  encodeFrames,
+  frameEncoding,
+  frameTimes,
+  recordCanvas,
+  VIDEO_FPS,
+  videoExtension,
+  videoType,
+} from "./recorder.js";
 import { decodeState, defaultState, validEpsilon } from "./share.js";
 import { optimiseOnLoad, persist, Store, shownLabels, shownViews, startingDoc } from "./state.js";
 import { TakeoffPanel } from "./takeoff.js";
@@ -391,37 +399,69 @@ async function savePng() {
   exportStatus(() => `${t("png_saved")}: ${name}`);
 }
 
-// Plays the motion on show once from take-off, loop off, while the canvas is recorded; the playback's state
-// (time, loop, playing) comes back afterwards.
+// A video of the motion on show from take-off, at the speed on show: frame by frame where the browser encodes so
+// (each frame drawn at its own time, so the video lasts the motion's time), else recorded in real time while the
+// motion plays once, loop off. The playback's state (time, loop, playing) comes back afterwards.
 async function recordVideo() {
-  const type = videoType();
-  if (!type) return exportStatus(() => t("video_unsupported"));
   if (!page.view3d || page.recording) return exportStatus(() => (page.view3d ? "" : t("no_view")));
+  const canvas = page.view3d.canvas;
+  const encoding = await frameEncoding(canvas.width, canvas.height);
+  const type = encoding ? null : videoType();
+  if (!encoding && !type) return exportStatus(() => t("video_unsupported"));
   const pb = page.playback;
   const kept = { time: pb.time, playing: pb.playing, loop: $("loop").checked };
-  $("loop").checked = false;
-  pb.seek(0);
-  pb.playing = true;
+  const speed = Number($("speed").value);
+  const duration = pb.duration();
   page.recording = new AbortController();
   $("video-cancel").hidden = false;
   $("export-video").disabled = true;
   const started = performance.now();
+  const recording = (share) =>
+    exportStatus(() => `${t(encoding ? "recording" : "recording_live")}: ${Math.round(100 * share)} %`);
   try {
-    const blob = await recordCanvas(page.view3d.canvas, {
-      type,
-      signal: page.recording.signal,
-      progress: () => ({ share: pb.time / pb.duration(), done: !pb.playing }),
-      onProgress: (share) => exportStatus(() => `${t("recording")}: ${Math.round(100 * share)} %`),
-    });
+    let blob;
+    let seconds;
+    if (encoding) {
+      pb.playing = false;
+      page.drawingFrames = true;
+      const times = frameTimes(duration / speed);
+      blob = await encodeFrames(canvas, {
+        encoding,
+        times,
+        signal: page.recording.signal,
+        onProgress: recording,
+        draw: (t) => {
+          pb.seek(t * speed);
+          const [main, other] = shownViews(store.state);
+          page.view3d.draw(main, other, pb.advance(0));
+        },
+      });
+      seconds = times.length / VIDEO_FPS;
+    } else {
+      $("loop").checked = false;
+      pb.seek(0);
+      pb.playing = true;
+      blob = await recordCanvas(canvas, {
+        type,
+        signal: page.recording.signal,
+        progress: () => ({ share: pb.time / duration, done: !pb.playing }),
+        onProgress: recording,
+      });
+      seconds = (performance.now() - started) / 1000;
+    }
     page.lastVideo = blob;
-    const name = `${store.get("spec")?.id ?? "salto"}.${videoExtension(type)}`;
+    page.lastVideoMove = store.get("spec")?.id ?? null;
+    const name = `${store.get("spec")?.id ?? "salto"}.${encoding ? encoding.container : videoExtension(type)}`;
     downloadBlob(name, blob);
-    const seconds = ((performance.now() - started) / 1000).toFixed(1);
-    exportStatus(() => `${t("video_saved")}: ${name}, ${(blob.size / 1e6).toFixed(2)} MB, ${seconds} s`);
+    const made = ((performance.now() - started) / 1000).toFixed(1);
+    exportStatus(() =>
+      fill(t("video_saved_as"), { name, mb: (blob.size / 1e6).toFixed(2), seconds: seconds.toFixed(2), made }),
+    );
   } catch (e) {
     exportStatus(() => (e.name === "AbortError" ? t("video_cancelled") : `${e.message || e}`));
   } finally {
     page.recording = null;
+    page.drawingFrames = false;
     $("video-cancel").hidden = true;
     $("export-video").disabled = false;
     $("loop").checked = kept.loop;
@@ -488,7 +528,9 @@ function tick(now) {
   page.clip?.sync(page.playback.time, page.playback.playing, Number($("speed").value));
   last = now;
   const [main, other] = shownViews(store.state);
-  if (page.view3d && main && f !== null) {
+  // While a video is made frame by frame, it draws every frame itself: a second drawing here would only halve its
+  // speed.
+  if (page.view3d && main && f !== null && !page.drawingFrames) {
     try {
       page.view3d.draw(main, other, f);
       placeHandle();
@@ -611,6 +653,11 @@ function testFacade() {
     // The last video and still the page made, as object URLs (null before any).
     lastVideoUrl: () => (page.lastVideo ? URL.createObjectURL(page.lastVideo) : null),
     lastVideo: () => page.lastVideo ?? null,
+    // The id of the move the last video shows, and the duration (s) of the motion on show.
+    lastVideoMove: () => page.lastVideoMove ?? null,
+    duration: () => page.playback.duration(),
+    // Writes the share link now, as the Share button does, instead of after the edit's short delay.
+    flushLink: () => flushLink(),
     lastStillUrl: () => (page.lastStill ? URL.createObjectURL(page.lastStill) : null),
     recording: () => !!page.recording,
     clip: () => ({

@@ -40,7 +40,9 @@ export const WORDS = {
     export_video: "Video of the motion on show",
     video_help: "The video plays the motion once from take-off, in the view, speed and layers on show.",
     recording: "recording the video",
-    video_saved: "video saved",
+    video_saved_as: "video saved: {name}, {mb} MB, {seconds} s of video, made in {made} s",
+    recording_live:
+      "recording the video as it plays (this browser encodes no video frame by frame: a busy machine drops frames)",
     png_saved: "picture saved",
     video_cancelled: "video cancelled: nothing saved",
     video_unsupported:
@@ -446,7 +448,8 @@ export const WORDS = {
     export_video: "当前运动的视频",
     video_help: "视频从起跳起播放一遍运动，使用当前的视角、速度和显示层。",
     recording: "正在录制视频",
-    video_saved: "视频已保存",
+    video_saved_as: "视频已保存：{name}，{mb} MB，视频长 {seconds} 秒，用时 {made} 秒",
+    recording_live: "边播放边录制视频（此浏览器不能逐帧编码视频：机器繁忙时会丢帧）",
     png_saved: "图片已保存",
     video_cancelled: "已取消录制：未保存任何文件",
     video_unsupported: "此浏览器不能录制视频（没有支持 WebM 或 MP4 的 MediaRecorder）：请导出 BVH，或使用录屏工具",

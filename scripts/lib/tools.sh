@@ -16,8 +16,10 @@ ensure_wasm_bindgen() {
 
 ensure_npm_packages() {
   command -v npm >/dev/null || { echo "npm not found: install Node.js 18 or newer first" >&2; exit 1; }
-  # package-lock.json pins uPlot, binaryen (wasm-opt), playwright-core and Biome (the JS formatter and linter).
+  # package-lock.json pins uPlot, the video muxers, binaryen (wasm-opt), playwright-core and Biome (the JS formatter
+  # and linter).
   if [ ! -d node_modules/uplot ] || [ ! -d node_modules/binaryen ] || [ ! -d node_modules/playwright-core ] \
+    || [ ! -d node_modules/mp4-muxer ] || [ ! -d node_modules/webm-muxer ] \
     || [ ! -x node_modules/.bin/biome ] \
     || [ package-lock.json -nt node_modules/.package-lock.json ]; then
     npm ci --no-audit --no-fund

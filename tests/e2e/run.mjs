@@ -647,35 +647,44 @@ async function runBrowser(label, flags, full) {
         return { w: img.naturalWidth, h: img.naturalHeight, cw: c.width, ch: c.height };
       });
       assert.deepEqual([still.w, still.h], [still.cw, still.ch], "the picture is the canvas's size");
-      const flight = await page.evaluate(() => salto.spec().flight_time);
-      const t0 = Date.now();
-      await page.click("#export-video");
-      await page.waitForFunction(() => !salto.recording() && salto.lastVideoUrl() !== null, null, { timeout: 60_000 });
-      const seconds = (Date.now() - t0) / 1000;
-      // A recorded WebM names no duration until it is read to its end: seek far, and the browser finds it.
-      const video = await page.evaluate(async () => {
-        const v = document.createElement("video");
-        v.muted = true;
-        v.src = salto.lastVideoUrl();
-        await new Promise((r, e) => {
-          v.onloadedmetadata = r;
-          v.onerror = () => e(new Error(`the video does not load: ${v.error?.message}`));
-        });
-        if (!Number.isFinite(v.duration)) {
-          v.currentTime = 1e6;
-          await new Promise((r) => {
-            v.ondurationchange = () => Number.isFinite(v.duration) && r();
-          });
+      // Frame by frame, the video lasts the motion on show to within a frame, however busy the machine: M1's
+      // flight, then M7's.
+      for (const move of ["M1", "M7"]) {
+        if (move !== "M1") {
+          await page.selectOption("#move", move);
+          await page.waitForFunction((m) => salto.report("before")?.move === m, move);
         }
-        const c = document.getElementById("view");
-        return { w: v.videoWidth, h: v.videoHeight, duration: v.duration, cw: c.width, ch: c.height };
-      });
-      console.log(
-        `     video ${video.w}x${video.h}, ${video.duration.toFixed(2)} s of a ${flight.toFixed(2)} s flight, made in ${seconds.toFixed(1)} s`,
-      );
-      assert.deepEqual([video.w, video.h], [video.cw, video.ch], "the video is the canvas's size");
-      assert.ok(video.duration > 0.5 * flight && video.duration < flight + 2, `duration ${video.duration} s`);
-      assert.match(await page.$eval("#export-status", (el) => el.textContent), /video saved/);
+        const flight = await page.evaluate(() => salto.duration());
+        const t0 = Date.now();
+        await page.click("#export-video");
+        await page.waitForFunction(() => !salto.recording() && salto.lastVideoMove() === salto.spec().id, null, {
+          timeout: 300_000,
+        });
+        const seconds = (Date.now() - t0) / 1000;
+        const video = await page.evaluate(async () => {
+          const v = document.createElement("video");
+          v.muted = true;
+          v.src = salto.lastVideoUrl();
+          await new Promise((r, e) => {
+            v.onloadedmetadata = r;
+            v.onerror = () => e(new Error(`the video does not load: ${v.error?.message}`));
+          });
+          const c = document.getElementById("view");
+          return { w: v.videoWidth, h: v.videoHeight, duration: v.duration, cw: c.width, ch: c.height };
+        });
+        console.log(
+          `     ${move}: video ${video.w}x${video.h}, ${video.duration.toFixed(3)} s of a ${flight.toFixed(3)} s flight, made in ${seconds.toFixed(1)} s`,
+        );
+        assert.deepEqual([video.w, video.h], [video.cw, video.ch], "the video is the canvas's size");
+        assert.ok(
+          Math.abs(video.duration - flight) <= 1 / 30 + 1e-3,
+          `${move}: ${video.duration} s, flight ${flight} s`,
+        );
+        assert.match(await page.$eval("#export-status", (el) => el.textContent), /video saved/);
+      }
+      await page.selectOption("#move", "M1");
+      await page.waitForFunction(() => salto.report("before")?.move === "M1" && salto.doc().move === "M1");
+      await page.evaluate(() => salto.flushLink());
     });
     await check(
       `${label}: the athlete's own video plays beside the model, in step, and stays out of links`,
@@ -688,7 +697,7 @@ async function runBrowser(label, flags, full) {
           for (let i = 0; i < bytes.length; i += 0x8000) s += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
           return { type: blob.type, base64: btoa(s) };
         });
-        const hash = await page.evaluate(() => location.hash);
+        const [hash, docAtStart] = await page.evaluate(() => [location.hash, JSON.stringify(salto.doc())]);
         await page.evaluate(() => salto.pause());
         await page.setInputFiles("#clip-file", {
           name: `clip.${clip.type.includes("mp4") ? "mp4" : "webm"}`,
@@ -721,7 +730,11 @@ async function runBrowser(label, flags, full) {
           `     clip ${s.time.toFixed(3)} s at model ${s.model.toFixed(3)} s; main thread per frame with the clip ${perFrame.toFixed(2)} ms`,
         );
         assert.ok(stepped, `the clip plays in step with the model: ${JSON.stringify(s)}`);
-        assert.equal(await page.evaluate(() => location.hash), hash, "the share link does not carry the clip");
+        assert.equal(
+          await page.evaluate(() => location.hash),
+          hash,
+          `the share link does not carry the clip: ${docAtStart} -> ${JSON.stringify(await page.evaluate(() => salto.doc()))}`,
+        );
         // Beside, the clip and the view sit side by side; over, the clip lies on the view.
         const boxes = () =>
           page.evaluate(() =>

@@ -437,6 +437,38 @@ test("a video is recorded as MP4 where the browser can, else WebM, and refused w
   assert.equal(videoExtension("video/webm;codecs=vp9"), "webm");
 });
 
+test("a video made frame by frame lasts the motion's time to half a frame and ends on the landing", async () => {
+  const { frameTimes, VIDEO_FPS } = await import("../../www/recorder.js");
+  for (const seconds of [2.04, 1.5, 0.1, 4.08 / 0.25]) {
+    const times = frameTimes(seconds);
+    assert.ok(Math.abs(times.length / VIDEO_FPS - seconds) <= 0.5 / VIDEO_FPS + 1e-12, `${seconds}: ${times.length}`);
+    assert.equal(times[0], 0);
+    assert.equal(times.at(-1), seconds, "the last frame shows the landing");
+    for (let k = 1; k < times.length - 1; k++) assert.equal(times[k], k / VIDEO_FPS);
+  }
+});
+
+test("a video is encoded as H.264 in MP4 where the browser can, else VP9 or VP8 in WebM, else not at all", async () => {
+  const { frameEncoding } = await import("../../www/recorder.js");
+  const kept = { VideoEncoder: globalThis.VideoEncoder, VideoFrame: globalThis.VideoFrame };
+  const encodes = (prefix) => ({
+    isConfigSupported: async (c) => ({ supported: c.codec.startsWith(prefix) }),
+  });
+  try {
+    globalThis.VideoFrame = class {};
+    globalThis.VideoEncoder = encodes("avc1");
+    assert.equal((await frameEncoding(1280, 800)).container, "mp4");
+    assert.equal(await frameEncoding(1280, 801), null, "H.264 needs an even size; nothing else is encoded here");
+    globalThis.VideoEncoder = encodes("vp09");
+    const vp9 = await frameEncoding(1281, 801);
+    assert.deepEqual([vp9.container, vp9.muxerCodec, vp9.config.width], ["webm", "V_VP9", 1281]);
+    globalThis.VideoEncoder = undefined;
+    assert.equal(await frameEncoding(1280, 800), null, "no WebCodecs: the real-time recording instead");
+  } finally {
+    Object.assign(globalThis, kept);
+  }
+});
+
 test("every word of the page exists in English and Chinese, and every key the page names exists", async () => {
   const { WORDS } = await import("../../www/i18n.js");
   const { readFileSync } = await import("node:fs");
