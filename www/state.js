@@ -61,7 +61,14 @@ export class Store {
 // never brings back an older state. Returns flush(), which writes the link at once (for the Share button).
 export function persist(store, storage, setLink, delayMs = 200) {
   let timer = null;
-  const writeLink = async () => setLink(await encodeState(store.get("doc")));
+  // Encoding is asynchronous: a write that finishes after a newer one began is dropped, so the link never goes
+  // back to an older doc.
+  let writes = 0;
+  const writeLink = async () => {
+    const n = ++writes;
+    const link = await encodeState(store.get("doc"));
+    if (n === writes) setLink(link);
+  };
   store.subscribe(["doc"], (s) => {
     try {
       storage?.setItem(STORAGE_KEY, JSON.stringify(s.doc));

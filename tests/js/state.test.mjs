@@ -86,6 +86,25 @@ test("the doc is stored at once and the link follows after the delay, newest doc
   assert.equal(links.at(-1), await encodeState({ ...defaultState(), move: "M5" }));
 });
 
+test("a link still being encoded when a newer one is written never replaces it", async () => {
+  const store = new Store();
+  const links = [];
+  const flush = persist(store, null, (h) => links.push(h), 0);
+  // A large doc, slow to compress, whose write starts first; then a small one, flushed at once.
+  store.editDoc((d) => {
+    d.custom = { description: "x".repeat(4_000_000) };
+  });
+  await new Promise((r) => setTimeout(r, 5));
+  store.editDoc((d) => {
+    d.custom = null;
+    d.move = "M4";
+  });
+  await flush();
+  for (let i = 0; i < 200 && links.length < 2; i++) await new Promise((r) => setTimeout(r, 10));
+  await new Promise((r) => setTimeout(r, 100));
+  assert.equal(links.at(-1), await encodeState({ ...defaultState(), move: "M4" }), "the newest doc's link stays");
+});
+
 test("storage that refuses writes does not stop the link", async () => {
   const store = new Store();
   const refusing = {
