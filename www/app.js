@@ -648,6 +648,8 @@ function testFacade() {
     },
     pause: () => page.playback.pause(),
     killWorker: (reason) => core.restart(reason),
+    // The next request `op` waits `ms` in the worker before it runs: a long operation to catch in the act.
+    holdNext: (op, ms) => core.holds.set(op, ms),
     // An edited move as the editors apply it: null when the core takes it, else why not, in the page's words.
     applySpec: (spec) => applySpec(spec),
     // The last video and still the page made, as object URLs (null before any).

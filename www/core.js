@@ -9,6 +9,8 @@ export class Core {
     this.onCrash = onCrash;
     this.next = 1;
     this.pending = new Map();
+    // op -> ms the next request of that op waits in the worker before it runs (the end-to-end tests' hold).
+    this.holds = new Map();
     this.start();
   }
 
@@ -45,7 +47,9 @@ export class Core {
     const id = this.next++;
     return new Promise((resolve, reject) => {
       this.pending.set(id, { resolve, reject, onProgress });
-      this.worker.postMessage({ id, op, request });
+      const hold = this.holds.get(op);
+      this.holds.delete(op);
+      this.worker.postMessage({ id, op, request, hold });
     });
   }
 

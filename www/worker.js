@@ -1,6 +1,8 @@
 // The module web worker: the whole Salto core (wasm) runs here, so the page never blocks. Messages in:
-// {id, op, request}; out: {id, ok: true, result} | {id, ok: false, error, problem?} | {id, progress}. Cancel is the page
-// terminating this worker (a computing single-threaded worker reads no messages).
+// {id, op, request, hold?}; out: {id, ok: true, result} | {id, ok: false, error, problem?} | {id, progress}. Cancel is the page
+// terminating this worker (a computing single-threaded worker reads no messages). `hold` (ms, set only by the
+// end-to-end tests) keeps the request waiting that long before it runs, so a test can catch it in the act whatever
+// the machine's speed.
 import init, {
   evaluate,
   export_bvh,
@@ -76,9 +78,10 @@ function run(op, request, id) {
 }
 
 self.onmessage = async (e) => {
-  const { id, op, request } = e.data;
+  const { id, op, request, hold } = e.data;
   try {
     await ready;
+    if (hold) await new Promise((resolve) => setTimeout(resolve, hold));
     const [result, transfer] = run(op, request, id);
     postMessage({ id, ok: true, result }, transfer);
   } catch (err) {

@@ -613,7 +613,9 @@ async function runBrowser(label, flags, full) {
           frames.length - 1,
           "the last good design stays",
         );
-        // A long capture (every frame written 300 times over) imports in the worker; Cancel stops it.
+        // A long capture (every frame written 300 times over) imports in the worker, held there until Cancel stops
+        // it (however fast the machine would import it).
+        await page.evaluate(() => salto.holdNext("import_bvh", 120_000));
         const [head, rest] = text.split("Frames:");
         const rows = rest
           .split("\n")
