@@ -552,3 +552,22 @@ fn a_motion_problem_of_a_move_file_names_the_file() {
     let err = one_line_error(&["eval", &file]);
     assert!(err.contains("far.json': move 'M1': the root's orientation: keyframes 2 and 3"), "{err}");
 }
+
+#[test]
+fn a_captures_joint_names_are_printed_with_their_control_characters_escaped() {
+    let dir = scratch("bvh-names");
+    let text = include_str!("fixtures/cmu_names.bvh");
+    let root = text.lines().find_map(|l| l.trim().strip_prefix("ROOT ")).unwrap().trim();
+    let file = dir.join("names.bvh");
+    let named = format!("{root}\u{1b}[2J");
+    std::fs::write(&file, text.replacen(root, &named, 1)).unwrap();
+    // Refused (the pelvis found by no name), the error lists the joints; mapped by hand, the import reports them.
+    let out = salto(&["import-bvh", file.to_str().unwrap()]);
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(!out.status.success() && !err.contains('\u{1b}') && err.contains("\\u{1b}[2J"), "{err}");
+    let map = dir.join("map.json");
+    std::fs::write(&map, serde_json::json!({ "pelvis": named }).to_string()).unwrap();
+    let out = salto(&["import-bvh", file.to_str().unwrap(), "--map", map.to_str().unwrap()]);
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(out.status.success() && !err.contains('\u{1b}') && err.contains("pelvis=Hips\\u{1b}[2J"), "{err}");
+}

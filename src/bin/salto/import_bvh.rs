@@ -1,5 +1,6 @@
 //! `salto import-bvh`: a motion capture as a move file (salto-move/1 on stdout), the import's report on stderr.
 
+use salto::text::printable;
 use std::path::PathBuf;
 
 use salto::api::{import_bvh, ImportOptions};
@@ -63,7 +64,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let r = import_bvh(&text, &options).or_else(|e| fail(format!("'{path}': {e}")))?;
     let rep = &r.report;
     eprintln!("{} frames at {:.6} s, {:.5} m per unit, up {}", rep.frames, rep.frame_time, rep.scale, rep.up_axis);
-    let pairs: Vec<String> = rep.mapping.iter().map(|(s, j)| format!("{s}={j}")).collect();
+    let pairs: Vec<String> = rep.mapping.iter().map(|(s, j)| format!("{s}={}", printable(j))).collect();
     eprintln!("mapping: {}", pairs.join(" "));
     eprintln!(
         "{} keyframes at frames {:?}; worst joint deviation from the capture {:.2} degrees",
