@@ -1,23 +1,16 @@
 //! `salto check`: whether a motion obeys Newton's laws in flight and whether a human could do it.
 
 use salto::check::{check_motion, PhysicsCheck};
-use salto::optimize::run::optimize_move;
 use salto::text::printable;
 
-use crate::common::{fail, print_json, print_progress, setup, usage, Failure, IterArg, ParamsArg, MOVE_HELP};
+use crate::common::{fail, print_json, setup, Failure, MotionArg, ParamsArg, MOVE_HELP};
 
 #[derive(clap::Args)]
 pub struct Args {
     #[arg(value_name = "MOVE", help = MOVE_HELP)]
     move_name: String,
-    /// Check the motion optimised under this model instead of the keyframe interpolation (paper or classic)
-    #[arg(long, value_name = "MODEL", value_parser = salto::api::MODEL_NAMES)]
-    model: Option<String>,
-    /// Check the optimised motion (under --model, the paper's by default)
-    #[arg(long)]
-    optimized: bool,
     #[command(flatten)]
-    iterations: IterArg,
+    motion: MotionArg,
     #[command(flatten)]
     params: ParamsArg,
     /// Print JSON instead of text
@@ -27,11 +20,8 @@ pub struct Args {
 
 pub fn run(a: &Args) -> Result<(), Failure> {
     let params = a.params.load()?;
-    let (m, body, mut motion) = setup(&params, &a.move_name)?;
-    if a.optimized || a.model.is_some() {
-        let choice = salto::api::model_choice(a.model.as_deref(), None).or_else(|e| usage(format!("--model: {e}")))?;
-        motion = optimize_move(&m, &body, choice, &a.iterations.options(), &mut print_progress).or_else(fail)?.after;
-    }
+    let (m, body, motion) = setup(&params, &a.move_name)?;
+    let motion = a.motion.motion(&m, &body, motion)?;
     let r = check_motion(&body, &m, &motion).or_else(fail)?;
     if a.json {
         print_json(&r);

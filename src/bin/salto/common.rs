@@ -8,7 +8,7 @@ use std::time::Instant;
 use salto::limits::{MAX_ITERATIONS, MAX_MOVE_FILE_BYTES, MAX_PARAMS_FILE_BYTES, SOLVE_TIME_BUDGET};
 use salto::model::{Body, ParameterSet};
 use salto::motion::{library_move, Motion, Move};
-use salto::optimize::run::DEFAULT_MAX_ITERATIONS;
+use salto::optimize::run::{optimize_move, DEFAULT_MAX_ITERATIONS};
 use salto::optimize::sqp::{Options, Progress};
 use salto::optimize::MotionState;
 use serde::Serialize;
@@ -38,6 +38,32 @@ pub struct ParamsArg {
 impl ParamsArg {
     pub fn load(&self) -> Result<ParameterSet, Failure> {
         self.params.as_deref().map_or_else(|| Ok(ParameterSet::default()), read_params)
+    }
+}
+
+/// `--optimized` and `--model MODEL`, for the commands that take a motion: the keyframe interpolation, or the
+/// motion a model makes of it.
+#[derive(clap::Args)]
+pub struct MotionArg {
+    /// The optimised motion (under --model, the paper's by default) instead of the keyframe interpolation
+    #[arg(long)]
+    optimized: bool,
+    /// The motion optimised under this model (paper, classic or physical)
+    #[arg(long, value_name = "MODEL", value_parser = salto::api::MODEL_NAMES)]
+    model: Option<String>,
+    #[command(flatten)]
+    iterations: IterArg,
+}
+
+impl MotionArg {
+    /// The motion asked for of move `m` on `body`, from its keyframe interpolation `motion` (progress on stderr).
+    pub fn motion(&self, m: &Move, body: &Body, motion: Motion<f64>) -> Result<Motion<f64>, Failure> {
+        if !self.optimized && self.model.is_none() {
+            return Ok(motion);
+        }
+        let choice =
+            salto::api::model_choice(self.model.as_deref(), None).or_else(|e| usage(format!("--model: {e}")))?;
+        Ok(optimize_move(m, body, choice, &self.iterations.options(), &mut print_progress).or_else(fail)?.after)
     }
 }
 
