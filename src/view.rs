@@ -10,6 +10,7 @@ use crate::dynamics::{forward_pass, rnea, Gravity, Kinematics, MotionSample, Wor
 use crate::math::Quat;
 use crate::model::{Body, NSEG, PARENT};
 use crate::motion::angles::{joint_angles, root_angles};
+use crate::motion::contact::{surfaces, PLATFORM_TOP};
 use crate::motion::Motion;
 
 pub use salto_layout::{POSE_FLOATS, SHAPE_FLOATS};
@@ -40,6 +41,17 @@ pub struct ViewData {
     pub keyframe_times: Vec<f64>,
     /// keyframes x segments x [`POSE_FLOATS`].
     pub keyframe_poses: Vec<f32>,
+    /// The surroundings to draw: "dive" where the take-off leaves the platform, else "trampoline".
+    pub scene: &'static str,
+}
+
+/// The surroundings of a flight whose centre of mass takes off at `height` (m), by the contact's rule.
+fn scene(height: f64) -> &'static str {
+    if surfaces(height).0.level == PLATFORM_TOP {
+        "dive"
+    } else {
+        "trampoline"
+    }
 }
 
 fn shapes(body: &Body) -> Vec<f32> {
@@ -132,6 +144,7 @@ pub fn view_data(body: &Body, motion: &Motion<f64>, samples: usize) -> ViewData 
         shapes: shapes(body),
         keyframe_times: motion.times.clone(),
         keyframe_poses,
+        scene: scene(motion.com_path.s0.y),
     }
 }
 
@@ -180,5 +193,6 @@ pub fn capture_view(body: &Body, c: &Capture, keyframes: &[usize], max_frames: u
         shapes: shapes(body),
         keyframe_times: shown.iter().map(|&f| time(f)).collect(),
         keyframe_poses,
+        scene: scene(c.com[first].y),
     }
 }

@@ -157,3 +157,13 @@ fn the_joint_angles_pass_through_the_keyframes_in_the_move_files_terms() {
         assert_eq!(root, &r.view.root_angles[sample * 3..][..3], "the root's entry is its root angles");
     }
 }
+
+#[test]
+fn the_view_names_the_surroundings_the_contact_check_uses() {
+    // The dive leaves the platform (its take-off 6 m up); the trampoline moves leave the bed.
+    for (id, scene, surface) in [("dive5m", "dive", "platform"), ("M1", "trampoline", "bed")] {
+        let r = evaluate_request(&format!(r#"{{"move": "{id}", "samples": 3}}"#)).unwrap();
+        assert_eq!(r.view.scene, scene, "{id}");
+        assert_eq!(r.check.contact.takeoff_surface, surface, "{id}");
+    }
+}

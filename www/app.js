@@ -76,12 +76,7 @@ async function evaluate({ keepView = false, motions = null } = {}) {
     page.playback.seek(0);
     page.view3d?.frame(before.view);
   }
-  page.view3d?.setScene(sceneOf(store.get("spec")));
-}
-
-function sceneOf(spec) {
-  // A take-off far above the bed is a platform dive.
-  return spec.takeoff.com_position[1] >= 3 ? "dive" : "trampoline";
+  page.view3d?.setScene(before.view.scene);
 }
 
 // What loading a doc asks of the worker, all at once so that the worker works through the queue while the page is
@@ -712,7 +707,7 @@ async function main() {
       $("backend").textContent = v.backend;
       if (store.get("before")) {
         v.frame(store.get("before").view);
-        v.setScene(sceneOf(store.get("spec")));
+        v.setScene(store.get("before").view.scene);
       }
     },
     (e) => {

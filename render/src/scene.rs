@@ -5,6 +5,7 @@ use glam::{Quat, Vec3};
 
 /// Floats per instance: position (3), rotation `[w, x, y, z]` (4), scale (3), colour RGBA (4).
 pub const INSTANCE_FLOATS: usize = 14;
+use salto_layout::seg::*;
 pub use salto_layout::{POSE_FLOATS, SHAPE_FLOATS};
 use salto_layout::{POSE_ORIGIN as O, POSE_ROTATION as R, SHAPE_AXES as A};
 
@@ -13,8 +14,8 @@ use salto_layout::{POSE_ORIGIN as O, POSE_ROTATION as R, SHAPE_AXES as A};
 const BED_HALF: [f32; 2] = [1.07, 2.14];
 const BED_HEIGHT: f32 = 1.155;
 const FRAME_PAD: f32 = 0.38;
-/// 5 m platform: its top at y = 5 behind the take-off point (the dive travels towards -z), water at y = 0.
-const PLATFORM_TOP: f32 = 5.0;
+/// 5 m platform: its top behind the take-off point (the dive travels towards -z), the water below at the bed's level.
+const PLATFORM_TOP: f32 = salto_layout::PLATFORM_TOP as f32;
 const COM_DOT_RADIUS: f32 = 0.022;
 
 const GHOST_COLOUR: [f32; 4] = [0.92, 0.94, 1.0, 0.16];
@@ -33,21 +34,18 @@ const SHADOW_RADIUS: f32 = 0.32;
 /// Per metre of height the shadow grows by this much (m) and fades as 1 / (1 + FADE h).
 const SHADOW_GROWTH: f32 = 0.06;
 const SHADOW_FADE: f32 = 0.25;
-/// Height of the surface a shadow falls on (m): the bed and the water below the platform are both at y = 0.
-const SURFACE: f32 = 0.0;
-/// The limbs drawn tapered in the figure view: thighs, shanks, upper arms, forearms (the core's tree order).
-const LIMBS: [usize; 8] = [2, 3, 5, 6, 10, 11, 12, 13];
+/// Height of the surface a shadow falls on (m): the bed and the water below the platform lie at one level.
+const SURFACE: f32 = salto_layout::BED_LEVEL as f32;
+/// The limbs drawn tapered in the figure view: thighs, shanks, upper arms, forearms.
+const LIMBS: [usize; 8] = [THIGH_L, SHANK_L, THIGH_R, SHANK_R, UPPER_ARM_L, FOREARM_L, UPPER_ARM_R, FOREARM_R];
 /// A tapered limb: two ellipsoids along its solid's long axis, each this share of the solid's length, centred this
 /// share of the semi-axis towards the joint and away from it, the proximal one wider and the distal one narrower.
 const TAPER_LENGTH: f32 = 0.62;
 const TAPER_OFFSET: f32 = 0.4;
 const TAPER_WIDTH: [f32; 2] = [1.15, 0.8];
-/// Segments by the core's tree order (`SEGMENT_NAMES`).
-const THORAX: usize = 8;
 /// The trunk's segments whose front carries the chest panel: abdomen and thorax.
-const TRUNK_FRONT: [usize; 2] = [0, THORAX];
-const HEAD: usize = 9;
-const FEET: [usize; 2] = [4, 7];
+const TRUNK_FRONT: [usize; 2] = [ABDOMEN, THORAX];
+const FEET: [usize; 2] = [FOOT_L, FOOT_R];
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Environment {

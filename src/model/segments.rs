@@ -11,22 +11,7 @@ pub const NSEG: usize = 14;
 pub const ROOT: usize = 0;
 
 /// Segment indices in tree order: every parent comes before its children.
-pub mod seg {
-    pub const ABDOMEN: usize = 0;
-    pub const PELVIS: usize = 1;
-    pub const THIGH_L: usize = 2;
-    pub const SHANK_L: usize = 3;
-    pub const FOOT_L: usize = 4;
-    pub const THIGH_R: usize = 5;
-    pub const SHANK_R: usize = 6;
-    pub const FOOT_R: usize = 7;
-    pub const THORAX: usize = 8;
-    pub const HEAD: usize = 9;
-    pub const UPPER_ARM_L: usize = 10;
-    pub const FOREARM_L: usize = 11;
-    pub const UPPER_ARM_R: usize = 12;
-    pub const FOREARM_R: usize = 13;
-}
+pub use salto_layout::seg;
 
 /// Segment names as they appear in parameter files, exports and the command line.
 pub const SEGMENT_NAMES: [&str; NSEG] = [

@@ -1,16 +1,15 @@
 //! The surfaces a flight leaves and reaches, and the body's lowest point above them: a trampoline take-off leaves
 //! the bed and lands on it; a take-off from high up leaves the 5 m platform and enters the water. The renderer
-//! draws the same surfaces (render/src/scene.rs).
+//! draws the same surfaces (render/src/scene.rs), at the heights of `salto_layout`.
 
 use crate::dynamics::Kinematics;
 use crate::model::{Body, NSEG};
 
-/// Height of the bed, and of the water's surface (m).
-pub const BED_LEVEL: f64 = 0.0;
+/// Height of the bed, and of the water's surface (m), and of the platform's top: the renderer draws the same.
+pub use salto_layout::{BED_LEVEL, PLATFORM_TOP};
 /// A take-off whose centre of mass is at least this high (m) leaves from the platform (top at [`PLATFORM_TOP`]),
 /// not the bed, and enters water at height 0.
 pub const PLATFORM_TAKEOFF_HEIGHT: f64 = 3.0;
-pub const PLATFORM_TOP: f64 = 5.0;
 
 /// A surface by name and height (m).
 #[derive(Clone, Copy, Debug, PartialEq)]
