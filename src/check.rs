@@ -54,6 +54,8 @@ pub struct PhysicsCheck {
     pub contact: Contact,
     /// One entry per joint, the root excluded: the joints' share of the load where the hands hold the shins.
     pub joint_moments: Vec<JointMoment>,
+    /// The entry of `joint_moments` nearest its strength (the first of equals).
+    pub hardest_joint: JointMoment,
     /// Each hand's hold on its shin: left, right.
     pub grips: Vec<GripHold>,
     /// One entry per joint and axis.
@@ -82,12 +84,12 @@ pub struct CheckSummary {
     pub reasons: Vec<String>,
 }
 
-impl PhysicsCheck {
-    /// The joint nearest its strength.
-    pub fn hardest_joint(&self) -> Option<&JointMoment> {
-        self.joint_moments.iter().max_by(|a, b| a.ratio.total_cmp(&b.ratio))
-    }
+/// The joint nearest its strength: the first of equals, as a reader scanning the list would pick it.
+fn hardest(moments: &[JointMoment]) -> Option<&JointMoment> {
+    moments.iter().reduce(|a, b| if b.ratio > a.ratio { b } else { a })
+}
 
+impl PhysicsCheck {
     pub fn summary(&self) -> CheckSummary {
         let interior = &self.keyframes[1..self.keyframes.len().saturating_sub(1).max(1)];
         let worst = interior.iter().max_by(|a, b| a.root_degrees.total_cmp(&b.root_degrees));
@@ -97,7 +99,7 @@ impl PhysicsCheck {
             skill_kept: self.verdict.skill_kept,
             residual_over_weight: self.residual.wrench_rms_over_weight,
             momentum_change_percent: self.angular_momentum.change_percent,
-            hardest_joint: self.hardest_joint().cloned(),
+            hardest_joint: Some(self.hardest_joint.clone()),
             landing_degrees: self.keyframes.last().map_or(0.0, |k| k.root_degrees),
             worst_keyframe: worst.map(|k| k.keyframe),
             worst_keyframe_degrees: worst.map_or(0.0, |k| k.root_degrees),
@@ -485,6 +487,7 @@ pub fn check_motion(body: &Body, m: &Move, motion: &Motion<f64>) -> Result<Physi
         residual,
         angular_momentum,
         contact,
+        hardest_joint: hardest(&moments).expect("a body has joints").clone(),
         joint_moments: moments,
         grips: holds.to_vec(),
         joint_ranges: ranges,
@@ -672,6 +675,23 @@ fn verdict(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_hardest_joint_is_the_first_nearest_its_strength() {
+        let joint = |joint, ratio| JointMoment {
+            joint,
+            peak: 0.0,
+            axis: AXES[0],
+            direction: "",
+            moment: 0.0,
+            limit: 1.0,
+            ratio,
+            time: 0.0,
+        };
+        let moments = [joint("lumbar", 0.2), joint("neck", 0.7), joint("hip_l", 0.7), joint("knee_l", 0.1)];
+        assert_eq!(hardest(&moments).unwrap().joint, "neck");
+        assert!(hardest(&[]).is_none());
+    }
 
     #[test]
     fn a_hand_pulling_past_its_grip_makes_a_motion_not_humanly_possible() {

@@ -134,7 +134,7 @@ export function findingText(f) {
 function humanText(check) {
   const v = check.verdict;
   const parts = [t(v.humanly_possible ? "human_yes" : "human_no")];
-  const hardest = (check.joint_moments ?? []).reduce((a, j) => (!a || j.ratio > a.ratio ? j : a), null);
+  const hardest = check.hardest_joint;
   if (v.humanly_possible && hardest) {
     parts.push(
       fill(t("hardest_joint"), {

@@ -110,6 +110,7 @@ test("a humanly possible verdict names the hardest joint and the hands' hold on 
       { joint: "lumbar", direction: "flexion", moment: 96.2, ratio: 0.64 },
       { joint: "neck", direction: "flexion", moment: 25.6, ratio: 0.641 },
     ],
+    hardest_joint: { joint: "neck", direction: "flexion", moment: 25.6, ratio: 0.641 },
     grips: [
       { hand: "left", held_seconds: 0.24, peak_force: 114.2 },
       { hand: "right", held_seconds: 0.22, peak_force: 148.6 },

@@ -62,17 +62,16 @@ fn print_text(name: &str, r: &PhysicsCheck) {
         "  lowest point          {:+.3} m from the {} at take-off, {:+.3} m from the {} at landing",
         c.takeoff_clearance, c.takeoff_surface, c.landing_clearance, c.landing_surface
     );
-    if let Some(j) = r.hardest_joint() {
-        println!(
-            "  hardest joint         {} {} {:.0} N m of {:.0} N m ({:.2} of its strength) at {:.2} s",
-            j.joint,
-            j.direction,
-            j.moment.abs(),
-            j.limit,
-            j.ratio,
-            j.time
-        );
-    }
+    let j = &r.hardest_joint;
+    println!(
+        "  hardest joint         {} {} {:.0} N m of {:.0} N m ({:.2} of its strength) at {:.2} s",
+        j.joint,
+        j.direction,
+        j.moment.abs(),
+        j.limit,
+        j.ratio,
+        j.time
+    );
     for g in r.grips.iter().filter(|g| g.held_seconds > 0.0) {
         println!(
             "  grip                  {} hand on its shin for {:.2} s, up to {:.0} N of {:.0} N ({:.2}) at {:.2} s",
