@@ -11,7 +11,7 @@ use serde::Serialize;
 use crate::dynamics::{centre_of_mass, centroidal_momentum, rnea, Workspace};
 use crate::finite::ensure_finite;
 use crate::math::{rotation_angle_between, Vec3};
-use crate::model::capacity::{grip_limit, joint_capacity, AXES, STRENGTH_REFERENCE_MASS};
+use crate::model::capacity::{grip_limit, joint_capacity, mass_scale, AXES};
 use crate::model::{Body, JOINT_NAMES, NSEG};
 use crate::motion::angles::{joint_angles, range_reading, root_angles};
 use crate::motion::contact::{lowest_point, surfaces};
@@ -330,7 +330,7 @@ pub fn check_motion(body: &Body, m: &Move, motion: &Motion<f64>) -> Result<Physi
     let weight = body.total_mass * body.gravity.norm();
     let (t0, t1) = (motion.times[0], motion.flight_time());
     let duration = t1 - t0;
-    let mass_scale = body.total_mass / STRENGTH_REFERENCE_MASS;
+    let mass_scale = mass_scale(body.total_mass);
     let (takeoff_surface, landing_surface) = surfaces(m.takeoff_position().y);
     let mut ws = Workspace::default();
 

@@ -11,6 +11,11 @@ pub const AXES: [&str; 3] = ["flexion", "abduction", "rotation"];
 /// Body mass (kg) the strength table is stated for.
 pub const STRENGTH_REFERENCE_MASS: f64 = 70.0;
 
+/// How many times stronger than the table a body of `body_mass` (kg) is: strength scales in proportion to mass.
+pub fn mass_scale(body_mass: f64) -> f64 {
+    body_mass / STRENGTH_REFERENCE_MASS
+}
+
 /// The largest force (N, at the reference mass) a hand holding a shin in a tuck exerts on it, in any direction:
 /// four fifths of the median peak grip of adult men, 51 kg (Dodds et al., PLoS ONE 9:e113637, 2014), since a hand
 /// round a shin pulls with its fingers hooked rather than squeezing a dynamometer.

@@ -26,7 +26,7 @@ use crate::dynamics::{
 };
 use crate::limits::FLIGHT_TIME_RANGE;
 use crate::math::Vec3;
-use crate::model::capacity::{joint_capacity, STRENGTH_REFERENCE_MASS};
+use crate::model::capacity::{joint_capacity, mass_scale};
 use crate::model::{Body, NSEG};
 use crate::motion::angles::{joint_angles, range_reading};
 use crate::motion::arm_action::ArmAction;
@@ -235,7 +235,7 @@ fn strength_excess(
     flight: &Flight,
     count: usize,
 ) -> Vec<f64> {
-    let mass_scale = body.total_mass / STRENGTH_REFERENCE_MASS;
+    let mass_scale = mass_scale(body.total_mass);
     let mut ws = Workspace::default();
     let mut out = Vec::new();
     for k in strength_samples(flight.times.len(), count) {
