@@ -324,7 +324,8 @@ test("the body table's values: numbers as numbers, anything else named for the w
     length: 0.41,
   });
   assert.equal(params.segments[0].mass, 10, "the set in use is not changed");
-  assert.doesNotThrow(() => JSON.stringify(p));
+  // The worker reads the set as JSON: every value must survive it (NaN or Infinity would arrive as null).
+  assert.deepEqual(JSON.parse(JSON.stringify(p)), p);
 });
 
 test("peak and landing heights follow the ballistic formulas", () => {
