@@ -10,12 +10,12 @@ use serde::Serialize;
 
 use crate::dynamics::{centre_of_mass, centroidal_momentum, rnea, Workspace};
 use crate::finite::ensure_finite;
-use crate::math::{rotation_angle_between, Vec3};
+use crate::math::{rotation_angle_between, Quat, Vec3};
 use crate::model::capacity::{grip_limit, joint_capacity, mass_scale, AXES};
 use crate::model::{Body, JOINT_NAMES, NSEG};
 use crate::motion::angles::{joint_angles, range_reading, root_angles};
 use crate::motion::contact::{lowest_point, surfaces};
-use crate::motion::grip::joint_loads;
+use crate::motion::grip::{joint_loads, JointLoads};
 use crate::motion::{Motion, Move};
 use crate::objective::evaluate;
 
@@ -317,162 +317,206 @@ impl Finding {
     }
 }
 
-/// Running extremes of one joint axis's angle, and at how many samples it was read.
-#[derive(Clone, Copy)]
-struct Extremes {
-    least: f64,
-    greatest: f64,
-    read: usize,
+/// One instant of the flight, as every pass of the check reads it: one forward and inverse dynamics pass each.
+struct Instant {
+    t: f64,
+    /// Each joint's rotation (the root's: its orientation).
+    rotations: [Quat<f64>; NSEG],
+    /// The root's residual wrench, its moment taken about the centre of mass.
+    force: Vec3<f64>,
+    moment: Vec3<f64>,
+    /// The 6-D wrench's norm at the root's origin (the objective's measure).
+    wrench: f64,
+    /// The angular momentum about the centre of mass (world).
+    momentum: Vec3<f64>,
+    /// The height of the body's lowest point (m).
+    lowest: f64,
+    /// The joints' moments and the hands' grips where they hold the shins.
+    loads: JointLoads,
 }
 
-/// Checks `motion` (the motion of move `m` on `body`).
-pub fn check_motion(body: &Body, m: &Move, motion: &Motion<f64>) -> Result<PhysicsCheck, String> {
-    let weight = body.total_mass * body.gravity.norm();
+/// The motion at [`CHECK_SAMPLES`] evenly spaced instants from take-off to landing.
+fn instants(body: &Body, motion: &Motion<f64>, mass_scale: f64) -> Vec<Instant> {
     let (t0, t1) = (motion.times[0], motion.flight_time());
-    let duration = t1 - t0;
-    let mass_scale = mass_scale(body.total_mass);
-    let (takeoff_surface, landing_surface) = surfaces(m.takeoff_position().y);
     let mut ws = Workspace::default();
-
-    let mut h0 = Vec3::zeros();
-    let mut h_last = Vec3::zeros();
-    let mut drift: f64 = 0.0;
-    let (mut force_sq, mut moment_sq, mut force_peak, mut moment_peak) = (0.0, 0.0, 0.0_f64, 0.0_f64);
-    let (mut wrench_peak, mut peak_time) = (-1.0, t0);
-    let mut clearance = [0.0; 2];
-    let mut moments: Vec<JointMoment> = (1..NSEG)
-        .map(|j| JointMoment {
-            joint: JOINT_NAMES[j],
-            peak: 0.0,
-            axis: AXES[0],
-            direction: "",
-            moment: 0.0,
-            limit: 0.0,
-            ratio: -1.0,
-            time: t0,
+    (0..CHECK_SAMPLES)
+        .map(|n| {
+            let t = t0 + (t1 - t0) * n as f64 / (CHECK_SAMPLES - 1) as f64;
+            let s = motion.sample(body, t, &mut ws);
+            let w = rnea(body, &s, &mut ws);
+            let [c, _, _] = centre_of_mass(body, &ws.kin);
+            Instant {
+                t,
+                rotations: s.joints.map(|j| j.q),
+                force: w.force,
+                // The root wrench's moment about the centre of mass instead of the root's origin.
+                moment: w.moment + (s.root_position - c).cross(&w.force),
+                wrench: w.norm_squared().sqrt(),
+                momentum: centroidal_momentum(body, &ws.kin, &c).angular,
+                lowest: lowest_point(body, &ws.kin),
+                loads: joint_loads(body, &ws, mass_scale),
+            }
         })
-        .collect();
-    let mut holds = ["left", "right"].map(|hand| GripHold {
-        hand,
-        held_seconds: 0.0,
-        peak_force: 0.0,
-        limit: grip_limit(mass_scale),
-        ratio: 0.0,
-        time: t0,
-    });
-    let mut angles = [[0.0; 3]; NSEG];
-    let mut extremes = [[Extremes { least: f64::INFINITY, greatest: f64::NEG_INFINITY, read: 0 }; 3]; NSEG];
-    for n in 0..CHECK_SAMPLES {
-        let t = t0 + duration * n as f64 / (CHECK_SAMPLES - 1) as f64;
-        let s = motion.sample(body, t, &mut ws);
-        let w = rnea(body, &s, &mut ws);
-        let [c, _, _] = centre_of_mass(body, &ws.kin);
-        let h = centroidal_momentum(body, &ws.kin, &c).angular;
-        if n == 0 {
-            h0 = h;
-        }
-        h_last = h;
-        drift = drift.max((h - h0).norm());
-        // The root wrench's moment about the centre of mass instead of the root's origin.
-        let moment_c = w.moment + (s.root_position - c).cross(&w.force);
-        let (f, mc) = (w.force.norm(), moment_c.norm());
-        force_sq += f * f;
-        moment_sq += mc * mc;
-        force_peak = force_peak.max(f);
-        moment_peak = moment_peak.max(mc);
-        let wrench = w.norm_squared().sqrt();
-        if wrench > wrench_peak {
-            (wrench_peak, peak_time) = (wrench, t);
-        }
-        if n == 0 {
-            clearance[0] = lowest_point(body, &ws.kin) - takeoff_surface.level;
-        }
-        if n == CHECK_SAMPLES - 1 {
-            clearance[1] = lowest_point(body, &ws.kin) - landing_surface.level;
-        }
-        let loads = joint_loads(body, &ws, mass_scale);
-        for (hold, force) in holds.iter_mut().zip(&loads.grips) {
-            let f = force.norm();
-            if f > 0.0 {
-                hold.held_seconds += duration / (CHECK_SAMPLES - 1) as f64;
-            }
-            if f > hold.peak_force {
-                (hold.peak_force, hold.ratio, hold.time) = (f, f / hold.limit, t);
-            }
-        }
-        for j in 1..NSEG {
-            let cap = joint_capacity(j).expect("every joint has an envelope");
-            // Components about the flexion (x), abduction (z) and rotation (y) axes, signed as the angles.
-            let along = loads.moments[j];
-            let entry = &mut moments[j - 1];
-            entry.peak = entry.peak.max(Vec3::from(along).norm());
-            for a in 0..3 {
-                let side = usize::from(along[a] > 0.0);
-                let (limit, ratio) = (cap.limit(a, along[a], mass_scale), cap.share(a, along[a], mass_scale));
-                if ratio > entry.ratio {
-                    entry.axis = AXES[a];
-                    entry.direction = direction_word(j, a, side);
-                    (entry.moment, entry.limit, entry.ratio, entry.time) = (along[a], limit, ratio, t);
-                }
-            }
-            angles[j] = joint_angles(j, &s.joints[j].q, angles[j]);
-            for (e, x) in extremes[j].iter_mut().zip(range_reading(angles[j], cap)) {
-                if let Some(x) = x {
-                    (e.least, e.greatest, e.read) = (e.least.min(x), e.greatest.max(x), e.read + 1);
-                }
-            }
-        }
-    }
-    let scale = h0.norm().max(MOMENTUM_FLOOR);
+        .collect()
+}
+
+/// The root's residual wrench over the flight: its RMS by the objective's quadrature, the samples' RMS and peaks.
+fn residual(body: &Body, motion: &Motion<f64>, at: &[Instant], weight: f64) -> Residual {
+    let duration = motion.flight_time() - motion.times[0];
     let wrench_rms = (evaluate(body, motion).objective / duration).sqrt();
-    let residual = Residual {
+    let rms = |x: &dyn Fn(&Instant) -> f64| (at.iter().map(|i| x(i).powi(2)).sum::<f64>() / at.len() as f64).sqrt();
+    let peak = |x: &dyn Fn(&Instant) -> f64| at.iter().map(x).fold(0.0, f64::max);
+    let worst = at.iter().reduce(|a, b| if b.wrench > a.wrench { b } else { a });
+    Residual {
         wrench_rms,
         wrench_rms_over_weight: wrench_rms / weight,
-        force_rms: (force_sq / CHECK_SAMPLES as f64).sqrt(),
-        force_peak,
-        moment_rms: (moment_sq / CHECK_SAMPLES as f64).sqrt(),
-        moment_peak,
-        peak_time,
-    };
-    let angular_momentum = AngularMomentum {
+        force_rms: rms(&|i| i.force.norm()),
+        force_peak: peak(&|i| i.force.norm()),
+        moment_rms: rms(&|i| i.moment.norm()),
+        moment_peak: peak(&|i| i.moment.norm()),
+        peak_time: worst.map_or(motion.times[0], |i| i.t),
+    }
+}
+
+/// The angular momentum's change from take-off to landing and its largest drift.
+fn angular_momentum(at: &[Instant]) -> AngularMomentum {
+    let (h0, h1) = (at[0].momentum, at[at.len() - 1].momentum);
+    let drift = at.iter().map(|i| (i.momentum - h0).norm()).fold(0.0, f64::max);
+    let scale = h0.norm().max(MOMENTUM_FLOOR);
+    AngularMomentum {
         takeoff: h0.into(),
-        landing: h_last.into(),
-        change_percent: 100.0 * (h_last - h0).norm() / scale,
+        landing: h1.into(),
+        change_percent: 100.0 * (h1 - h0).norm() / scale,
         max_drift_percent: 100.0 * drift / scale,
-    };
-    let contact = Contact {
-        takeoff_surface: takeoff_surface.name,
-        landing_surface: landing_surface.name,
-        takeoff_clearance: clearance[0],
-        landing_clearance: clearance[1],
-    };
-    let mut ranges = Vec::with_capacity(3 * (NSEG - 1));
+    }
+}
+
+/// The body's lowest point against the surface it leaves and the one it reaches.
+fn contact(m: &Move, at: &[Instant]) -> Contact {
+    let (takeoff, landing) = surfaces(m.takeoff_position().y);
+    Contact {
+        takeoff_surface: takeoff.name,
+        landing_surface: landing.name,
+        takeoff_clearance: at[0].lowest - takeoff.level,
+        landing_clearance: at[at.len() - 1].lowest - landing.level,
+    }
+}
+
+/// Each joint's largest moment and its axis and direction nearest the strength for a body of `mass_scale`.
+fn joint_moments(at: &[Instant], mass_scale: f64) -> Vec<JointMoment> {
+    (1..NSEG)
+        .map(|j| {
+            let cap = joint_capacity(j).expect("every joint has an envelope");
+            let mut entry = JointMoment {
+                joint: JOINT_NAMES[j],
+                peak: 0.0,
+                axis: AXES[0],
+                direction: "",
+                moment: 0.0,
+                limit: 0.0,
+                ratio: -1.0,
+                time: at[0].t,
+            };
+            for i in at {
+                // Components about the flexion (x), abduction (z) and rotation (y) axes, signed as the angles.
+                let along = i.loads.moments[j];
+                entry.peak = entry.peak.max(Vec3::from(along).norm());
+                for a in 0..3 {
+                    let ratio = cap.share(a, along[a], mass_scale);
+                    if ratio > entry.ratio {
+                        entry.axis = AXES[a];
+                        entry.direction = direction_word(j, a, usize::from(along[a] > 0.0));
+                        (entry.moment, entry.limit, entry.ratio) =
+                            (along[a], cap.limit(a, along[a], mass_scale), ratio);
+                        entry.time = i.t;
+                    }
+                }
+            }
+            entry
+        })
+        .collect()
+}
+
+/// Each hand's hold on its shin over a flight of `duration` (s): how long it pulls, and its strongest pull against
+/// the grip of `mass_scale`.
+fn grips(at: &[Instant], duration: f64, mass_scale: f64) -> Vec<GripHold> {
+    let step = duration / (at.len() - 1) as f64;
+    ["left", "right"]
+        .into_iter()
+        .enumerate()
+        .map(|(k, hand)| {
+            let limit = grip_limit(mass_scale);
+            let mut hold = GripHold { hand, held_seconds: 0.0, peak_force: 0.0, limit, ratio: 0.0, time: at[0].t };
+            for i in at {
+                let f = i.loads.grips[k].norm();
+                if f > 0.0 {
+                    hold.held_seconds += step;
+                }
+                if f > hold.peak_force {
+                    (hold.peak_force, hold.ratio, hold.time) = (f, f / limit, i.t);
+                }
+            }
+            hold
+        })
+        .collect()
+}
+
+/// Each joint axis's angles over the flight against its range, read where they are defined ([`range_reading`]).
+fn joint_ranges(at: &[Instant]) -> Vec<JointRange> {
+    let mut out = Vec::with_capacity(3 * (NSEG - 1));
     for j in 1..NSEG {
         let cap = joint_capacity(j).expect("every joint has an envelope");
-        for a in 0..3 {
-            let [lo, hi] = cap.range[a];
-            let e = extremes[j][a];
+        let mut near = [0.0; 3];
+        let mut read: [Vec<f64>; 3] = Default::default();
+        for i in at {
+            near = joint_angles(j, &i.rotations[j], near);
+            for (values, x) in read.iter_mut().zip(range_reading(near, cap)) {
+                values.extend(x);
+            }
+        }
+        for (a, values) in read.iter().enumerate() {
             // An angle never read (flexion or rotation at a gimbal lock all flight) reports 0, inside every range.
-            let (least, greatest) = if e.read == 0 { (0.0, 0.0) } else { (e.least, e.greatest) };
-            ranges.push(JointRange {
+            let least = values.iter().copied().reduce(f64::min).unwrap_or(0.0);
+            let greatest = values.iter().copied().reduce(f64::max).unwrap_or(0.0);
+            out.push(JointRange {
                 joint: JOINT_NAMES[j],
                 axis: AXES[a],
                 least,
                 greatest,
-                range: [lo, hi],
+                range: cap.range[a],
                 excess: cap.excess(a, least, greatest),
-                samples_read: e.read,
+                samples_read: values.len(),
             });
         }
     }
+    out
+}
+
+/// The centre of mass's take-off against the fastest a human gives.
+fn takeoff_speed(body: &Body, motion: &Motion<f64>) -> TakeoffSpeed {
     let v0 = motion.com_path.v0;
-    let g = body.gravity.norm();
-    let takeoff = TakeoffSpeed {
+    TakeoffSpeed {
         speed: v0.norm(),
         vertical_speed: v0.y,
-        rise: v0.y.max(0.0).powi(2) / (2.0 * g),
+        rise: v0.y.max(0.0).powi(2) / (2.0 * body.gravity.norm()),
         limit: MAX_HUMAN_TAKEOFF_SPEED,
-    };
+    }
+}
+
+/// Checks `motion` (the motion of move `m` on `body`): short passes over the same sampled instants, then the
+/// verdict on what they found.
+pub fn check_motion(body: &Body, m: &Move, motion: &Motion<f64>) -> Result<PhysicsCheck, String> {
+    let weight = body.total_mass * body.gravity.norm();
+    let mass_scale = mass_scale(body.total_mass);
+    let at = instants(body, motion, mass_scale);
+    let residual = residual(body, motion, &at, weight);
+    let angular_momentum = angular_momentum(&at);
+    let contact = contact(m, &at);
+    let moments = joint_moments(&at, mass_scale);
+    let duration = motion.flight_time() - motion.times[0];
+    let holds = grips(&at, duration, mass_scale);
+    let ranges = joint_ranges(&at);
+    let takeoff = takeoff_speed(body, motion);
     let followed = followed_root_angles(m, motion);
     let keyframes = keyframe_errors(m, motion, &followed);
     let turns = turns(m, &followed);
@@ -489,7 +533,7 @@ pub fn check_motion(body: &Body, m: &Move, motion: &Motion<f64>) -> Result<Physi
         contact,
         hardest_joint: hardest(&moments).expect("a body has joints").clone(),
         joint_moments: moments,
-        grips: holds.to_vec(),
+        grips: holds,
         joint_ranges: ranges,
         keyframes,
         turns,
