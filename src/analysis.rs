@@ -4,7 +4,9 @@
 use serde::Serialize;
 
 use crate::dynamics::{rnea, Workspace};
+use crate::model::capacity::mass_scale;
 use crate::model::{joint_index, segment_index, Body, JOINT_NAMES, SEGMENT_NAMES};
+use crate::motion::grip::{joint_loads, shared_wrenches};
 use crate::motion::Motion;
 
 /// A segment by its name or by the name of the joint that moves it (e.g. "thigh_r" or "hip_r"), not the root.
@@ -18,7 +20,8 @@ pub fn joint_by_name(name: &str) -> Result<usize, String> {
     })
 }
 
-/// |force| (N) and |moment| (N m) transmitted to segment `joint` from its parent at `samples` evenly spaced times.
+/// |force| (N) and |moment| (N m) transmitted to segment `joint` from its parent at `samples` evenly spaced times,
+/// the hands' grip shared where they hold the shins (as the physics check judges the joints).
 pub fn joint_load(body: &Body, motion: &Motion<f64>, joint: usize, samples: usize) -> Vec<(f64, f64, f64)> {
     let mut ws = Workspace::default();
     let (t0, t1) = (motion.times[0], motion.flight_time());
@@ -27,7 +30,7 @@ pub fn joint_load(body: &Body, motion: &Motion<f64>, joint: usize, samples: usiz
             let t = t0 + (t1 - t0) * k as f64 / (samples - 1) as f64;
             let s = motion.sample(body, t, &mut ws);
             rnea(body, &s, &mut ws);
-            let w = ws.joint_wrench(joint);
+            let w = shared_wrenches(body, &ws, &joint_loads(body, &ws, mass_scale(body.total_mass)))[joint];
             (t, w.force.norm(), w.moment.norm())
         })
         .collect()

@@ -8,9 +8,11 @@ use crate::capture::Capture;
 use crate::dynamics::kinematics::centre_of_mass;
 use crate::dynamics::{forward_pass, rnea, Gravity, Kinematics, MotionSample, Workspace};
 use crate::math::Quat;
+use crate::model::capacity::mass_scale;
 use crate::model::{Body, NSEG, PARENT};
 use crate::motion::angles::{joint_angles, root_angles};
 use crate::motion::contact::{surfaces, PLATFORM_TOP};
+use crate::motion::grip::{joint_loads, shared_wrenches};
 use crate::motion::Motion;
 
 pub use salto_layout::{POSE_FLOATS, SHAPE_FLOATS};
@@ -33,8 +35,9 @@ pub struct ViewData {
     /// followed continuously); the root's entry repeats its root angles.
     pub joint_angles: Vec<f32>,
     /// samples x segments x [`LOAD_FLOATS`], force (N) then moment (N m): each joint's wrench from parent to
-    /// child (the trajectory export's `joint_wrenches`); the root's entry is its residual wrench (the export's
-    /// `root_wrench`, zero where Newton's laws hold). Empty for a capture: its frames carry no dynamics.
+    /// child with the hands' grip shared where they hold the shins, as the physics check judges it (the
+    /// trajectory export's `joint_wrenches`); the root's entry is its residual wrench (the export's `root_wrench`,
+    /// zero where Newton's laws hold). Empty for a capture: its frames carry no dynamics.
     pub loads: Vec<f32>,
     /// segments x [`SHAPE_FLOATS`].
     pub shapes: Vec<f32>,
@@ -85,8 +88,9 @@ fn write_poses(s: &MotionSample<f64>, k: &Kinematics<f64>, out: &mut Vec<f32>) {
 fn push_loads(body: &Body, s: &MotionSample<f64>, ws: &mut Workspace<f64>, out: &mut Vec<f32>) {
     let root = rnea(body, s, ws);
     out.extend(root.to_array().map(|v| v as f32));
-    for i in 1..NSEG {
-        out.extend(ws.joint_wrench(i).to_array().map(|v| v as f32));
+    let shared = shared_wrenches(body, ws, &joint_loads(body, ws, mass_scale(body.total_mass)));
+    for w in &shared[1..] {
+        out.extend(w.to_array().map(|v| v as f32));
     }
 }
 

@@ -4,7 +4,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::dynamics::{rnea, Workspace};
 use crate::math::{quat_to_array, vec_to_array};
+use crate::model::capacity::mass_scale;
 use crate::model::{Body, NSEG, PARENT, SEGMENT_NAMES};
+use crate::motion::grip::{grip_contacts, joint_loads, shared_wrenches};
 use crate::motion::Motion;
 
 pub const TRAJECTORY_FORMAT: &str = "salto-trajectory/1";
@@ -35,7 +37,11 @@ pub struct SampleExport {
     pub root_acceleration: [f64; 3],
     pub joints: Vec<JointExport>,
     pub root_wrench: [f64; 6],
+    /// Each joint's wrench from its parent, the hands' grip shared where they hold the shins (as the check judges).
     pub joint_wrenches: Vec<[f64; 6]>,
+    /// Each hand's grip on its shin (left, right): the point it acts at (world, m) and the force the hand exerts on
+    /// the shin (world, N); zeros where it does not hold it.
+    pub hand_grips: Vec<[f64; 6]>,
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -70,10 +76,15 @@ pub fn export_trajectory(move_id: &str, body: &Body<f64>, motion: &Motion<f64>, 
             let t = t0 + (t1 - t0) * k as f64 / (samples - 1) as f64;
             let s = motion.sample(body, t, &mut ws);
             let root = rnea(body, &s, &mut ws);
+            let loads = joint_loads(body, &ws, mass_scale(body.total_mass));
+            let shared = shared_wrenches(body, &ws, &loads);
             let mut joint_wrenches = vec![[0.0; 6]; NSEG];
             for (i, w) in joint_wrenches.iter_mut().enumerate().skip(1) {
-                *w = ws.joint_wrench(i).to_array();
+                *w = shared[i].to_array();
             }
+            let hand_grips = grip_contacts(body, &ws, &loads)
+                .map(|c| c.map_or([0.0; 6], |(p, f)| [p.x, p.y, p.z, f.x, f.y, f.z]))
+                .to_vec();
             SampleExport {
                 t,
                 root_position: vec_to_array(&s.root_position),
@@ -90,6 +101,7 @@ pub fn export_trajectory(move_id: &str, body: &Body<f64>, motion: &Motion<f64>, 
                     .collect(),
                 root_wrench: root.to_array(),
                 joint_wrenches,
+                hand_grips,
             }
         })
         .collect();

@@ -10,7 +10,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use crate::dynamics::{Kinematics, Workspace};
+use crate::dynamics::{Kinematics, Workspace, Wrench};
 use crate::math::Vec3;
 use crate::model::anthropometry::hand_centre_fraction;
 use crate::model::capacity::{grip_limit, joint_capacity};
@@ -79,6 +79,36 @@ fn grip_effect(kin: &Kinematics<f64>, side: usize, point: &Vec3<f64>, force: &Ve
             let moment = kin.rot_world[j].transpose() * (point - kin.pos_world[j]).cross(&applied);
             let along = anatomical_moment(j, &-moment);
             (0..3).for_each(|a| out[j][a] += along[a]);
+        }
+    }
+    out
+}
+
+/// Each hand's grip of `loads` where it holds its shin: the point it acts at (world, m) and the force the hand exerts
+/// on the shin (world, N); `None` where the hand does not pull.
+pub fn grip_contacts(body: &Body<f64>, ws: &Workspace<f64>, loads: &JointLoads) -> [Option<(Vec3<f64>, Vec3<f64>)>; 2] {
+    std::array::from_fn(|side| {
+        let force = loads.grips[side];
+        (force != Vec3::zeros()).then(|| grip_point(body, &ws.kin, side).map(|p| (p, force))).flatten()
+    })
+}
+
+/// Every joint's wrench from its parent (child axes, about the joint, as [`Workspace::joint_wrench`] gives the open
+/// chain's) with the hands' grip of `loads` applied where they hold the shins: the loads the physics check judges,
+/// whose anatomical moments are `loads.moments`. The root's entry is the open chain's residual: the grip's pair
+/// adds nothing to the whole body.
+pub fn shared_wrenches(body: &Body<f64>, ws: &Workspace<f64>, loads: &JointLoads) -> [Wrench<f64>; NSEG] {
+    let mut out: [Wrench<f64>; NSEG] = std::array::from_fn(|i| ws.joint_wrench(i));
+    for (side, contact) in grip_contacts(body, ws, loads).into_iter().enumerate() {
+        let Some((point, force)) = contact else { continue };
+        let (hand, shank) = HOLDS[side];
+        // A force from outside a joint's subtree lowers what the parent supplies by it and by its moment.
+        for (segment, applied) in [(shank, force), (hand, -force)] {
+            for j in carriers(segment) {
+                let to_child = ws.kin.rot_world[j].transpose();
+                out[j].force -= to_child * applied;
+                out[j].moment -= to_child * (point - ws.kin.pos_world[j]).cross(&applied);
+            }
         }
     }
     out
@@ -219,6 +249,47 @@ mod tests {
             }
         }
         m
+    }
+
+    /// The force joint `j` supplies (world axes), by Newton's second law of every segment beyond it and the grip
+    /// forces on them, without the recursion.
+    fn subtree_force(body: &Body<f64>, ws: &Workspace<f64>, j: usize, loads: &JointLoads) -> Vec3<f64> {
+        let k = &ws.kin;
+        let beyond = |i: usize| carriers(i).any(|c| c == j);
+        let mut f = Vec3::zeros();
+        for i in (1..NSEG).filter(|&i| beyond(i)) {
+            f += k.rot_world[i] * point_acceleration(&k.v[i], &k.a[i], &body.com[i]) * body.mass[i];
+        }
+        for (side, (hand, shank)) in HOLDS.iter().enumerate() {
+            if grip_point(body, k, side).is_some() {
+                let g = loads.grips[side];
+                f -= if beyond(*shank) { g } else { Vec3::zeros() } - if beyond(*hand) { g } else { Vec3::zeros() };
+            }
+        }
+        f
+    }
+
+    #[test]
+    fn the_shared_wrenches_are_the_shared_loads_and_balance_the_segments_with_the_grip() {
+        let body = Body::new(&ParameterSet::default()).unwrap();
+        let ws = tucked(&body);
+        let loads = joint_loads(&body, &ws, 1.0);
+        let shared = shared_wrenches(&body, &ws, &loads);
+        assert_eq!(shared[0], ws.joint_wrench(0), "the root's residual is the open chain's");
+        let mut moved = 0;
+        for j in 1..NSEG {
+            let to_child = ws.kin.rot_world[j].transpose();
+            let along = anatomical_moment(j, &shared[j].moment);
+            let force = to_child * subtree_force(&body, &ws, j, &loads);
+            let moment = to_child * subtree_moment(&body, &ws, j, &loads);
+            for a in 0..3 {
+                assert!((along[a] - loads.moments[j][a]).abs() < 1e-8 * (1.0 + along[a].abs()), "joint {j} axis {a}");
+            }
+            assert!((shared[j].force - force).norm() < 1e-8 * (1.0 + force.norm()), "joint {j}: {force}");
+            assert!((shared[j].moment - moment).norm() < 1e-8 * (1.0 + moment.norm()), "joint {j}: {moment}");
+            moved += usize::from((shared[j].force - ws.joint_wrench(j).force).norm() > 1.0);
+        }
+        assert!(moved >= 4, "the grip changes the forces of the legs' and arms' joints ({moved})");
     }
 
     #[test]
