@@ -291,7 +291,7 @@ impl Finding {
                 moment.abs()
             ),
             Finding::Grip { hand, force, time, ratio, limit } => format!(
-                "{hand} hand on its shin: {force:.0} N at {time:.2} s, {ratio:.1} times its grip {limit:.0} N"
+                "{hand} hand on its shin: pulls {force:.0} N at {time:.2} s, {ratio:.1} times a firm grip ({limit:.0} N)"
             ),
             Finding::JointRange { joint, axis, least, greatest, excess, range } => format!(
                 "{joint} {axis}: {least:.1} to {greatest:.1} degrees, {excess:.1} degrees outside its range {:.0} to {:.0}",
@@ -765,6 +765,6 @@ mod tests {
         assert!(within.humanly_possible && within.findings.is_empty());
         let past = verdict(&residual, &momentum, &takeoff, &contact, &[], &[hold(1.3)], &[], 686.0);
         assert!(past.newton && !past.humanly_possible);
-        assert_eq!(past.reasons, ["right hand on its shin: 520 N at 0.40 s, 1.3 times its grip 400 N"]);
+        assert_eq!(past.reasons, ["right hand on its shin: pulls 520 N at 0.40 s, 1.3 times a firm grip (400 N)"]);
     }
 }
