@@ -80,6 +80,20 @@ export class Playback {
     return shownViews(this.store.state)[0];
   }
 
+  // The speed the motion plays at (times real time).
+  speed() {
+    return Number($("speed").value);
+  }
+
+  // Whether the motion starts again when it ends.
+  get loop() {
+    return $("loop").checked;
+  }
+
+  set loop(on) {
+    $("loop").checked = on;
+  }
+
   duration() {
     const v = this.view();
     return v ? v.times[v.times.length - 1] : 1;
@@ -111,9 +125,9 @@ export class Playback {
   advance(dt) {
     const T = this.duration();
     if (this.playing && !$("timeline").matches(":active")) {
-      this.time += dt * Number($("speed").value);
+      this.time += dt * this.speed();
       if (this.time > T) {
-        if ($("loop").checked) this.time %= T;
+        if (this.loop) this.time %= T;
         else {
           this.time = T;
           this.playing = false;
