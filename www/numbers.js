@@ -13,7 +13,7 @@ export function statusWords(status) {
 
 // "1 iteration", "12 iterations".
 export function iterationCount(n) {
-  return n === 1 ? t("iterations_one") : t("iterations_done").replace("{n}", String(n));
+  return n === 1 ? t("iterations_one") : fill(t("iterations_done"), { n });
 }
 
 // Rows of the report table: [label, before, after, key] (key names the row for tests and styling).
@@ -43,11 +43,12 @@ export function armActionText(bumps) {
 // The turns done beside the design's, in turns with two decimals.
 function turnsText(turns) {
   const n = (deg) => fixed(deg / 360, 2);
-  return t("turns_line")
-    .replace("{s}", n(turns.somersault))
-    .replace("{ds}", n(turns.design_somersault))
-    .replace("{t}", n(turns.twist))
-    .replace("{dt}", n(turns.design_twist));
+  return fill(t("turns_line"), {
+    s: n(turns.somersault),
+    ds: n(turns.design_somersault),
+    t: n(turns.twist),
+    dt: n(turns.design_twist),
+  });
 }
 
 // A word the core names ("flexion", "bed", "take-off") in the page's language.

@@ -2,7 +2,7 @@
 // the keyboard (space, arrows), and which motion the view shows. It owns the playback time; the page draws the
 // frame it says.
 import { $, fixed } from "./dom.js";
-import { partName, t } from "./i18n.js";
+import { fill, partName, t } from "./i18n.js";
 import { sampleAt } from "./samples.js";
 import { allowedShows, shownViews } from "./state.js";
 
@@ -35,11 +35,12 @@ export function jointText(name, angles) {
 
 // The readout in words.
 export function readoutText(r) {
-  return t("readout")
-    .replace("{s}", fixed(r.somersault, 2))
-    .replace("{w}", fixed(r.twist, 2))
-    .replace("{tilt}", fixed(r.tilt, 0))
-    .replace("{h}", fixed(r.height, 2));
+  return fill(t("readout"), {
+    s: fixed(r.somersault, 2),
+    w: fixed(r.twist, 2),
+    tilt: fixed(r.tilt, 0),
+    h: fixed(r.height, 2),
+  });
 }
 
 // The show the store asks for if it is available, else the interpolation.

@@ -1,6 +1,7 @@
 // The Take-off panel: the centre of mass's position and velocity at take-off and the flight time, with the peak and
 // landing heights they give; applying them rescales the keyframe times to the new flight.
 import { $, problem } from "./dom.js";
+import { fill, t } from "./i18n.js";
 
 const FIELDS = ["p0", "p1", "p2", "v0", "v1", "v2", "flight"];
 // The flight times a move may have (s), both ends included: the core's FLIGHT_TIME_RANGE (src/limits.rs), which
@@ -15,9 +16,9 @@ export function flightHeights(y0, vy, T, g) {
 // The move with a new take-off and flight time, its keyframe times scaled to the new flight (a changed flight time
 // kept by the physical model); or {problem}.
 export function withTakeoff(spec, p, v, T) {
-  if (![...p, ...v].every(Number.isFinite)) return { problem: "every take-off component must be a number" };
+  if (![...p, ...v].every(Number.isFinite)) return { problem: t("move_takeoff_not_finite") };
   if (!(T >= FLIGHT_RANGE[0] && T <= FLIGHT_RANGE[1])) {
-    return { problem: `the flight time must be between ${FLIGHT_RANGE[0]} and ${FLIGHT_RANGE[1]} s` };
+    return { problem: fill(t("move_flight_time"), { lo: FLIGHT_RANGE[0], hi: FLIGHT_RANGE[1], got: T }) };
   }
   const out = structuredClone(spec);
   const scale = T / out.flight_time;

@@ -351,10 +351,10 @@ test("a new take-off rescales every keyframe time to the new flight; bad values 
     "only the velocity changed",
   );
   assert.equal(spec.flight_time, 2, "the move in use is not changed");
-  assert.match(withTakeoff(spec, [0, Number.NaN, 0], [0, 9, 0], 1.5).problem, /number/);
+  assert.match(withTakeoff(spec, [0, Number.NaN, 0], [0, 9, 0], 1.5).problem, /must be numbers/);
   assert.ok(withTakeoff(spec, [0, 1, 0], [0, 9, 0], FLIGHT_RANGE[1]).spec, "the longest flight is allowed");
   for (const T of [FLIGHT_RANGE[0] * 0.99, FLIGHT_RANGE[1] * 1.01, 0, -1, Number.NaN])
-    assert.match(withTakeoff(spec, [0, 1, 0], [0, 9, 0], T).problem, /flight time/);
+    assert.match(withTakeoff(spec, [0, 1, 0], [0, 9, 0], T).problem, /flight time must be from 0.1 to 10 s/);
 });
 
 test("a show that is not available falls back to the interpolation", () => {
