@@ -9,11 +9,16 @@ fn page_module(name: &str) -> String {
     std::fs::read_to_string(format!("{}/www/{name}", env!("CARGO_MANIFEST_DIR"))).unwrap()
 }
 
+/// The page's words, English then Chinese (one key a line, indented once).
+fn page_words() -> String {
+    page_module("words_en.js") + &page_module("words_zh.js")
+}
+
 #[test]
 fn every_status_the_core_reports_has_words_in_each_language() {
-    let text = page_module("i18n.js");
+    let text = page_words();
     for s in Status::ALL {
-        let key = format!("    status_{}: \"", status_name(s));
+        let key = format!("\n  status_{}: \"", status_name(s));
         assert_eq!(text.matches(&key).count(), 2, "{key} in English and Chinese");
     }
 }
@@ -25,10 +30,10 @@ fn the_models_a_link_may_name_are_the_cores_and_each_has_words() {
     let list = &share[start..start + share[start..].find(']').unwrap()];
     let models: Vec<&str> = list.split(',').map(|m| m.trim().trim_matches('"')).collect();
     assert_eq!(models, MODEL_NAMES);
-    let words = page_module("i18n.js");
+    let words = page_words();
     let page = std::fs::read_to_string(format!("{}/index.html", env!("CARGO_MANIFEST_DIR"))).unwrap();
     for m in MODEL_NAMES {
-        assert_eq!(words.matches(&format!("    model_{m}: \"")).count(), 2, "model_{m} in English and Chinese");
+        assert_eq!(words.matches(&format!("\n  model_{m}: \"")).count(), 2, "model_{m} in English and Chinese");
         assert!(page.contains(&format!("<option value=\"{m}\" data-i18n=\"model_{m}\">")), "{m} in the picker");
     }
 }
@@ -72,7 +77,7 @@ fn every_move_problem_the_core_gives_has_words_in_each_language() {
         TimesProblem::NotIncreasing { keyframe: 2, time: 0.0, previous_time: 0.0 },
         TimesProblem::Mismatch { times: 0, rotations: 0 },
     ];
-    let words = page_module("i18n.js");
+    let words = page_words();
     for p in problems.iter().filter(|p| listed(p) && !matches!(p, Times { .. })) {
         assert_worded(&words, "move_", p);
     }
@@ -162,7 +167,7 @@ fn every_capture_and_bvh_problem_the_core_gives_has_words_in_each_language() {
         Item::Word { .. } | Item::ChannelCount | Item::FrameCount | Item::FrameTime | Item::Offset { .. } => true,
         Item::FrameValue { .. } | Item::Closing { .. } => true,
     };
-    let words = page_module("i18n.js");
+    let words = page_words();
     for p in captures.iter().filter(|p| listed(p)) {
         assert_worded(&words, "capture_problem_", p);
     }
@@ -180,6 +185,6 @@ fn assert_worded(words: &str, prefix: &str, problem: &impl serde::Serialize) {
     let kind = serde_json::to_value(problem).unwrap()["kind"].as_str().unwrap().to_owned();
     let key = format!("{prefix}{kind}");
     let n =
-        [": \"", ": '", ":\n"].iter().map(|after| words.matches(&format!("    {key}{after}")).count()).sum::<usize>();
+        [": \"", ": '", ":\n"].iter().map(|after| words.matches(&format!("\n  {key}{after}")).count()).sum::<usize>();
     assert_eq!(n, 2, "{key} in English and Chinese");
 }
