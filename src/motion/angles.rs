@@ -103,8 +103,9 @@ pub fn range_reading(followed: [f64; 3], cap: &JointCapacity) -> [Option<f64>; 3
     std::array::from_fn(|a| {
         let [lo, hi] = cap.range[a];
         let middle = 0.5 * (lo + hi);
+        // Inside half a turn of the middle the followed angle itself, to the bit.
         let x = followed[a] - middle;
-        let wrapped = middle + x - 360.0 * (x / 360.0).round();
+        let wrapped = if x.abs() <= 180.0 { followed[a] } else { middle + x - 360.0 * (x / 360.0).round() };
         (a == 1 || !locked).then_some(wrapped)
     })
 }
