@@ -68,18 +68,30 @@ fn carriers(i: usize) -> impl Iterator<Item = usize> {
     std::iter::successors(Some(i), |&j| PARENT[j]).take_while(|&j| j != ROOT)
 }
 
+/// How hand `side` pulling its shin with `force` at `point` (world) changes each joint wrench it passes through:
+/// (joint, change of force, change of moment), child axes. The joint wrench is what the parent supplies to the
+/// child's subtree: a force from outside the subtree lowers it by that force and by its moment about the joint.
+fn grip_changes<'a>(
+    kin: &'a Kinematics<f64>,
+    side: usize,
+    point: Vec3<f64>,
+    force: Vec3<f64>,
+) -> impl Iterator<Item = (usize, Vec3<f64>, Vec3<f64>)> + 'a {
+    let (hand, shank) = HOLDS[side];
+    [(shank, force), (hand, -force)].into_iter().flat_map(move |(segment, applied)| {
+        carriers(segment).map(move |j| {
+            let to_child = kin.rot_world[j].transpose();
+            (j, -(to_child * applied), -(to_child * (point - kin.pos_world[j]).cross(&applied)))
+        })
+    })
+}
+
 /// The joints' anatomical moments added by hand `side` pulling its shin with `force` at `point` (world).
 fn grip_effect(kin: &Kinematics<f64>, side: usize, point: &Vec3<f64>, force: &Vec3<f64>) -> [[f64; 3]; NSEG] {
-    let (hand, shank) = HOLDS[side];
     let mut out = [[0.0; 3]; NSEG];
-    // The joint wrench is what the parent supplies to the child's subtree: a force from outside the subtree
-    // lowers it by that force's moment about the joint (child axes).
-    for (segment, applied) in [(shank, *force), (hand, -force)] {
-        for j in carriers(segment) {
-            let moment = kin.rot_world[j].transpose() * (point - kin.pos_world[j]).cross(&applied);
-            let along = anatomical_moment(j, &-moment);
-            (0..3).for_each(|a| out[j][a] += along[a]);
-        }
+    for (j, _, moment) in grip_changes(kin, side, *point, *force) {
+        let along = anatomical_moment(j, &moment);
+        (0..3).for_each(|a| out[j][a] += along[a]);
     }
     out
 }
@@ -101,14 +113,9 @@ pub fn shared_wrenches(body: &Body<f64>, ws: &Workspace<f64>, loads: &JointLoads
     let mut out: [Wrench<f64>; NSEG] = std::array::from_fn(|i| ws.joint_wrench(i));
     for (side, contact) in grip_contacts(body, ws, loads).into_iter().enumerate() {
         let Some((point, force)) = contact else { continue };
-        let (hand, shank) = HOLDS[side];
-        // A force from outside a joint's subtree lowers what the parent supplies by it and by its moment.
-        for (segment, applied) in [(shank, force), (hand, -force)] {
-            for j in carriers(segment) {
-                let to_child = ws.kin.rot_world[j].transpose();
-                out[j].force -= to_child * applied;
-                out[j].moment -= to_child * (point - ws.kin.pos_world[j]).cross(&applied);
-            }
+        for (j, df, dm) in grip_changes(&ws.kin, side, point, force) {
+            out[j].force += df;
+            out[j].moment += dm;
         }
     }
     out
