@@ -58,6 +58,7 @@ fn every_move_problem_the_core_gives_has_words_in_each_language() {
         RootNotFinite { keyframe: 1 },
         RootTooLarge { keyframe: 1, angle: 0.0, max: 0.0 },
         UnknownJoint { keyframe: 1, name: s() },
+        UnknownTechniqueJoint { name: s() },
         JointNotFinite { keyframe: 1, joint: j() },
         JointTooLarge { keyframe: 1, joint: j(), angle: 0.0, max: 0.0 },
         TurnsTooFar { keyframe: 1, joint: j(), from: [0.0; 3], to: [0.0; 3] },
@@ -69,6 +70,7 @@ fn every_move_problem_the_core_gives_has_words_in_each_language() {
         FileTooLarge { .. } | NotJson { .. } | Format { .. } | FlightTime { .. } | TooManyKeyframes { .. } => true,
         TakeoffNotFinite | TakeoffTooFar { .. } | Times { .. } | TooClose { .. } | FirstNotAtTakeoff { .. } => true,
         LastNotAtEnd { .. } | RootNotFinite { .. } | RootTooLarge { .. } | UnknownJoint { .. } => true,
+        UnknownTechniqueJoint { .. } => true,
         JointNotFinite { .. } | JointTooLarge { .. } | TurnsTooFar { .. } | StepTooLarge { .. } | NoFit { .. } => true,
     };
     let times = [

@@ -29,15 +29,40 @@ export function reportRows(b, a) {
   if (a) {
     rows.push([t("iterations"), "", a.iterations], [t("seconds"), "", a.seconds.toFixed(2)]);
     rows.push([t("max_violation"), "", fmt(a.max_violation)], [t("status"), "", statusWords(a.status)]);
-    if (a.arm_action) rows.push([t("arm_action"), "", armActionText(a.arm_action), "arms"]);
+    for (const u of a.unmet ?? []) rows.push([t("unmet"), "", unmetText(u), "unmet"]);
+    for (const c of (a.technique ?? []).slice(0, TECHNIQUE_ROWS)) {
+      rows.push([t("technique"), "", techniqueText(c), "technique"]);
+    }
   }
   return rows;
 }
 
-// The physical model's arm action (its bump heights, degrees) as the largest swing.
-export function armActionText(bumps) {
-  const largest = Math.max(...bumps.map(Math.abs));
-  return fill(t("arm_action_value"), { degrees: largest.toFixed(0) });
+// The technique's changes shown, largest first (the report has them all).
+const TECHNIQUE_ROWS = 4;
+
+// One joint axis's largest change from the design: "left shoulder: 24° more abduction at 0.62 s".
+export function techniqueText(c) {
+  const key = c.degrees >= 0 ? "technique_more" : "technique_less";
+  return fill(t(key), {
+    joint: partName(c.joint),
+    degrees: Math.abs(c.degrees).toFixed(0),
+    axis: word(c.axis),
+    time: c.time.toFixed(2),
+  });
+}
+
+// A tolerance the physical model does not meet (optimize::physical_model::Unmet), in words.
+export function unmetText(u) {
+  const d = (x) => x.toFixed(1);
+  const values = {
+    keyframe: u.keyframe,
+    degrees: d(u.degrees),
+    tolerance: u.tolerance ?? u.bound,
+    s: d(u.somersault ?? 0),
+    tilt: d(u.tilt ?? 0),
+    twist: d(u.twist ?? 0),
+  };
+  return fill(t(`unmet_${u.kind}`), values);
 }
 
 // The turns done beside the design's, in turns with two decimals.

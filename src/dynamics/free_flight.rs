@@ -12,11 +12,11 @@ use super::momentum::centroidal_momentum;
 use super::rnea::Workspace;
 use super::root_wrench::{rest_pass, root_wrench};
 use super::state::JointState;
-use crate::math::{rotation_matrix, skew, Mat3, Vec3};
+use crate::math::{rotation_matrix, skew, Mat3, Quat, Real, Vec3};
 use crate::model::{Body, NSEG};
 
 /// The whole body's inertia about its centre of mass `com`, world axes, from a forward pass `k` (parallel axes).
-pub fn composite_inertia(body: &Body<f64>, k: &Kinematics<f64>, com: &Vec3<f64>) -> Mat3<f64> {
+pub fn composite_inertia<T: Real>(body: &Body<T>, k: &Kinematics<T>, com: &Vec3<T>) -> Mat3<T> {
     let mut i_c = Mat3::zeros();
     for i in 0..NSEG {
         let rot = k.rot_world[i];
@@ -26,44 +26,64 @@ pub fn composite_inertia(body: &Body<f64>, k: &Kinematics<f64>, com: &Vec3<f64>)
     i_c
 }
 
+/// What a pose and the joints' rates make of the root's rate in free flight, in the root's own axes. With I the
+/// composite inertia and h the momentum of the joints' motion while the root does not turn (both root axes), a
+/// momentum H (world) turns the root at w = I^-1 (R^T H - h) = `a` R^T H - `b`: the joints alone decide `a` and
+/// `b`, whatever the root's orientation R, so one joint motion flown with many momenta computes them once.
+#[derive(Clone, Copy, Debug)]
+pub struct RootInertia<T: Real> {
+    pub a: Mat3<T>,
+    pub b: Vec3<T>,
+}
+
+impl<T: Real> RootInertia<T> {
+    /// The body's [`RootInertia`] with these joint states (the root's own state ignored).
+    pub fn of(body: &Body<T>, mut joints: [JointState<T>; NSEG], ws: &mut Workspace<T>) -> Self {
+        joints[0] = JointState::rest();
+        let (_, [com, _, _]) = rest_pass(body, joints, ws);
+        let h = centroidal_momentum(body, &ws.kin, &com).angular;
+        let a = inverse_spd(&composite_inertia(body, &ws.kin, &com));
+        Self { b: a * h, a }
+    }
+
+    /// The root's rate (root axes) at orientation `q` with angular momentum `h` (world).
+    pub fn rate(&self, q: &Quat<T>, h: &Vec3<T>) -> Vec3<T> {
+        self.a * (rotation_matrix(q).transpose() * h) - self.b
+    }
+}
+
 /// The root's angular velocity (root axes) at which the body with these joint states (the root's orientation
 /// read from `joints[0].q`, its rates ignored) has angular momentum `h` (world axes) about its centre of mass.
 pub fn root_rate_for_momentum(
     body: &Body<f64>,
-    mut joints: [JointState<f64>; NSEG],
+    joints: [JointState<f64>; NSEG],
     h: &Vec3<f64>,
     ws: &mut Workspace<f64>,
 ) -> Vec3<f64> {
-    joints[0].omega = Vec3::zeros();
-    joints[0].omega_dot = Vec3::zeros();
-    let (_, [com, _, _]) = rest_pass(body, joints, ws);
-    let from_joints = centroidal_momentum(body, &ws.kin, &com).angular;
-    let i_c = composite_inertia(body, &ws.kin, &com);
-    let omega_world = solve_spd(&i_c, &(h - from_joints));
-    rotation_matrix(&joints[0].q).transpose() * omega_world
+    RootInertia::of(body, joints, ws).rate(&joints[0].q, h)
 }
 
 /// The root's angular acceleration (root axes) at which the motion with these joint states (root orientation and
 /// angular velocity included; its acceleration ignored) needs no moment from outside: dH/dt = 0.
-pub fn root_acceleration_for_free_flight(
-    body: &Body<f64>,
-    mut joints: [JointState<f64>; NSEG],
-    ws: &mut Workspace<f64>,
-) -> Vec3<f64> {
+pub fn root_acceleration_for_free_flight<T: Real>(
+    body: &Body<T>,
+    mut joints: [JointState<T>; NSEG],
+    ws: &mut Workspace<T>,
+) -> Vec3<T> {
     joints[0].omega_dot = Vec3::zeros();
     // With the centre of mass falling freely the residual force is zero, so the moment (world axes) is dH/dt,
     // and it grows by I_c R0 a for a root acceleration a in root axes.
     let moment = root_wrench(body, joints, body.gravity, ws).moment;
     let (_, [com, _, _]) = rest_pass(body, joints, ws);
     let r0 = rotation_matrix(&joints[0].q);
-    r0.transpose() * -solve_spd(&composite_inertia(body, &ws.kin, &com), &moment)
+    r0.transpose() * -(inverse_spd(&composite_inertia(body, &ws.kin, &com)) * moment)
 }
 
-/// x with a x = b for a symmetric positive definite 3x3 `a` (an inertia). A body's composite inertia is positive
-/// definite for every finite pose; where a pose is not finite the factorisation fails and x is NaN, which the
-/// flight carries to its end and the physical model refuses with an error (a panic here would end the worker).
-fn solve_spd(a: &Mat3<f64>, b: &Vec3<f64>) -> Vec3<f64> {
-    a.cholesky().map_or_else(|| Vec3::repeat(f64::NAN), |c| c.solve(b))
+/// The inverse of a symmetric positive definite 3x3 `a` (an inertia). A body's composite inertia is positive
+/// definite for every finite pose; where a pose is not finite the factorisation fails and the inverse is NaN, which
+/// the flight carries to its end and the physical model refuses with an error (a panic here would end the worker).
+fn inverse_spd<T: Real>(a: &Mat3<T>) -> Mat3<T> {
+    a.cholesky().map_or_else(|| Mat3::repeat(T::from_subset(&f64::NAN)), |c| c.inverse())
 }
 
 #[cfg(test)]

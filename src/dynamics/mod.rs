@@ -9,7 +9,7 @@ pub mod rnea;
 pub mod root_wrench;
 pub mod state;
 
-pub use free_flight::{composite_inertia, root_acceleration_for_free_flight, root_rate_for_momentum};
+pub use free_flight::{composite_inertia, root_acceleration_for_free_flight, root_rate_for_momentum, RootInertia};
 pub use kinematics::{centre_of_mass, forward_pass, point_acceleration, Gravity, Kinematics};
 pub use momentum::{centroidal_momentum, Momentum};
 pub use rnea::{backward_pass, rnea, Workspace, Wrench};

@@ -64,8 +64,10 @@ fn stop_ranges() -> &'static [[Option<[f64; 2]>; 3]; NSEG] {
 
 /// An angle (rad) moved by whole turns into (-half a turn, half a turn].
 fn wrapped<T: Real>(x: T) -> T {
-    let turn = T::two_pi();
-    x - turn * ((x + T::pi()) / turn).ceil() + turn
+    // The whole turns from the value alone: a dual number's derivatives pass through unchanged.
+    let value: f64 = x.to_subset().unwrap_or(f64::NAN);
+    let turns = ((value + std::f64::consts::PI) / std::f64::consts::TAU).ceil() - 1.0;
+    x - c::<T>(std::f64::consts::TAU * turns)
 }
 
 /// `x` (rad) within half a turn of the middle of `range`.
@@ -115,7 +117,7 @@ fn fade<T: Real>(b: T) -> (T, T, T) {
 }
 
 /// An angle, its rate and its acceleration.
-type Track<T> = [T; 3];
+pub(crate) type Track<T> = [T; 3];
 
 /// `x` moved by `share` of its stop's correction (the eased angle minus the angle), with the rates of both carried
 /// by the chain and product rules; `share` is itself a track (the fade's share over time).
@@ -127,7 +129,7 @@ fn held<T: Real>([x, x1, x2]: Track<T>, range: [f64; 2], [w, w1, w2]: Track<T>) 
 }
 
 /// The rotation Rx(a) Rz(b) Ry(c) and the child-frame rate and acceleration of the angles' tracks.
-fn composed<T: Real>([a, b, cc]: [Track<T>; 3]) -> (Quat<T>, Vec3<T>, Vec3<T>) {
+pub(crate) fn composed<T: Real>([a, b, cc]: [Track<T>; 3]) -> (Quat<T>, Vec3<T>, Vec3<T>) {
     let half = |x: T| (x * c(0.5)).sin_cos();
     let ((sa, ca), (sb, cb), (sc, ccos)) = (half(a[0]), half(b[0]), half(cc[0]));
     let q = Quat::new(ca, sa, T::zero(), T::zero())

@@ -1,13 +1,13 @@
 //! Keyframes, moves and the assembled motion.
 
 pub mod angles;
-pub mod arm_action;
 pub mod com_path;
 pub mod contact;
 pub mod grip;
 pub mod joint_stops;
 pub mod library;
 pub mod move_file;
+pub mod technique;
 pub mod trajectory;
 
 pub use com_path::ComPath;

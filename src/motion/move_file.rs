@@ -85,6 +85,41 @@ pub struct MoveSpec {
     pub takeoff: Takeoff,
     #[serde(deserialize_with = "json::objects")]
     pub keyframes: Vec<KeyframeSpec>,
+    /// Which joints the physical model may steer with beyond its defaults, and which it must leave as designed.
+    #[serde(default, skip_serializing_if = "TechniqueSpec::is_default")]
+    pub technique: TechniqueSpec,
+}
+
+/// The joints a move lets the physical model steer with ([`crate::motion::technique`]), by joint name: `steer`
+/// adds every axis of a joint to the defaults, `lock` leaves a joint exactly as its keyframes have it.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TechniqueSpec {
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub steer: Vec<String>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub lock: Vec<String>,
+}
+
+impl TechniqueSpec {
+    fn is_default(&self) -> bool {
+        *self == Self::default()
+    }
+}
+
+impl MoveSpec {
+    /// The (joint, axis) pairs the physical model may steer with ([`crate::motion::technique`]): the defaults and
+    /// every axis of the joints the move adds, less the joints it locks. Names were checked when the move loaded.
+    pub fn technique_axes(&self) -> Vec<(usize, usize)> {
+        let named = |names: &[String]| -> Vec<usize> { names.iter().filter_map(|n| joint_index(n)).collect() };
+        let (steer, lock) = (named(&self.technique.steer), named(&self.technique.lock));
+        let mut axes = crate::motion::technique::DEFAULT_AXES.to_vec();
+        for j in steer {
+            axes.extend((0..3).map(|a| (j, a)).filter(|p| !axes.contains(p)).collect::<Vec<_>>());
+        }
+        axes.retain(|(j, _)| !lock.contains(j));
+        axes
+    }
 }
 
 /// Largest rotation between the path the angles describe and the shorter rotation the curve will take, at the
@@ -149,6 +184,10 @@ pub enum MoveProblem {
     },
     UnknownJoint {
         keyframe: usize,
+        name: String,
+    },
+    /// The move's technique names a joint there is not.
+    UnknownTechniqueJoint {
         name: String,
     },
     JointNotFinite {
@@ -237,6 +276,9 @@ impl fmt::Display for MoveProblem {
                 "keyframe {keyframe}: unknown joint '{name}'; expected one of {}",
                 JOINT_NAMES[1..].join(", ")
             ),
+            UnknownTechniqueJoint { name } => {
+                write!(f, "technique: unknown joint '{name}'; expected one of {}", JOINT_NAMES[1..].join(", "))
+            }
             JointNotFinite { keyframe, joint } => write!(f, "keyframe {keyframe}: angles of '{joint}' must be finite"),
             JointTooLarge { keyframe, joint, angle, max } => {
                 write!(f, "keyframe {keyframe}: '{joint}' angle {} degrees; at most {max}", short(*angle))
@@ -417,6 +459,10 @@ impl Move {
                 max_distance: MAX_TAKEOFF_POSITION,
                 max_speed: MAX_TAKEOFF_SPEED,
             });
+        }
+        let technique = spec.technique.steer.iter().chain(&spec.technique.lock);
+        if let Some(name) = technique.into_iter().find(|n| joint_index(n).is_none_or(|i| i == 0)) {
+            return Err(UnknownTechniqueJoint { name: name.clone() });
         }
         let times: Vec<f64> = spec.keyframes.iter().map(|k| k.t).collect();
         check_times(&times).map_err(|problem| Times { problem })?;

@@ -6,10 +6,10 @@
 
 use std::sync::Arc;
 
-use super::arm_action::ArmAction;
 use super::com_path::ComPath;
 use super::joint_stops::held_by_stops;
 use super::move_file::{Move, MoveError, MoveProblem};
+use super::technique::Technique;
 use crate::curve::{fit_curve_near, FitJacobian, Knots, QuatCurve};
 use crate::dynamics::{rest_pass, JointState, MotionSample, Workspace};
 use crate::math::{Quat, Real};
@@ -25,8 +25,8 @@ pub struct Motion<T: Real> {
     pub root_rule: Option<RootRule<T>>,
     /// When set, every joint's angles are held inside its range of motion by its end stops ([`held_by_stops`]).
     pub stops: bool,
-    /// When set, the arms swing sideways by this action on top of their curves (before the stops hold them).
-    pub arm_action: Option<Arc<ArmAction>>,
+    /// When set, these corrections are added to the joints' curves (before the stops hold them).
+    pub technique: Option<Arc<Technique>>,
     /// The Jacobians the joints' curve fits last used (interpolated motions only), for refitting the same keys at
     /// nearby times ([`Motion::interpolate_near`]).
     pub fits: Option<Arc<[Option<FitJacobian>; NSEG]>>,
@@ -72,18 +72,18 @@ impl<T: Real> Motion<T> {
     /// A motion from keyframe times and each joint's curve (`times.len() + 2` control points each).
     pub fn new(times: Vec<T>, curves: [QuatCurve<T>; NSEG], com_path: ComPath<T>) -> Self {
         let knots = Knots::from_times(&times);
-        Self { times, knots, curves, com_path, root_rule: None, stops: false, arm_action: None, fits: None }
+        Self { times, knots, curves, com_path, root_rule: None, stops: false, technique: None, fits: None }
     }
 
     pub fn flight_time(&self) -> T {
         self.times[self.times.len() - 1]
     }
 
-    /// The joints' states at time t before the stops hold them: the curves' with the arm action added.
+    /// The joints' states at time t before the stops hold them: the curves' with the technique added.
     pub fn unheld_states(&self, t: T) -> [JointState<T>; NSEG] {
         let mut states = curve_states(&self.knots, &self.curves, t);
-        if let Some(action) = &self.arm_action {
-            action.apply(t, &mut states);
+        if let Some(technique) = &self.technique {
+            technique.apply(t, &mut states);
         }
         states
     }

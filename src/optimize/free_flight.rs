@@ -14,7 +14,8 @@ use nalgebra::{DVector, Matrix3};
 
 use super::least_squares::levenberg_marquardt;
 
-use crate::math::{rotation_matrix, Quat, Vec3};
+use crate::dynamics::RootInertia;
+use crate::math::{c, rotation_matrix, Quat, Real, Vec3};
 use crate::model::{Body, NSEG};
 use crate::motion::angles::root_angles;
 use crate::motion::trajectory::RootRule;
@@ -80,7 +81,7 @@ pub fn fit_flight_times(keyframe_times: &[f64]) -> Vec<f64> {
 }
 
 /// [`flight_times`] at `rate` steps per second.
-fn flight_times_at(keyframe_times: &[f64], rate: f64) -> Vec<f64> {
+pub fn flight_times_at(keyframe_times: &[f64], rate: f64) -> Vec<f64> {
     let mut out = vec![keyframe_times[0]];
     for w in keyframe_times.windows(2) {
         let n = ((w[1] - w[0]) * rate).ceil().max(1.0) as usize;
@@ -100,46 +101,47 @@ fn rk4_step(
     dt: f64,
     ws: &mut Workspace<f64>,
 ) -> Quat<f64> {
-    let [start, middle, end] = [t, t + dt / 2.0, t + dt].map(|t| motion.joint_states(t));
-    rk4_step_through(body, [&start, &middle, &end], h, q, dt, ws)
+    let [start, middle, end] = [t, t + dt / 2.0, t + dt].map(|t| RootInertia::of(body, motion.joint_states(t), ws));
+    rk4_step_through([&start, &middle, &end], h, q, dt)
 }
 
-/// [`rk4_step`] with the joints' states at the step's start, middle and end already known: the stages share them
-/// (two stages meet at the middle, and a step's end is the next one's start), so a flight evaluates the joints'
-/// curves, the largest part of its cost, twice a step instead of four times.
-fn rk4_step_through(
-    body: &Body<f64>,
-    [start, middle, end]: [&[JointState<f64>; NSEG]; 3],
-    h: &Vec3<f64>,
-    q: Quat<f64>,
-    dt: f64,
-    ws: &mut Workspace<f64>,
-) -> Quat<f64> {
-    // dq/dt = q (0, w) / 2 with w the root rate (root axes) that the momentum asks for at (t, q).
-    let mut rate = |joints: &[JointState<f64>; NSEG], q: Quat<f64>| {
-        let mut joints = *joints;
-        joints[0].q = q;
-        q * Quat::from_imag(root_rate_for_momentum(body, joints, h, ws)) * 0.5
+/// [`rk4_step`] with the joints' [`RootInertia`] at the step's start, middle and end already known: the stages
+/// share them (two stages meet at the middle, and a step's end is the next one's start), and a flight of one joint
+/// motion with many momenta computes them once. Over any scalar: dual numbers carry the flight's derivatives.
+pub fn rk4_step_through<T: Real>(
+    [start, middle, end]: [&RootInertia<T>; 3],
+    h: &Vec3<T>,
+    q: Quat<T>,
+    dt: T,
+) -> Quat<T> {
+    // dq/dt = q (0, w) / 2 with w the root rate (root axes) that the momentum asks for at q.
+    let half = dt * c(0.5);
+    let rate = |inertia: &RootInertia<T>, q: Quat<T>| -> Quat<T> {
+        let w: Quat<T> = Quat::from_imag(inertia.rate(&q, h));
+        (q * w) * c::<T>(0.5)
     };
     let k1 = rate(start, q);
-    let k2 = rate(middle, q + k1 * (dt / 2.0));
-    let k3 = rate(middle, q + k2 * (dt / 2.0));
+    let k2 = rate(middle, q + k1 * half);
+    let k3 = rate(middle, q + k2 * half);
     let k4 = rate(end, q + k3 * dt);
-    (q + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0)).normalize()
+    let sum: Quat<T> = k1 + k2 * c::<T>(2.0) + k3 * c::<T>(2.0) + k4;
+    (q + sum * (dt / c::<T>(6.0))).normalize()
 }
 
 /// A flight's time grid with the joints' states at each of its times and at each step's middle, worked out once:
 /// one joint motion is flown with many take-off momenta (the fit's momentum columns, the landing's Newton steps,
 /// the twist scan), and the joints' curves are most of a flight's cost.
 pub struct JointGrid {
-    times: Vec<f64>,
+    pub times: Vec<f64>,
     /// The joints' states at `times[k]` (index 2 k) and at the middle of step k (index 2 k + 1).
-    states: Vec<[JointState<f64>; NSEG]>,
+    pub states: Vec<[JointState<f64>; NSEG]>,
+    /// The joints' [`RootInertia`] at each of `states`.
+    pub inertia: Vec<RootInertia<f64>>,
 }
 
 impl JointGrid {
     /// The grid of `motion` at `rate` Runge-Kutta steps per second ([`flight_times`] at that rate).
-    pub fn new(motion: &Motion<f64>, rate: f64) -> Self {
+    pub fn new(body: &Body<f64>, motion: &Motion<f64>, rate: f64) -> Self {
         let times = flight_times_at(&motion.times, rate);
         let mut states = Vec::with_capacity(2 * times.len() - 1);
         states.push(motion.joint_states(times[0]));
@@ -147,12 +149,24 @@ impl JointGrid {
             states.push(motion.joint_states(w[0] + (w[1] - w[0]) / 2.0));
             states.push(motion.joint_states(w[1]));
         }
-        Self { times, states }
+        let mut ws = Workspace::default();
+        let inertia = states.iter().map(|s| RootInertia::of(body, *s, &mut ws)).collect();
+        Self { times, states, inertia }
     }
 
     /// The root's orientation at take-off as the joints' motion gives it.
     pub fn takeoff(&self) -> Quat<f64> {
         self.states[0][0].q
+    }
+
+    /// The time of state p: grid time p / 2, or the middle of step (p - 1) / 2 for odd p.
+    pub fn state_time(&self, p: usize) -> f64 {
+        let k = p / 2;
+        if p.is_multiple_of(2) {
+            self.times[k]
+        } else {
+            self.times[k] + (self.times[k + 1] - self.times[k]) / 2.0
+        }
     }
 
     /// The grid's k-th time and the joints' states there.
@@ -162,13 +176,12 @@ impl JointGrid {
 }
 
 /// The root's orientation at each time of `grid` when the flight starts in `q0` with angular momentum `h`.
-fn orientations(body: &Body<f64>, grid: &JointGrid, q0: Quat<f64>, h: &Vec3<f64>) -> Vec<Quat<f64>> {
-    let mut ws = Workspace::default();
+fn orientations(grid: &JointGrid, q0: Quat<f64>, h: &Vec3<f64>) -> Vec<Quat<f64>> {
     let mut out = Vec::with_capacity(grid.times.len());
     out.push(q0);
     for (k, w) in grid.times.windows(2).enumerate() {
-        let joints = [&grid.states[2 * k], &grid.states[2 * k + 1], &grid.states[2 * k + 2]];
-        let q = rk4_step_through(body, joints, h, out[out.len() - 1], w[1] - w[0], &mut ws);
+        let inertia = [&grid.inertia[2 * k], &grid.inertia[2 * k + 1], &grid.inertia[2 * k + 2]];
+        let q = rk4_step_through(inertia, h, out[out.len() - 1], w[1] - w[0]);
         out.push(q);
     }
     out
@@ -176,12 +189,12 @@ fn orientations(body: &Body<f64>, grid: &JointGrid, q0: Quat<f64>, h: &Vec3<f64>
 
 /// The flight from `q0` with angular momentum `h`.
 pub fn fly(body: &Body<f64>, motion: &Motion<f64>, q0: Quat<f64>, h: Vec3<f64>) -> Flight {
-    fly_on(body, &JointGrid::new(motion, STEPS_PER_SECOND), q0, h)
+    fly_on(&JointGrid::new(body, motion, STEPS_PER_SECOND), q0, h)
 }
 
 /// The flight on a grid of the joints' states from `q0` with angular momentum `h`.
-pub fn fly_on(body: &Body<f64>, grid: &JointGrid, q0: Quat<f64>, h: Vec3<f64>) -> Flight {
-    Flight { times: grid.times.clone(), orientations: orientations(body, grid, q0, &h), momentum: h }
+pub fn fly_on(grid: &JointGrid, q0: Quat<f64>, h: Vec3<f64>) -> Flight {
+    Flight { times: grid.times.clone(), orientations: orientations(grid, q0, &h), momentum: h }
 }
 
 /// The mean angular momentum about the centre of mass of `motion` (world): the first guess for the shooting.
@@ -204,10 +217,10 @@ pub fn mean_momentum(body: &Body<f64>, motion: &Motion<f64>) -> Vec3<f64> {
 /// keyframes that twist without the tilt a twist needs lies in the wrong one. So the component is scanned in steps
 /// of [`TWIST_SCAN_STEP`] of |h0|, [`TWIST_SCAN_STEPS`] each way, and the best start kept.
 pub fn twisting_start(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]], h0: Vec3<f64>) -> Vec3<f64> {
-    let grid = JointGrid::new(motion, FIT_STEPS_PER_SECOND);
+    let grid = JointGrid::new(body, motion, FIT_STEPS_PER_SECOND);
     let q0 = grid.takeoff();
     let long_axis = rotation_matrix(&q0) * Vec3::y();
-    let cost = |h: &Vec3<f64>| weighted_misses(&grid_misses(body, motion, &grid, design, h)).norm_squared();
+    let cost = |h: &Vec3<f64>| weighted_misses(&grid_misses(motion, &grid, design, h)).norm_squared();
     let n = TWIST_SCAN_STEPS as i32;
     (-n..=n)
         .map(|k| h0 + long_axis * (k as f64 * TWIST_SCAN_STEP * h0.norm()))
@@ -227,18 +240,12 @@ pub fn design_angles(m: &Move) -> Vec<[f64; 3]> {
 /// followed continuously from take-off, so a twist short by a whole turn misses by a whole turn even where the
 /// orientation itself would match.
 pub fn keyframe_misses(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]], h: &Vec3<f64>) -> Vec<Vec3<f64>> {
-    grid_misses(body, motion, &JointGrid::new(motion, STEPS_PER_SECOND), design, h)
+    grid_misses(motion, &JointGrid::new(body, motion, STEPS_PER_SECOND), design, h)
 }
 
 /// [`keyframe_misses`] of the flight on `grid` (the joints' states of `motion`).
-pub fn grid_misses(
-    body: &Body<f64>,
-    motion: &Motion<f64>,
-    grid: &JointGrid,
-    design: &[[f64; 3]],
-    h: &Vec3<f64>,
-) -> Vec<Vec3<f64>> {
-    flight_misses(motion, design, &fly_on(body, grid, grid.takeoff(), *h))
+pub fn grid_misses(motion: &Motion<f64>, grid: &JointGrid, design: &[[f64; 3]], h: &Vec3<f64>) -> Vec<Vec3<f64>> {
+    flight_misses(motion, design, &fly_on(grid, grid.takeoff(), *h))
 }
 
 /// [`keyframe_misses`] of a flight of `motion` already flown.
@@ -273,18 +280,18 @@ pub fn weighted_misses(misses: &[Vec3<f64>]) -> DVector<f64> {
 /// landing. Then [`land`] from there.
 pub fn shoot(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]]) -> Shot {
     let h0 = twisting_start(body, motion, design, mean_momentum(body, motion));
-    let grid = JointGrid::new(motion, STEPS_PER_SECOND);
+    let grid = JointGrid::new(body, motion, STEPS_PER_SECOND);
     let fit = levenberg_marquardt(
         DVector::from_column_slice(h0.as_slice()),
         &[JACOBIAN_STEP; 3],
-        |x| Some(weighted_misses(&grid_misses(body, motion, &grid, design, &Vec3::new(x[0], x[1], x[2])))),
+        |x| Some(weighted_misses(&grid_misses(motion, &grid, design, &Vec3::new(x[0], x[1], x[2])))),
         MAX_SHOOTING_STEPS,
         &|| false,
         &mut |_, _, _| {},
     );
     let h_fit = Vec3::new(fit.x[0], fit.x[1], fit.x[2]);
     let (h, landed, landing_iterations) = land(body, motion, design, h_fit);
-    let flight = fly_on(body, &grid, grid.takeoff(), h);
+    let flight = fly_on(&grid, grid.takeoff(), h);
     let miss = flight_misses(motion, design, &flight).last().expect("two keyframes or more").norm();
     let status = if landed { ShotStatus::Converged } else { ShotStatus::Stalled };
     Shot { flight, status, iterations: fit.iterations + landing_iterations, landing_miss: miss }
@@ -300,15 +307,14 @@ pub fn shoot(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]]) -> Sho
 /// coarse flights cannot reach is not tried at the full rate: the two differ by far less than what Newton's method
 /// leaves where it stalls.
 pub fn land(body: &Body<f64>, motion: &Motion<f64>, design: &[[f64; 3]], h_fit: Vec3<f64>) -> (Vec3<f64>, bool, usize) {
-    let landing_miss = |grid: &JointGrid, h: &Vec3<f64>| {
-        *grid_misses(body, motion, grid, design, h).last().expect("two keyframes or more")
-    };
-    let coarse = JointGrid::new(motion, FIT_STEPS_PER_SECOND);
+    let landing_miss =
+        |grid: &JointGrid, h: &Vec3<f64>| *grid_misses(motion, grid, design, h).last().expect("two keyframes or more");
+    let coarse = JointGrid::new(body, motion, FIT_STEPS_PER_SECOND);
     let (h_coarse, landed, coarse_steps) = newton(h_fit, |h| landing_miss(&coarse, h));
     if !landed {
         return (h_fit, false, coarse_steps);
     }
-    let fine = JointGrid::new(motion, STEPS_PER_SECOND);
+    let fine = JointGrid::new(body, motion, STEPS_PER_SECOND);
     match newton(h_coarse, |h| landing_miss(&fine, h)) {
         (h, true, it) => (h, true, coarse_steps + it),
         (_, _, it) => (h_fit, false, coarse_steps + it),

@@ -1,5 +1,5 @@
 //! Levenberg-Marquardt for small nonlinear least-squares problems whose residual is a black box (a simulated
-//! flight): forward-difference Jacobian, diagonal damping (Marquardt's scaling), trial points outside the
+//! flight): its Jacobian exact or by central differences, diagonal damping (Marquardt's scaling), trial points outside the
 //! feasible set refused by the residual itself.
 
 use nalgebra::{DMatrix, DVector};
@@ -30,13 +30,56 @@ pub struct Fit {
     pub end: FitEnd,
 }
 
-/// Minimises |r(x)|^2 from `x0`. `r` returns `None` where x is not allowed (such trial steps are refused);
-/// `x0` must be allowed. `steps[i]` is the difference step of variable i. `after_step` hears of every accepted
-/// step (iteration, squared residual, x); `stop` is asked before each iteration.
+/// Minimises |r(x)|^2 from `x0` with a central-difference Jacobian. `r` returns `None` where x is not allowed
+/// (such trial steps are refused); `x0` must be allowed. `steps[i]` is the difference step of variable i.
+/// `after_step` hears of every accepted step (iteration, squared residual, x); `stop` is asked before each
+/// iteration.
 pub fn levenberg_marquardt(
     x0: DVector<f64>,
     steps: &[f64],
     r: impl Fn(&DVector<f64>) -> Option<DVector<f64>>,
+    max_iterations: usize,
+    stop: &dyn Fn() -> bool,
+    after_step: &mut dyn FnMut(usize, f64, &DVector<f64>),
+) -> Fit {
+    let jac = |x: &DVector<f64>, res: &DVector<f64>| {
+        let mut jac = DMatrix::zeros(res.len(), x.len());
+        for c in 0..x.len() {
+            jac.set_column(c, &central_difference(&r, x, c, steps[c])?);
+        }
+        Some(jac)
+    };
+    levenberg_marquardt_with(x0, &r, jac, &|_, gain| gain < DECREASE_TOLERANCE, max_iterations, stop, after_step)
+}
+
+/// The derivative of `r` by variable `c` at `x`, by central differences of step `step`; one-sided (backward or
+/// forward) against a bound, where `r` refuses one side; `None` where it refuses both.
+pub fn central_difference(
+    r: &impl Fn(&DVector<f64>) -> Option<DVector<f64>>,
+    x: &DVector<f64>,
+    c: usize,
+    step: f64,
+) -> Option<DVector<f64>> {
+    let at = |d: f64| {
+        let mut xp = x.clone();
+        xp[c] += d;
+        r(&xp)
+    };
+    match (at(step), at(-step)) {
+        (Some(p), Some(m)) => Some((p - m) / (2.0 * step)),
+        (Some(p), None) => Some((p - r(x)?) / step),
+        (None, Some(m)) => Some((r(x)? - m) / step),
+        (None, None) => None,
+    }
+}
+
+/// [`levenberg_marquardt`] with the Jacobian from `jac(x, r(x))` (`None`: none at x, the fit ends stationary),
+/// ending where `enough(x, gain)` says so after a step that lowered the squared residual by the share `gain`.
+pub fn levenberg_marquardt_with(
+    x0: DVector<f64>,
+    r: &impl Fn(&DVector<f64>) -> Option<DVector<f64>>,
+    jac: impl Fn(&DVector<f64>, &DVector<f64>) -> Option<DMatrix<f64>>,
+    enough: &dyn Fn(&DVector<f64>, f64) -> bool,
     max_iterations: usize,
     stop: &dyn Fn() -> bool,
     after_step: &mut dyn FnMut(usize, f64, &DVector<f64>),
@@ -49,22 +92,9 @@ pub fn levenberg_marquardt(
         if stop() {
             return Fit { x, residual: res, iterations: it, end: FitEnd::Stopped };
         }
-        let mut jac = DMatrix::zeros(res.len(), n);
-        for c in 0..n {
-            let mut xp = x.clone();
-            xp[c] += steps[c];
-            let mut h = steps[c];
-            let rp = r(&xp).or_else(|| {
-                // Against a bound: difference backwards instead.
-                xp[c] = x[c] - steps[c];
-                h = -steps[c];
-                r(&xp)
-            });
-            let Some(rp) = rp else { return Fit { x, residual: res, iterations: it, end: FitEnd::Stationary } };
-            jac.set_column(c, &((rp - &res) / h));
-        }
-        let jtj = jac.transpose() * &jac;
-        let g = jac.transpose() * &res;
+        let Some(jac) = jac(&x, &res) else { return Fit { x, residual: res, iterations: it, end: FitEnd::Stationary } };
+        let jtj = jac.tr_mul(&jac);
+        let g = jac.tr_mul(&res);
         loop {
             let mut a = jtj.clone();
             for d in 0..n {
@@ -80,7 +110,7 @@ pub fn levenberg_marquardt(
                     res = rt;
                     after_step(it + 1, res.norm_squared(), &x);
                     lambda = (lambda / 3.0).max(1e-12);
-                    if gain < DECREASE_TOLERANCE || step_norm < STEP_TOLERANCE * (1.0 + x.norm()) {
+                    if enough(&x, gain) || step_norm < STEP_TOLERANCE * (1.0 + x.norm()) {
                         return Fit { x, residual: res, iterations: it + 1, end: FitEnd::Stationary };
                     }
                     break;

@@ -1,6 +1,7 @@
 //! The optimisation models and their solver.
 
 pub mod classic_model;
+pub mod flight_derivatives;
 pub mod free_flight;
 pub mod least_squares;
 pub mod local;
@@ -12,6 +13,7 @@ pub mod run;
 pub mod size;
 pub mod sqp;
 pub mod state;
+pub mod strength_terms;
 
 pub use paper_model::PaperModel;
 pub use size::{paper_model_size, ProblemSize};

@@ -1,38 +1,40 @@
 //! The physical model: the paper's idea of keyframe times as variables, with Newton's laws exact by construction
-//! instead of an objective. The joints follow their keyframe curves; the root flies freely under its conserved
-//! angular momentum ([`super::free_flight`]). Variables: the take-off angular momentum and the interior keyframe
-//! times. Objective: the keyframes' root orientations missed, squared (the landing weighted). Last, Newton's
-//! method on the momentum lands the flight in the last keyframe's orientation where that is near enough. Where a
-//! keyframe is missed by far, a second fit adds an arm action ([`ArmAction`]) and its motion is kept where the
-//! physics check finds it better. The take-off is raised or lowered until the take-off pose stands on its surface
+//! instead of an objective. The joints follow their keyframe curves, steered by a technique where they must be
+//! ([`Technique`]); the root flies freely under its conserved angular momentum ([`super::free_flight`]).
+//! Variables: the take-off angular momentum, the interior keyframe times and, in a second pass where the first
+//! does not meet the keyframes, the technique's coefficients. Objective: the keyframes' root orientations missed,
+//! squared (the landing weighted), with the technique's size, its accelerations, its moves of the keyframes'
+//! poses and the joints' moments past their strength ([`super::strength_terms`]). Last, Newton's method on the
+//! momentum lands the flight in the last keyframe's orientation where that is near enough; the second pass's
+//! motion is kept where the physics check finds it better. The take-off is raised or lowered until the take-off pose stands on its surface
 //! (the bed, or the platform), and the flight lasts until the landing pose reaches its surface (the keyframe times
 //! scaled to fit), unless the move keeps its flight time.
 
 use std::cell::RefCell;
+use std::rc::Rc;
 use std::sync::Arc;
 
-use nalgebra::DVector;
+use nalgebra::{DMatrix, DVector};
+use serde::Serialize;
 
+use super::flight_derivatives::{flight_tangents, inertia_partials, root_angle_derivative};
 use super::free_flight::{
-    design_angles, fit_flight_times, flight_misses, fly_on, free_motion, land, mean_momentum, twisting_start,
-    weighted_misses, Flight, JointGrid, FIT_STEPS_PER_SECOND, JACOBIAN_STEP, STEPS_PER_SECOND,
+    design_angles, flight_misses, flight_times_at, fly_on, free_motion, land, mean_momentum, twisting_start,
+    weighted_misses, JointGrid, FIT_STEPS_PER_SECOND, LANDING_WEIGHT, STEPS_PER_SECOND,
 };
-use super::least_squares::{levenberg_marquardt, Fit, FitEnd};
+use super::least_squares::{central_difference, levenberg_marquardt_with, Fit, FitEnd, DECREASE_TOLERANCE};
 use super::sqp::{Options, Progress, Status};
 use super::state::MotionState;
+use super::strength_terms::{instant_residuals, strength_samples, Instant};
 use crate::check::{check_motion, PhysicsCheck};
-use crate::dynamics::{
-    centre_of_mass, forward_pass, rnea, root_acceleration_for_free_flight, root_rate_for_momentum, Gravity, Workspace,
-};
+use crate::dynamics::{centre_of_mass, forward_pass, Gravity, Workspace};
 use crate::limits::FLIGHT_TIME_RANGE;
-use crate::math::Vec3;
-use crate::model::capacity::{joint_capacity, mass_scale};
+use crate::math::{Quat, Vec3};
+use crate::model::capacity::joint_capacity;
 use crate::model::{Body, NSEG};
-use crate::motion::angles::{joint_angles, range_reading};
-use crate::motion::arm_action::ArmAction;
+use crate::motion::angles::{joint_angles, range_reading, root_angles};
 use crate::motion::contact::{lowest_point, surfaces};
-use crate::motion::grip::joint_loads;
-use crate::motion::trajectory::complete_sample;
+use crate::motion::technique::Technique;
 use crate::motion::{too_close, Motion, Move, MIN_KEYFRAME_GAP};
 use crate::text::{printable, short};
 
@@ -63,32 +65,56 @@ fn range_excursions(motion: &Motion<f64>) -> impl Iterator<Item = f64> + '_ {
     })
 }
 
-/// The joints' motion at some keyframe times, its range excursions and its states on the fit's flight grid.
-type Retimed = (Motion<f64>, Vec<f64>, JointGrid);
-/// The keyframe times and arm-action heights last asked for, and their [`Retimed`] (`None`: not allowed).
-type LastAsked = Option<(Vec<f64>, Vec<f64>, Option<Retimed>)>;
-
 /// Difference step of a keyframe time (s).
 const TIME_STEP: f64 = 1e-5;
-/// Bumps of the arm action ([`ArmAction`]) over the flight, ...
-const ARM_BUMPS: usize = 3;
-/// ... the weight of each bump's height (rad) against a keyframe's orientation missed (rad), ...
-const ARM_WEIGHT: f64 = 0.5;
-/// ... the difference step of a height (rad), ...
-const ARM_STEP: f64 = 1e-5;
-/// ... and how much lower the orientation misses must be for the motion with the action to be kept.
-const ARM_GAIN: f64 = 0.9;
-/// The arm fit holds every joint's moment within this share of its strength ...
-const STRENGTH_SHARE: f64 = 0.95;
-/// ... by a residual of this weight per share past it (against a keyframe's orientation missed, rad) ...
-const STRENGTH_WEIGHT: f64 = 10.0;
-/// ... at every this-many steps of the fit's flight (about 25 a second). Swinging arms load the shoulders, elbows
-/// and trunk; in the first fit the joints follow their keyframes, and a strength term over the times alone moved
-/// M7's lumbar load rather than lowering it (docs/benchmarks.md).
-const STRENGTH_STRIDE: usize = 4;
-/// An arm action is tried where the first fit misses a keyframe's orientation by more than this (degrees, an
-/// eighth of a turn): a twist out of step with its keyframes, not a matter of timing.
-const ARM_TRY_DEGREES: f64 = 45.0;
+/// The technique's size in the fit: each axis's correction (rad) at this many instants a second, each weighted
+/// by the root of its share of the flight (so that the squares sum to the integral of the squared correction over
+/// the flight, rad^2 s) ...
+const TECHNIQUE_SAMPLES_PER_SECOND: f64 = 20.0;
+/// ... and by this against a keyframe's orientation missed (rad): small, so that the fit meets the keyframes first
+/// and takes the smallest technique that does.
+const TECHNIQUE_WEIGHT: f64 = 0.05;
+/// The weight of each correction's acceleration (rad/s^2) at the same instants, against a keyframe's orientation
+/// missed: the joint moments a technique asks for grow with how fast it moves the limbs.
+const ACCELERATION_WEIGHT: f64 = 0.03;
+/// How far the technique may move a keyframe's pose, per axis (degrees): the keyframes stay the design, the
+/// technique acts between them.
+pub const POSE_BOUND_DEG: f64 = 5.0;
+/// Weight of a correction at a keyframe (rad) against a keyframe's orientation missed: a quadratic penalty (a
+/// hinge at the bound made the fit crawl, its slope jumping where it starts).
+const POSE_WEIGHT: f64 = 0.3;
+/// Runge-Kutta steps per second of the technique fit's flights: their keyframe misses differ from those at
+/// [`STEPS_PER_SECOND`] by far less than the keyframes' tolerance, and the landing is flown at the full rate.
+const TECHNIQUE_STEPS_PER_SECOND: f64 = 50.0;
+/// The technique's fit ends where a step lowers its squared residual by less than this share.
+const TECHNIQUE_DECREASE_TOLERANCE: f64 = 1e-4;
+/// ... or by less than this where every keyframe is already met within half its tolerance.
+const MET_DECREASE_TOLERANCE: f64 = 1e-2;
+/// A keyframe's root orientation counts as met within this (degrees) ...
+pub const KEYFRAME_TOLERANCE_DEG: f64 = 3.0;
+/// ... and the landing's within this.
+pub const LANDING_TOLERANCE_DEG: f64 = 1.0;
+
+/// The joints' curves at some keyframe times (stops on) and their range excursions.
+type Retimed = Rc<(Motion<f64>, Vec<f64>)>;
+/// The curves with a technique, on the fit's flight grid.
+type Steered = Rc<(Motion<f64>, JointGrid)>;
+/// The keyframe times last asked for and their curves (`None`: times not allowed).
+type CurvesMemo = Option<(Vec<f64>, Option<Retimed>)>;
+/// The keyframe times and technique coefficients last asked for and their steered motion.
+type SteeredMemo = Option<(Vec<f64>, Vec<f64>, Option<Steered>)>;
+
+/// A tolerance of the physical model a motion does not meet, with the amounts (degrees; keyframes counted from 1).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Unmet {
+    /// An interior keyframe's root orientation is missed by `degrees` ([somersault, tilt, twist] apart).
+    Keyframe { keyframe: usize, degrees: f64, somersault: f64, tilt: f64, twist: f64, tolerance: f64 },
+    /// The landing's orientation is missed by `degrees`.
+    Landing { degrees: f64, tolerance: f64 },
+    /// The technique moves a keyframe's pose by `degrees` on one axis, more than `bound`.
+    Pose { degrees: f64, bound: f64 },
+}
 
 #[derive(Clone, Debug)]
 pub struct PhysicalOutcome {
@@ -105,8 +131,10 @@ pub struct PhysicalOutcome {
     /// The landing orientation missed (rad).
     pub landing_miss: f64,
     pub variables: usize,
-    /// The arm action's bump heights (degrees) where the fit swings the arms; `None` where it does not.
-    pub arm_action: Option<Vec<f64>>,
+    /// The technique the flight needs on top of the design; `None` where the design meets its keyframes as it is.
+    pub technique: Option<Technique>,
+    /// The tolerances the motion does not meet (none where it converged).
+    pub unmet: Vec<Unmet>,
     /// The take-off centre of mass's height (m): the move's, and the one at which the take-off pose stands on its
     /// surface, which the flight starts from.
     pub takeoff_height_before: f64,
@@ -204,58 +232,72 @@ fn times_of(m: &Move, x: &DVector<f64>) -> Vec<f64> {
     t
 }
 
-/// The arm action's bump heights in `x` (rad, after the momentum and the interior times; none in the first fit).
-fn amplitudes_of(m: &Move, x: &DVector<f64>) -> Vec<f64> {
+/// The technique's coefficients in `x` (after the momentum and the interior times).
+fn coefficients_of(m: &Move, x: &DVector<f64>) -> Vec<f64> {
     x.as_slice()[m.times.len() + 1..].to_vec()
 }
 
-/// `motion` with its arms swung by bumps of these heights; as it is where there are none.
-fn with_action(mut motion: Motion<f64>, amplitudes: &[f64]) -> Motion<f64> {
-    if !amplitudes.is_empty() {
-        let action = ArmAction { amplitudes: amplitudes.to_vec(), flight_time: motion.flight_time() };
-        motion.arm_action = Some(Arc::new(action));
+/// The technique on `axes` with these coefficients over a flight of `flight_time`.
+fn technique_of(axes: &[(usize, usize)], flight_time: f64, coefficients: Vec<f64>) -> Technique {
+    Technique { coefficients, ..Technique::zero(axes, flight_time) }
+}
+
+/// `curves` with `technique` added; as they are where the technique has no axes.
+fn steered(mut curves: Motion<f64>, technique: &Technique) -> Motion<f64> {
+    if !technique.axes.is_empty() {
+        curves.technique = Some(Arc::new(technique.clone()));
     }
-    motion
+    curves
 }
 
-/// The grid steps at which [`strength_excess`] samples a flight of `steps` steps: every [`STRENGTH_STRIDE`]-th,
-/// `count` of them, the last step repeated where the grid is shorter. The grid's step count changes with the
-/// keyframe times; the least-squares residual must keep its length.
-fn strength_samples(steps: usize, count: usize) -> impl Iterator<Item = usize> {
-    (0..count).map(move |i| (i * STRENGTH_STRIDE).min(steps - 1))
+/// The instants at which the technique's size is taken, with each one's weight (the root of its share of the
+/// flight, s^1/2, times [`TECHNIQUE_WEIGHT`]).
+fn size_samples(flight_time: f64) -> Vec<(f64, f64)> {
+    let n = (flight_time * TECHNIQUE_SAMPLES_PER_SECOND).ceil() as usize;
+    let dt = flight_time / n as f64;
+    (1..=n).map(|k| (dt * (k as f64 - 0.5), TECHNIQUE_WEIGHT * dt.sqrt())).collect()
 }
 
-/// Every joint's moment past [`STRENGTH_SHARE`] of its strength (as a share of it, per axis), weighted
-/// [`STRENGTH_WEIGHT`], at `count` [`strength_samples`] of `grid` flown as `flight`: full inverse dynamics of the
-/// free flight with the hands' grip on the shins, as the physics check does it.
-fn strength_excess(
-    body: &Body<f64>,
-    motion: &Motion<f64>,
-    grid: &JointGrid,
-    flight: &Flight,
-    count: usize,
-) -> Vec<f64> {
-    let mass_scale = mass_scale(body.total_mass);
-    let mut ws = Workspace::default();
+/// The technique's residuals: its size ([`size_samples`]), then every axis's correction at every keyframe after
+/// take-off (`times`), weighted [`POSE_WEIGHT`].
+fn technique_residuals(technique: &Technique, times: &[f64]) -> Vec<f64> {
     let mut out = Vec::new();
-    for k in strength_samples(flight.times.len(), count) {
-        let (t, states) = grid.at(k);
-        let mut joints = *states;
-        joints[0].q = flight.orientations[k];
-        joints[0].omega = root_rate_for_momentum(body, joints, &flight.momentum, &mut ws);
-        joints[0].omega_dot = root_acceleration_for_free_flight(body, joints, &mut ws);
-        let s = complete_sample(body, joints, &motion.com_path, t, &mut ws);
-        rnea(body, &s, &mut ws);
-        let loads = joint_loads(body, &ws, mass_scale);
-        for j in 1..NSEG {
-            let cap = joint_capacity(j).expect("every joint has an envelope");
-            for a in 0..3 {
-                let share = cap.share(a, loads.moments[j][a], mass_scale);
-                out.push(STRENGTH_WEIGHT * (share - STRENGTH_SHARE).max(0.0));
-            }
-        }
+    let accel = ACCELERATION_WEIGHT / TECHNIQUE_WEIGHT;
+    for (t, w) in size_samples(technique.flight_time) {
+        let c = technique.corrections(t);
+        out.extend(c.iter().map(|x| w * x[0]));
+        out.extend(c.iter().map(|x| accel * w * x[2]));
+    }
+    for &t in &times[1..] {
+        out.extend(technique.corrections(t).iter().map(|x| POSE_WEIGHT * x[0]));
     }
     out
+}
+
+/// The technique's largest correction at a keyframe after take-off (rad).
+fn pose_change(technique: &Technique, times: &[f64]) -> f64 {
+    times[1..].iter().flat_map(|&t| technique.corrections(t)).map(|x| x[0].abs()).fold(0.0, f64::max)
+}
+
+/// The Jacobian of [`technique_residuals`] by the coefficients (linear in them).
+fn technique_jacobian(technique: &Technique, times: &[f64]) -> Vec<Vec<(usize, f64)>> {
+    let k = technique.intervals;
+    let mut rows = Vec::new();
+    let accel = ACCELERATION_WEIGHT / TECHNIQUE_WEIGHT;
+    for (t, w) in size_samples(technique.flight_time) {
+        let basis: Vec<_> = technique.basis(t).collect();
+        rows.extend((0..technique.axes.len()).map(|a| basis.iter().map(|&(i, b)| (a * k + i, w * b[0])).collect()));
+        rows.extend(
+            (0..technique.axes.len()).map(|a| basis.iter().map(|&(i, b)| (a * k + i, accel * w * b[2])).collect()),
+        );
+    }
+    for &t in &times[1..] {
+        let basis: Vec<_> = technique.basis(t).collect();
+        for a in 0..technique.axes.len() {
+            rows.push(basis.iter().map(|&(i, b)| (a * k + i, POSE_WEIGHT * b[0])).collect());
+        }
+    }
+    rows
 }
 
 /// What every fit of one move shares: the move scaled to its flight, its body, the design's root angles, the
@@ -274,101 +316,261 @@ struct Stage {
     momentum: Vec3<f64>,
     landed: bool,
     landing_iterations: usize,
-    /// The free flight of the joints' motion at the fitted times and arm action, with `momentum`.
+    /// The free flight of the joints' motion at the fitted times and technique, with `momentum`.
     motion: Motion<f64>,
     /// The weighted squared root-orientation misses (rad^2), the landing's and the largest (rad).
     objective: f64,
     landing_miss: f64,
-    worst_miss: f64,
+    /// Every keyframe's orientation missed after take-off (rad, [somersault, tilt, twist]; the landing last).
+    misses: Vec<Vec3<f64>>,
+    technique: Option<Technique>,
+    /// The technique's largest correction at a keyframe after take-off (rad).
+    pose_change: f64,
 }
 
 impl Setup<'_> {
-    /// Fits the momentum, the interior times and as many arm bumps as `x0` holds past them, from `x0`; then lands.
+    /// Fits the momentum, the interior times and the technique on `axes` (none: the design's joints as they are),
+    /// from `x0` (momentum, interior times, then the technique's coefficients, if any); then lands.
     fn stage(
         &self,
         x0: DVector<f64>,
+        axes: &[(usize, usize)],
         options: &Options,
         stopper: &dyn Fn() -> bool,
         report: &mut dyn FnMut(usize, f64, &DVector<f64>),
     ) -> Stage {
         let (m, body, design, lift) = (self.m, self.body, &self.design, self.lift);
+        let flight_time = m.flight_time();
         let n = m.times.len();
-        let mut steps = vec![JACOBIAN_STEP; 3];
-        steps.resize(n + 1, TIME_STEP);
-        steps.resize(x0.len(), ARM_STEP);
         // As many strength samples in every flight of the fit as in its first.
-        let strength_count = fit_flight_times(&times_of(m, &x0)).len().div_ceil(STRENGTH_STRIDE);
-        // The joints' curves, range excursions and grid states of the last times and action asked for: the
-        // momentum's Jacobian columns and the trial steps that keep them reuse these instead of refitting and
-        // re-evaluating the curves (each as costly as a flight); a change of the action alone keeps the curves.
-        let last: RefCell<LastAsked> = RefCell::new(None);
-        let residual = |x: &DVector<f64>| {
-            let (times, amplitudes) = (times_of(m, x), amplitudes_of(m, x));
-            let mut memo = last.borrow_mut();
-            if memo.as_ref().is_none_or(|(t, a, _)| *t != times || *a != amplitudes) {
-                let near = memo.as_ref().and_then(|(.., f)| f.as_ref()).map(|(motion, ..)| motion);
-                let same_times = near.is_some() && memo.as_ref().is_some_and(|(t, ..)| *t == times);
-                let curves = match near {
-                    Some(near) if same_times => Some(near.clone()),
-                    _ => retimed_near(m, body, &times, lift, Some(near.unwrap_or(&self.joints0))),
-                };
-                let fitted = curves.map(|motion| {
-                    let motion = with_action(motion, &amplitudes);
-                    let range: Vec<f64> = range_excursions(&motion).collect();
-                    let grid = JointGrid::new(&motion, FIT_STEPS_PER_SECOND);
-                    (motion, range, grid)
+        let strength_count = flight_times_at(&times_of(m, &x0), TECHNIQUE_STEPS_PER_SECOND).len();
+        // The curves (and range excursions) of the last times asked for, and the steered motion and its grid of
+        // the last times and technique: the momentum's columns and the trial steps that keep them reuse these
+        // instead of refitting the curves and re-evaluating the joints (each as costly as a flight).
+        let curves_memo: RefCell<CurvesMemo> = RefCell::new(None);
+        let steered_memo: RefCell<SteeredMemo> = RefCell::new(None);
+        let curves_at = |times: &[f64]| -> Option<Retimed> {
+            let mut memo = curves_memo.borrow_mut();
+            if memo.as_ref().is_none_or(|(t, _)| t != times) {
+                let near = memo.as_ref().and_then(|(_, f)| f.as_ref()).map(|f| &f.0).unwrap_or(&self.joints0);
+                // The technique's fit leaves the curves' overshoots to the stops: no range residuals there.
+                let fitted = retimed_near(m, body, times, lift, Some(near)).map(|c| {
+                    let range: Vec<f64> = if axes.is_empty() { range_excursions(&c).collect() } else { Vec::new() };
+                    Rc::new((c, range))
                 });
-                *memo = Some((times, amplitudes.clone(), fitted));
+                *memo = Some((times.to_vec(), fitted));
             }
-            let (motion, range, grid) = memo.as_ref().and_then(|(.., f)| f.as_ref())?;
-            let h = Vec3::new(x[0], x[1], x[2]);
-            let flight = fly_on(body, grid, grid.takeoff(), h);
-            let misses = weighted_misses(&flight_misses(motion, design, &flight));
-            let strength = if amplitudes.is_empty() {
-                Vec::new()
-            } else {
-                strength_excess(body, motion, grid, &flight, strength_count)
-            };
-            let size = misses.len() + range.len() + amplitudes.len() + strength.len();
-            let effort = amplitudes.iter().map(|a| ARM_WEIGHT * a);
-            Some(DVector::from_iterator(size, misses.iter().chain(range).copied().chain(effort).chain(strength)))
+            memo.as_ref().and_then(|(_, f)| f.clone())
         };
-        let fit = levenberg_marquardt(x0, &steps, residual, options.max_iterations, stopper, report);
+        let steered_at = |times: &[f64], coefficients: &[f64]| -> Option<(Steered, Retimed)> {
+            let retimed = curves_at(times)?;
+            let mut memo = steered_memo.borrow_mut();
+            if memo.as_ref().is_none_or(|(t, c, _)| t != times || c != coefficients) {
+                let technique = technique_of(axes, flight_time, coefficients.to_vec());
+                let motion = steered(retimed.0.clone(), &technique);
+                let rate = if axes.is_empty() { FIT_STEPS_PER_SECOND } else { TECHNIQUE_STEPS_PER_SECOND };
+                let grid = JointGrid::new(body, &motion, rate);
+                *memo = Some((times.to_vec(), coefficients.to_vec(), Some(Rc::new((motion, grid)))));
+            }
+            memo.as_ref().and_then(|(.., f)| f.clone()).map(|s| (s, retimed))
+        };
+        let residual = |x: &DVector<f64>| {
+            let (times, coefficients) = (times_of(m, x), coefficients_of(m, x));
+            let (steered, retimed) = steered_at(&times, &coefficients)?;
+            let ((motion, grid), range) = (&*steered, &retimed.1);
+            let flight = fly_on(grid, grid.takeoff(), Vec3::new(x[0], x[1], x[2]));
+            let misses = weighted_misses(&flight_misses(motion, design, &flight));
+            let technique = technique_of(axes, flight_time, coefficients);
+            let mut steering = Vec::new();
+            if !axes.is_empty() {
+                steering = technique_residuals(&technique, &times);
+                for g in strength_samples(grid.times.len(), strength_count) {
+                    let (t, q) = (grid.times[g], flight.orientations[g]);
+                    let i = Instant { t, motion, technique: &technique, q, h: flight.momentum };
+                    steering.extend(instant_residuals(body, &i, false).0);
+                }
+            }
+            let size = misses.len() + range.len() + steering.len();
+            Some(DVector::from_iterator(size, misses.iter().chain(range).chain(&steering).copied()))
+        };
+        let jacobian = |x: &DVector<f64>, res: &DVector<f64>| {
+            let (times, coefficients) = (times_of(m, x), coefficients_of(m, x));
+            let (steered, retimed) = steered_at(&times, &coefficients)?;
+            let ((motion, grid), range) = (&*steered, &retimed.1);
+            let technique = technique_of(axes, flight_time, coefficients);
+            let h = Vec3::new(x[0], x[1], x[2]);
+            let mut jac = DMatrix::zeros(res.len(), x.len());
+            // The keyframes' rows by the momentum and the technique: exact, through the flight's tangents.
+            let at: Vec<usize> = motion.times[1..]
+                .iter()
+                .map(|t| grid.times.iter().position(|g| g == t).expect("every keyframe time is on the grid"))
+                .collect();
+            let samples: Vec<usize> =
+                if axes.is_empty() { Vec::new() } else { strength_samples(grid.times.len(), strength_count).collect() };
+            let mut wanted: Vec<usize> = at.iter().chain(&samples).copied().collect();
+            wanted.sort_unstable();
+            wanted.dedup();
+            let partials = if axes.is_empty() { Vec::new() } else { inertia_partials(body, motion, &technique, grid) };
+            let partials = if axes.is_empty() { vec![Vec::new(); grid.states.len()] } else { partials };
+            let all_tangents = flight_tangents(grid, &partials, &technique, grid.takeoff(), h, &wanted);
+            let tangent_at = |g: usize| &all_tangents[wanted.binary_search(&g).expect("asked for")];
+            let tangents: Vec<&Vec<Quat<f64>>> = at.iter().map(|&g| tangent_at(g)).collect();
+            let flight = fly_on(grid, grid.takeoff(), h);
+            let mut angles = root_angles(&flight.orientations[0], design[0]);
+            let mut next = 0;
+            for (k, q) in flight.orientations.iter().enumerate().skip(1) {
+                angles = root_angles(q, angles);
+                if next < at.len() && at[next] == k {
+                    let weight = if next + 1 == at.len() { LANDING_WEIGHT } else { 1.0 };
+                    for (v, dq) in tangents[next].iter().enumerate() {
+                        let col = if v < 3 { v } else { n + 1 + (v - 3) };
+                        let d = root_angle_derivative(q, dq, angles);
+                        for i in 0..3 {
+                            jac[(3 * next + i, col)] = weight * d[i];
+                        }
+                    }
+                    next += 1;
+                }
+            }
+            // The technique's own rows (its size and bounds) by its coefficients.
+            let offset = 3 * at.len() + range.len();
+            if !axes.is_empty() {
+                let own = technique_jacobian(&technique, &times);
+                let strength_offset = offset + own.len();
+                for (r, row) in own.into_iter().enumerate() {
+                    for (v, d) in row {
+                        jac[(offset + r, n + 1 + v)] = d;
+                    }
+                }
+                // The strength rows: by the sample's root rotation (through the flight's tangent), the momentum
+                // and the technique's tracks there (through the basis functions).
+                let k = technique.intervals;
+                for (s_i, &g) in samples.iter().enumerate() {
+                    let q = flight.orientations[g];
+                    let i = Instant { t: grid.times[g], motion, technique: &technique, q, h };
+                    let Some(rows) = instant_residuals(body, &i, true).1 else { continue };
+                    let tangent = tangent_at(g);
+                    let basis: Vec<_> = technique.basis(i.t).collect();
+                    for (j, row) in rows.iter().enumerate() {
+                        if row.iter().all(|&d| d == 0.0) {
+                            continue;
+                        }
+                        let r = strength_offset + s_i * (NSEG - 1) + j;
+                        for (v, dq) in tangent.iter().enumerate() {
+                            let turn = (q.conjugate() * dq).imag() * 2.0;
+                            let mut d = row[0] * turn.x + row[1] * turn.y + row[2] * turn.z;
+                            if v < 3 {
+                                d += row[3 + v];
+                            }
+                            let col = if v < 3 { v } else { n + 1 + (v - 3) };
+                            jac[(r, col)] += d;
+                        }
+                        for a in 0..axes.len() {
+                            for &(bi, b) in &basis {
+                                let d: f64 = (0..3).map(|kk| row[6 + 3 * a + kk] * b[kk]).sum();
+                                jac[(r, n + 1 + a * k + bi)] += d;
+                            }
+                        }
+                    }
+                }
+            }
+            // The keyframe times move the curves' fits: central differences.
+            for c in 3..n + 1 {
+                jac.set_column(c, &central_difference(&residual, x, c, TIME_STEP)?);
+            }
+            Some(jac)
+        };
+        // A technique's last steps shrink it by little once the keyframes are met: the fit ends sooner there.
+        // Where every keyframe is met well within its tolerance, a step that gains little ends it too.
+        let met = |x: &DVector<f64>| {
+            let Some(r) = residual(x) else { return false };
+            let k = n - 1;
+            let miss = |i: usize| Vec3::new(r[3 * i], r[3 * i + 1], r[3 * i + 2]).norm();
+            (0..k - 1).all(|i| miss(i) <= 0.5 * KEYFRAME_TOLERANCE_DEG.to_radians())
+                && miss(k - 1) <= 0.5 * LANDING_WEIGHT * LANDING_TOLERANCE_DEG.to_radians()
+        };
+        let enough = |x: &DVector<f64>, gain: f64| {
+            if axes.is_empty() {
+                gain < DECREASE_TOLERANCE
+            } else {
+                gain < TECHNIQUE_DECREASE_TOLERANCE || (gain < MET_DECREASE_TOLERANCE && met(x))
+            }
+        };
+        let fit = levenberg_marquardt_with(x0, &residual, jacobian, &enough, options.max_iterations, stopper, report);
         let times = times_of(m, &fit.x);
         let curves = retimed(m, body, &times, lift).expect("the fit keeps its times allowed");
-        let joints = with_action(curves, &amplitudes_of(m, &fit.x));
+        let technique = technique_of(axes, flight_time, coefficients_of(m, &fit.x));
+        let joints = steered(curves, &technique);
         let h_fit = Vec3::new(fit.x[0], fit.x[1], fit.x[2]);
         let (momentum, landed, landing_iterations) = land(body, &joints, design, h_fit);
         // One grid of the landed motion for both its flight and its misses.
-        let grid = JointGrid::new(&joints, STEPS_PER_SECOND);
-        let flight = fly_on(body, &grid, grid.takeoff(), momentum);
+        let grid = JointGrid::new(body, &joints, STEPS_PER_SECOND);
+        let flight = fly_on(&grid, grid.takeoff(), momentum);
         let misses = flight_misses(&joints, design, &flight);
         Stage {
             motion: free_motion(body, &joints, flight),
             objective: weighted_misses(&misses).norm_squared(),
             landing_miss: misses.last().expect("two keyframes or more").norm(),
-            worst_miss: misses.iter().map(|m| m.norm()).fold(0.0, f64::max),
+            misses,
             fit,
             momentum,
             landed,
             landing_iterations,
+            pose_change: pose_change(&technique, &joints.times),
+            technique: (!axes.is_empty()).then_some(technique),
         }
     }
 
-    /// Whether the fit with an arm action is the better motion: it lands where the one without does, keeps the
+    /// Whether the fit with a technique is the better motion: it lands where the one without does, keeps the
     /// skill where that one does, asks no joint for more of its strength or range than that one (or than a human
-    /// has), and misses the keyframes' orientations clearly less.
-    fn arms_help(&self, plain: &Stage, armed: &Stage) -> bool {
+    /// has), and misses the keyframes' orientations less.
+    fn technique_helps(&self, plain: &Stage, steered: &Stage) -> bool {
         let judged = |s: &Stage| check_motion(self.body, self.m, &s.motion).map(|c| Judged::of(&c));
-        let (Ok(before), Ok(after)) = (judged(plain), judged(armed)) else { return false };
-        armed.fit.end == FitEnd::Stationary
-            && armed.landed >= plain.landed
+        let (Ok(before), Ok(after)) = (judged(plain), judged(steered)) else { return false };
+        steered.fit.end != FitEnd::Stopped
+            && steered.landed >= plain.landed
             && after.skill_kept >= before.skill_kept
             && after.strength <= before.strength.max(1.0)
-            && after.range_excess <= before.range_excess
-            && armed.objective < plain.objective * ARM_GAIN
+            && after.range_excess <= before.range_excess.max(RANGE_SLACK_DEG)
+            && steered.objective < plain.objective
+    }
+
+    /// Whether a fit meets every keyframe's orientation within [`KEYFRAME_TOLERANCE_DEG`], lands within
+    /// [`LANDING_TOLERANCE_DEG`] and keeps every keyframe's pose within [`POSE_BOUND_DEG`].
+    fn meets(s: &Stage) -> bool {
+        s.landed && Self::unmet(s).is_empty()
+    }
+
+    /// The tolerances a fit does not meet: the worst interior keyframe, the landing, the poses.
+    fn unmet(s: &Stage) -> Vec<Unmet> {
+        let mut out = Vec::new();
+        let n = s.misses.len();
+        let worst = (0..n - 1).max_by(|&a, &b| s.misses[a].norm().total_cmp(&s.misses[b].norm()));
+        if let Some(k) = worst.filter(|&k| s.misses[k].norm().to_degrees() > KEYFRAME_TOLERANCE_DEG) {
+            let d = s.misses[k].map(f64::to_degrees);
+            // misses[k] is keyframe k + 1 counted from 0, so k + 2 counted from 1.
+            out.push(Unmet::Keyframe {
+                keyframe: k + 2,
+                degrees: d.norm(),
+                somersault: d[0],
+                tilt: d[1],
+                twist: d[2],
+                tolerance: KEYFRAME_TOLERANCE_DEG,
+            });
+        }
+        if s.landing_miss.to_degrees() > LANDING_TOLERANCE_DEG {
+            out.push(Unmet::Landing { degrees: s.landing_miss.to_degrees(), tolerance: LANDING_TOLERANCE_DEG });
+        }
+        if s.pose_change.to_degrees() > POSE_BOUND_DEG {
+            out.push(Unmet::Pose { degrees: s.pose_change.to_degrees(), bound: POSE_BOUND_DEG });
+        }
+        out
     }
 }
+
+/// Excursion past a joint's range (degrees) a technique may have although the design has none: the check's own
+/// allowance for reading an angle.
+const RANGE_SLACK_DEG: f64 = 1.0;
 
 /// What the choice between two fits weighs of their physics checks.
 struct Judged {
@@ -439,32 +641,34 @@ pub fn solve_physical(
             state: &state,
         });
     };
-    let plain = setup.stage(x0.clone(), options, &*stopper, &mut report);
+    let plain = setup.stage(x0.clone(), &[], options, &*stopper, &mut report);
     let mut iterations = plain.fit.iterations + plain.landing_iterations;
-    // Where a keyframe's orientation is missed by far, the arms may swing to tilt the body as an athlete does;
-    // that fit starts where this one did, the action at rest (from this one's end it stays in this one's basin).
-    let chosen = if plain.fit.end == FitEnd::Stationary && plain.worst_miss > ARM_TRY_DEGREES.to_radians() {
+    // Where the design's joints do not meet the keyframes, the athlete steers: the technique fit starts where this
+    // one ended, with no correction.
+    let chosen = if plain.fit.end == FitEnd::Stationary && !Setup::meets(&plain) {
         done.set(iterations);
-        let mut x = x0.as_slice().to_vec();
-        x.resize(x.len() + ARM_BUMPS, 0.0);
-        let armed = setup.stage(DVector::from_vec(x), options, &*stopper, &mut report);
-        iterations += armed.fit.iterations + armed.landing_iterations;
-        if setup.arms_help(&plain, &armed) {
-            armed
+        let mut x = plain.fit.x.as_slice().to_vec();
+        x[..3].copy_from_slice(plain.momentum.as_slice());
+        let axes = m.spec.technique_axes();
+        x.resize(x.len() + Technique::zero(&axes, m.flight_time()).coefficients.len(), 0.0);
+        let steered = setup.stage(DVector::from_vec(x), &axes, options, &*stopper, &mut report);
+        iterations += steered.fit.iterations + steered.landing_iterations;
+        if setup.technique_helps(&plain, &steered) {
+            steered
         } else {
             plain
         }
     } else {
         plain
     };
+    let unmet = Setup::unmet(&chosen);
     let status = match chosen.fit.end {
         FitEnd::Stopped if (options.cancel)() => Status::Cancelled,
         FitEnd::Stopped => Status::TimeLimit,
+        _ if chosen.landed && unmet.is_empty() => Status::Converged,
         FitEnd::IterationLimit => Status::IterationLimit,
-        FitEnd::Stationary if chosen.landed => Status::Converged,
         FitEnd::Stationary => Status::Infeasible,
     };
-    let arm_action = chosen.motion.arm_action.as_ref().map(|a| a.amplitudes.iter().map(|x| x.to_degrees()).collect());
     Ok(PhysicalOutcome {
         variables: chosen.fit.x.len(),
         motion: chosen.motion,
@@ -474,25 +678,9 @@ pub fn solve_physical(
         seconds: (options.clock)() - started,
         objective: chosen.objective,
         landing_miss: chosen.landing_miss,
-        arm_action,
+        unmet,
+        technique: chosen.technique,
         takeoff_height_before: start.com_path.s0.y,
         takeoff_height_after: start.com_path.s0.y + lift,
     })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_strength_term_samples_as_many_instants_whatever_the_grid() {
-        // Retimed keyframes change the grid's step count; the least-squares residual must keep its length.
-        let count = 52;
-        for steps in [2, 7, 200, 204, 205, 229] {
-            let k: Vec<usize> = strength_samples(steps, count).collect();
-            assert_eq!(k.len(), count, "{steps} steps");
-            assert!(k.iter().all(|&k| k < steps) && k[0] == 0, "{k:?}");
-            assert!(k.windows(2).all(|w| w[0] <= w[1] && w[1] - w[0] <= STRENGTH_STRIDE), "{k:?}");
-        }
-    }
 }

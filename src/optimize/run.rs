@@ -4,11 +4,12 @@ use serde::Serialize;
 
 use super::classic_model::ClassicModel;
 use super::paper_model::PaperModel;
-use super::physical_model::solve_physical;
+use super::physical_model::{solve_physical, Unmet};
 use super::sqp::{solve, Model, Options, Outcome, Progress, Status};
 use super::state::MotionState;
 use crate::finite::ensure_finite;
-use crate::model::Body;
+use crate::model::{Body, JOINT_NAMES};
+use crate::motion::technique::Technique;
 use crate::motion::{Motion, Move};
 use crate::objective::{evaluate, node_indices, SUBINTERVALS};
 use crate::optimize::paper_model_size;
@@ -51,10 +52,50 @@ pub struct OptimizeReport {
     pub takeoff_height_before: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub takeoff_height_after: Option<f64>,
-    /// Physical model only, where the fit swings the arms sideways to tilt the body: each bump's height (degrees;
-    /// the left arm up, the right down where positive), evenly spaced over the flight.
+    /// Physical model only, where the athlete must steer to meet the keyframes: per corrected joint axis its
+    /// largest change from the design and when, largest first ([`TechniqueChange`]).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub arm_action: Option<Vec<f64>>,
+    pub technique: Option<Vec<TechniqueChange>>,
+    /// Physical model only: the tolerances the motion does not meet, where it does not converge.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub unmet: Vec<Unmet>,
+}
+
+/// One joint axis's largest change from the design in a technique: "left shoulder: 24 degrees more abduction at
+/// 0.62 s".
+#[derive(Clone, Debug, Serialize)]
+pub struct TechniqueChange {
+    pub joint: String,
+    /// "flexion", "abduction" or "rotation".
+    pub axis: String,
+    /// Signed, degrees: positive is more of the axis's motion.
+    pub degrees: f64,
+    /// s into the flight.
+    pub time: f64,
+}
+
+/// Changes smaller than this (degrees) are left out of a technique's words.
+pub const TECHNIQUE_CHANGE_SHOWN_DEG: f64 = 0.5;
+/// Instants a flight's technique is read at for its largest changes.
+const TECHNIQUE_READINGS: usize = 200;
+
+/// A technique's changes in words' terms, largest first, those under [`TECHNIQUE_CHANGE_SHOWN_DEG`] left out.
+pub fn technique_changes(technique: &Technique) -> Vec<TechniqueChange> {
+    const AXES: [&str; 3] = ["flexion", "abduction", "rotation"];
+    let mut out: Vec<TechniqueChange> = technique
+        .axes
+        .iter()
+        .zip(technique.peaks(TECHNIQUE_READINGS))
+        .map(|(&(joint, axis), (x, t))| TechniqueChange {
+            joint: JOINT_NAMES[joint].to_owned(),
+            axis: AXES[axis].to_owned(),
+            degrees: x.to_degrees(),
+            time: t,
+        })
+        .filter(|c| c.degrees.abs() >= TECHNIQUE_CHANGE_SHOWN_DEG)
+        .collect();
+    out.sort_by(|a, b| b.degrees.abs().total_cmp(&a.degrees.abs()));
+    out
 }
 
 /// Which model to run.
@@ -160,7 +201,8 @@ pub fn optimize_move(
         effort_after: effort.map(|e| e.1),
         takeoff_height_before: None,
         takeoff_height_after: None,
-        arm_action: None,
+        technique: None,
+        unmet: Vec::new(),
     };
     ensure_finite("optimize", &report)?;
     Ok(OptimizeResult { report, before, after })
@@ -199,7 +241,8 @@ fn optimize_physical(
         effort_after: None,
         takeoff_height_before: Some(out.takeoff_height_before),
         takeoff_height_after: Some(out.takeoff_height_after),
-        arm_action: out.arm_action,
+        technique: out.technique.as_ref().map(technique_changes),
+        unmet: out.unmet,
     };
     ensure_finite("optimize", &report)?;
     Ok(OptimizeResult { report, before, after: out.motion })

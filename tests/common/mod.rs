@@ -1,4 +1,5 @@
-//! Test-side kinematics, written apart from the library's forward pass so that tests check one against the other.
+//! Test-side kinematics, written apart from the library's forward pass so that tests check one against the other,
+//! and the solver options the physical model's tests share.
 #![allow(dead_code)]
 
 use salto::dynamics::MotionSample;
@@ -76,5 +77,16 @@ impl Rng {
 
     pub fn vec3(&mut self, scale: f64) -> Vec3<f64> {
         Vec3::new(self.range(-scale, scale), self.range(-scale, scale), self.range(-scale, scale))
+    }
+}
+
+/// Solver options for tests: 80 iterations a fit, a budget no test reaches, never cancelled.
+pub fn solver_options() -> salto::optimize::sqp::Options {
+    let start = std::time::Instant::now();
+    salto::optimize::sqp::Options {
+        max_iterations: 80,
+        time_budget: 600.0,
+        clock: std::sync::Arc::new(move || start.elapsed().as_secs_f64()),
+        cancel: std::sync::Arc::new(|| false),
     }
 }

@@ -34,12 +34,19 @@ test("the report shows the solver's rows only after an optimisation, with its st
   assert.deepEqual(rows.at(-1).slice(1), ["", statusWords("stalled")]);
   assert.equal(rows.find((r) => r[3] === "objective")[2], "0.090");
   assert.equal(
-    rows.find((r) => r[3] === "arms"),
+    rows.find((r) => r[3] === "technique" || r[3] === "unmet"),
     undefined,
-    "no arm action, no row",
+    "no technique, no row",
   );
-  const armed = reportRows(before, { ...after, arm_action: [35.7, -7.2, 11.4] });
-  assert.match(armed.find((r) => r[3] === "arms")[2], /by up to 36°$/);
+  const changes = [
+    { joint: "shoulder_l", axis: "abduction", degrees: 24.2, time: 0.62 },
+    { joint: "lumbar", axis: "flexion", degrees: -8.4, time: 1.3 },
+  ];
+  const unmet = [{ kind: "keyframe", keyframe: 3, degrees: 4.2, somersault: 1, tilt: -2, twist: 3.5, tolerance: 3 }];
+  const steered = reportRows(before, { ...after, technique: changes, unmet });
+  const words = steered.filter((r) => r[3] === "technique").map((r) => r[2]);
+  assert.deepEqual(words, ["left shoulder: 24° more abduction at 0.62 s", "lower back: 8° less flexion at 1.30 s"]);
+  assert.match(steered.find((r) => r[3] === "unmet")[2], /^keyframe 3: orientation missed by 4\.2°/);
 });
 
 test("every status the core reports has its own words, and only converged claims the tolerances", () => {

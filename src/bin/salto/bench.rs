@@ -8,9 +8,11 @@ use salto::capture::to_bvh::motion_to_bvh;
 use salto::dynamics::adjoint::root_wrench_gradients;
 use salto::dynamics::{rnea, Workspace};
 use salto::model::ParameterSet;
+use salto::motion::technique::{Technique, DEFAULT_AXES};
 use salto::motion::{library_move, Motion};
 use salto::objective::{evaluate, quadrature_nodes};
-use salto::optimize::free_flight::{design_angles, flight_times, keyframe_misses, mean_momentum};
+use salto::optimize::flight_derivatives::{flight_tangents, inertia_partials, variable_count};
+use salto::optimize::free_flight::{design_angles, flight_times, keyframe_misses, mean_momentum, JointGrid};
 use salto::optimize::{MotionState, PaperModel};
 
 use crate::common::{fail, make_body, whole_number, Failure};
@@ -111,6 +113,18 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let flight = time_per_call(repeat.min(5), 3, || {
         std::hint::black_box(keyframe_misses(&body, &motion, &design_angles(&m), std::hint::black_box(&h)));
     });
+    // One steered flight and its exact derivatives by the momentum and every technique coefficient, as the
+    // physical model's technique fit flies it.
+    let technique = Technique::zero(&DEFAULT_AXES, m.flight_time());
+    let steered = Motion { stops: true, technique: Some(std::sync::Arc::new(technique.clone())), ..motion.clone() };
+    let variables = variable_count(&technique);
+    let rate = 50.0;
+    let derivatives = time_per_call(repeat.min(5), 1, || {
+        let grid = JointGrid::new(&body, &steered, rate);
+        let partials = inertia_partials(&body, &steered, &technique, &grid);
+        let last = grid.times.len() - 1;
+        std::hint::black_box(flight_tangents(&grid, &partials, &technique, grid.takeoff(), h, &[last]));
+    });
     println!("salto bench (median of {repeat} runs, one thread, f64)");
     println!("  inverse dynamics (RNEA, 14 segments), one call     {:>10.3} us", id * 1e6);
     println!("  root wrench and its 6 gradients (reverse mode)     {:>10.3} us", gradients * 1e6);
@@ -120,5 +134,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     println!("  paper model of M7: exact Jacobian and Gauss-Newton  {:>10.3} ms", linearize * 1e3);
     let label = format!("physical model of M7: one flight, {steps} RK4 steps");
     println!("  {label:<51}{:>10.3} ms", flight * 1e3);
+    let label = format!("M7 steered at {rate} steps/s, {variables} exact derivatives");
+    println!("  {label:<51}{:>10.3} ms", derivatives * 1e3);
     Ok(())
 }

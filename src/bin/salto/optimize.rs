@@ -2,6 +2,7 @@
 //! stderr.
 
 use salto::check::{check_motion, CheckSummary};
+use salto::optimize::physical_model::Unmet;
 use salto::optimize::run::{optimize_move, OptimizeReport};
 use salto::text::printable;
 use serde::Serialize;
@@ -64,9 +65,15 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     if let (Some(before), Some(after)) = (r.takeoff_height_before, r.takeoff_height_after) {
         println!("  take-off height  {before:.3} -> {after:.3} m (the take-off pose standing on its surface)");
     }
-    if let Some(bumps) = &r.arm_action {
-        let heights = bumps.iter().map(|x| format!("{x:+.1}")).collect::<Vec<_>>().join(" ");
-        println!("  arm action       {heights} degrees (left arm up, right arm down; over the flight)");
+    for u in &r.unmet {
+        println!("  not met          {}", unmet_words(u));
+    }
+    if let Some(changes) = &r.technique {
+        println!("  technique        the largest changes from the design:");
+        for c in changes {
+            let (more, amount) = if c.degrees >= 0.0 { ("more", c.degrees) } else { ("less", -c.degrees) };
+            println!("                   {}: {amount:.0} degrees {more} {} at {:.2} s", c.joint, c.axis, c.time);
+        }
     }
     let yes = |b: bool| if b { "yes" } else { "no" };
     println!(
@@ -86,4 +93,21 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         println!("                   - {reason}");
     }
     Ok(())
+}
+
+/// A tolerance the physical model did not meet, in words.
+fn unmet_words(u: &Unmet) -> String {
+    match u {
+        Unmet::Keyframe { keyframe, degrees, somersault, tilt, twist, tolerance } => format!(
+            "keyframe {keyframe}: the root's orientation missed by {degrees:.1} degrees (somersault {somersault:+.1}, \
+             tilt {tilt:+.1}, twist {twist:+.1}; within {tolerance} asked)"
+        ),
+        Unmet::Landing { degrees, tolerance } => {
+            format!("the landing's orientation missed by {degrees:.1} degrees (within {tolerance} asked)")
+        }
+        Unmet::Pose { degrees, bound } => format!(
+            "the technique moves a keyframe's pose by {degrees:.1} degrees (at most {bound}): the keyframes cannot \
+             be met without changing the design's poses"
+        ),
+    }
 }

@@ -1,0 +1,133 @@
+//! The physical model's technique: corrections of the designed joint curves that let the free flight meet the
+//! keyframes, found by the solver and judged by the physics check, which knows nothing of how they were found.
+
+mod common;
+
+use std::sync::Arc;
+
+use salto::check::check_motion;
+use salto::model::{Body, ParameterSet, JOINT_NAMES};
+use salto::motion::angles::root_angles;
+use salto::motion::technique::Technique;
+use salto::motion::{library_move, Motion, Move};
+use salto::optimize::free_flight::fly;
+use salto::optimize::physical_model::{solve_physical, KEYFRAME_TOLERANCE_DEG, LANDING_TOLERANCE_DEG};
+use salto::optimize::run::{optimize_move, ModelChoice};
+use salto::optimize::sqp::{Options, Status};
+
+fn options() -> Options {
+    common::solver_options()
+}
+
+fn body() -> Body<f64> {
+    Body::new(&ParameterSet::default()).unwrap()
+}
+
+#[test]
+fn a_design_that_flies_its_keyframes_gets_no_technique() {
+    // M1's keyframes are met by the take-off momentum and the keyframe times alone: nothing to steer.
+    let body = body();
+    let m = library_move("M1").unwrap();
+    let out = solve_physical(&m, &body, &options(), &mut |_| {}).unwrap();
+    assert_eq!(out.status, Status::Converged);
+    assert!(out.technique.is_none() && out.unmet.is_empty(), "{:?} {:?}", out.technique, out.unmet);
+    assert!(out.motion.technique.is_none());
+}
+
+/// The root's [somersault, tilt, twist] (degrees) at each of `times` of `motion` flown from its take-off
+/// orientation with momentum `h`, followed continuously from take-off.
+fn flown_angles(body: &Body<f64>, motion: &Motion<f64>, h: salto::math::Vec3<f64>) -> Vec<[f64; 3]> {
+    let q0 = motion.joint_states(0.0)[0].q;
+    let flight = fly(body, motion, q0, h);
+    let mut angles = root_angles(&q0, [0.0; 3]);
+    let mut out = vec![angles];
+    let mut next = 1;
+    for (t, q) in flight.times.iter().zip(&flight.orientations).skip(1) {
+        angles = root_angles(q, angles);
+        if next < motion.times.len() && *t == motion.times[next] {
+            out.push(angles);
+            next += 1;
+        }
+    }
+    out
+}
+
+#[test]
+fn a_flight_steered_by_one_arm_is_found_again_from_a_design_with_both_arms_alike() {
+    // Fly M1 (a layout somersault, arms alike) with the left arm swung out and back and the hips turned, and write
+    // the orientations that flight passes through as the keyframes of a design whose joints are M1's own: the
+    // joints alone no longer reach them, and the solver must find a technique that does.
+    let body = body();
+    let mut spec = library_move("M1").unwrap().spec;
+    spec.keep_flight_time = true;
+    let m = Move::from_spec(spec.clone()).unwrap();
+    let plain = solve_physical(&m, &body, &options(), &mut |_| {}).unwrap();
+    let mut motion = Motion::interpolate(&m, &body).unwrap();
+    motion.stops = true;
+    let axes = [(JOINT_NAMES.iter().position(|&n| n == "shoulder_l").unwrap(), 1), (1, 2)];
+    let mut known = Technique::zero(&axes, m.flight_time());
+    let k = known.intervals;
+    for i in 0..k {
+        let s = (std::f64::consts::PI * (i as f64 + 1.0) / (k as f64 + 1.0)).sin();
+        known.coefficients[i] = 0.5 * s;
+        known.coefficients[k + i] = -0.3 * s * s;
+    }
+    motion.technique = Some(Arc::new(known));
+    let angles = flown_angles(&body, &motion, plain.momentum);
+    for (kf, a) in spec.keyframes.iter_mut().zip(&angles) {
+        (kf.root.somersault, kf.root.tilt, kf.root.twist) = (a[0], a[1], a[2]);
+    }
+    let target = Move::from_spec(spec).unwrap();
+    // The design's joints alone miss the flown orientations by far more than the tolerance ...
+    let interpolated = Motion { stops: true, ..Motion::interpolate(&target, &body).unwrap() };
+    let untouched = flown_angles(&body, &interpolated, plain.momentum);
+    let apart = angles.iter().zip(&untouched).map(|(a, b)| (0..3).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max));
+    assert!(apart.fold(0.0, f64::max) > 3.0 * KEYFRAME_TOLERANCE_DEG);
+    // ... and the technique the solver finds meets them.
+    let out = solve_physical(&target, &body, &options(), &mut |_| {}).unwrap();
+    assert!(out.technique.is_some(), "the solver steers");
+    assert_eq!(out.status, Status::Converged, "{:?}", out.unmet);
+    let check = check_motion(&body, &target, &out.motion).unwrap();
+    let n = check.keyframes.len();
+    for k in &check.keyframes[1..n - 1] {
+        assert!(k.root_degrees <= KEYFRAME_TOLERANCE_DEG, "{k:?}");
+    }
+    assert!(check.keyframes[n - 1].root_degrees <= LANDING_TOLERANCE_DEG, "{:?}", check.keyframes[n - 1]);
+    assert!(check.verdict.newton, "{:?}", check.verdict.reasons);
+    // Its steering within every joint's strength (the kept flight time leaves the landing pose above the bed, which
+    // the check notes).
+    let hardest = check.joint_moments.iter().map(|j| j.ratio).fold(0.0, f64::max);
+    assert!(hardest <= 1.0, "a joint at {hardest} of its strength");
+}
+
+#[test]
+fn a_joint_the_move_locks_is_left_as_designed() {
+    // M4's keyframes need a technique; with its spine and shoulders locked the solver steers with the rest, and
+    // the locked joints move exactly as their keyframe curves say.
+    let body = body();
+    let mut spec = library_move("M4").unwrap().spec;
+    let locked = ["spine", "shoulder_l", "shoulder_r"];
+    spec.technique.lock = locked.iter().map(|s| s.to_string()).collect();
+    let m = Move::from_spec(spec).unwrap();
+    let r = optimize_move(&m, &body, ModelChoice::Physical, &options(), &mut |_| {}).unwrap();
+    let changes = r.report.technique.as_ref().expect("M4 is steered");
+    assert!(!changes.is_empty() && changes.iter().all(|c| !locked.contains(&c.joint.as_str())), "{changes:?}");
+    let design = Motion { technique: None, root_rule: None, ..r.after.clone() };
+    let t_end = r.after.flight_time();
+    for j in locked.map(|n| JOINT_NAMES.iter().position(|&x| x == n).unwrap()) {
+        for k in 0..=100 {
+            let t = t_end * k as f64 / 100.0;
+            let (got, want) = (r.after.joint_states(t)[j], design.joint_states(t)[j]);
+            assert!((got.q.coords - want.q.coords).norm() < 1e-12, "{} at {t}", JOINT_NAMES[j]);
+            assert!((got.omega - want.omega).norm() < 1e-12, "{} at {t}", JOINT_NAMES[j]);
+        }
+    }
+}
+
+#[test]
+fn a_technique_naming_no_joint_is_refused_naming_it() {
+    let mut spec = library_move("M1").unwrap().spec;
+    spec.technique.steer = vec!["tail".into()];
+    let e = Move::from_spec(spec).unwrap_err();
+    assert!(e.to_string().contains("'tail'"), "{e}");
+}
