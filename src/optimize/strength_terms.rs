@@ -11,6 +11,7 @@
 use nalgebra::SVector;
 use num_dual::{Derivative, DualSVec64};
 
+use super::flight_derivatives::DIRECTIONS;
 use crate::dynamics::{rnea, root_acceleration_for_free_flight, JointState, RootInertia, Workspace};
 use crate::math::{c, Quat, Real, Vec3};
 use crate::model::capacity::{joint_capacity, mass_scale};
@@ -30,10 +31,8 @@ pub const STRENGTH_WEIGHT: f64 = 10.0;
 /// Derivatives are taken where some joint's combined share is above this.
 const ACTIVE_SHARE: f64 = 0.85;
 
-/// Directions of one dual evaluation: the root's rotation (3), the momentum (3), then each axis's correction,
-/// rate and acceleration.
-const MAX_AXES: usize = 20;
-const DIRECTIONS: usize = 6 + 3 * MAX_AXES;
+/// The dual numbers of one evaluation, as many directions as the flight's derivatives carry (one type for both:
+/// each dual type instantiates the whole inverse dynamics again in the worker's wasm).
 type D = DualSVec64<DIRECTIONS>;
 
 /// The grid steps at which strength is judged in a flight of `steps` grid times: `count` of them, every one from
@@ -111,21 +110,38 @@ pub fn instant_residuals(body: &Body<f64>, i: &Instant, derivatives: bool) -> (V
     let loads = joint_loads(body, &ws, scale);
     let judged: Vec<(f64, f64)> = (1..NSEG).map(|j| excess(j, loads.moments[j], scale)).collect();
     let out: Vec<f64> = judged.iter().map(|x| x.0).collect();
-    if !derivatives || judged.iter().all(|x| x.1 <= ACTIVE_SHARE) || i.technique.axes.len() > MAX_AXES {
+    if !derivatives || judged.iter().all(|x| x.1 <= ACTIVE_SHARE) {
         return (out, None);
     }
-    let seed = |d: usize| {
-        let mut e = SVector::<f64, DIRECTIONS>::zeros();
-        e[d] = 1.0;
-        D::new(0.0, Derivative::some(e))
-    };
-    let rotation = Vec3::new(seed(0), seed(1), seed(2));
-    let h = Vec3::from_fn(|k, _| D::from(i.h[k]) + seed(3 + k));
-    let tracks_d: Vec<[D; 3]> =
-        tracks.iter().enumerate().map(|(a, x)| std::array::from_fn(|k| D::from(x[k]) + seed(6 + 3 * a + k))).collect();
-    let body_d: Body<D> = body.cast();
-    let dual = moments(&body_d, i, rotation, h, &tracks_d, &mut Workspace::default());
+    // The inputs' directions: the root's rotation (3), the momentum (3), then each axis's correction, rate and
+    // acceleration; [`DIRECTIONS`] of them an evaluation.
     let n = 6 + 3 * i.technique.axes.len();
+    let body_d: Body<D> = body.cast();
+    let mut by_input = vec![[[0.0; 3]; NSEG]; n];
+    for first in (0..n).step_by(DIRECTIONS) {
+        let seed = |input: usize| {
+            let mut e = SVector::<f64, DIRECTIONS>::zeros();
+            if (first..first + DIRECTIONS).contains(&input) {
+                e[input - first] = 1.0;
+            }
+            D::new(0.0, Derivative::some(e))
+        };
+        let rotation = Vec3::new(seed(0), seed(1), seed(2));
+        let h = Vec3::from_fn(|k, _| D::from(i.h[k]) + seed(3 + k));
+        let tracks_d: Vec<[D; 3]> = tracks
+            .iter()
+            .enumerate()
+            .map(|(a, x)| std::array::from_fn(|k| D::from(x[k]) + seed(6 + 3 * a + k)))
+            .collect();
+        let dual = moments(&body_d, i, rotation, h, &tracks_d, &mut Workspace::default());
+        for (input, slot) in by_input.iter_mut().enumerate().skip(first).take(DIRECTIONS) {
+            for j in 1..NSEG {
+                for a in 0..3 {
+                    slot[j][a] = dual[j][a].eps.0.as_ref().map_or(0.0, |e| e[input - first]);
+                }
+            }
+        }
+    }
     let rows = (1..NSEG)
         .zip(&judged)
         .map(|(j, &(r, share))| {
@@ -139,7 +155,7 @@ pub fn instant_residuals(body: &Body<f64>, i: &Instant, derivatives: bool) -> (V
                 .map(|d| {
                     let along = |a: usize| {
                         let limit = cap.limit(a, m[a], scale);
-                        let dm = dual[j][a].eps.0.as_ref().map_or(0.0, |e| e[d]);
+                        let dm = by_input[d][j][a];
                         (m[a].abs() / limit) * m[a].signum() * dm / limit
                     };
                     STRENGTH_WEIGHT * (0..3).map(along).sum::<f64>() / share
@@ -153,6 +169,60 @@ pub fn instant_residuals(body: &Body<f64>, i: &Instant, derivatives: bool) -> (V
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math::exp_rv;
+    use crate::model::ParameterSet;
+    use crate::motion::library_move;
+    use crate::motion::technique::DEFAULT_AXES;
+    use std::sync::Arc;
+
+    #[test]
+    fn the_strength_rows_derivatives_are_their_central_differences() {
+        // M4 (no grip: its hands never reach its shins) spun three times as fast as it flies, so that joints pass
+        // their strength, its technique under way: each row's derivative by the root's rotation, the momentum and a
+        // technique coefficient (through its basis function) against central differences of the rows.
+        let body = Body::new(&ParameterSet::default()).unwrap();
+        let m = library_move("M4").unwrap();
+        let mut technique = Technique::zero(&DEFAULT_AXES, m.flight_time());
+        for (k, x) in technique.coefficients.iter_mut().enumerate() {
+            *x = 0.3 * (k as f64 * 0.9).sin();
+        }
+        let mut motion = Motion::interpolate(&m, &body).unwrap();
+        motion.stops = true;
+        motion.technique = Some(Arc::new(technique.clone()));
+        let (t, h, q) = (0.9, Vec3::new(-160.0, 20.0, 35.0), exp_rv(&Vec3::new(0.4, -0.2, 0.3)));
+        let at = |q: Quat<f64>, h: Vec3<f64>, technique: &Technique| {
+            instant_residuals(&body, &Instant { t, motion: &motion, technique, q, h }, false).0
+        };
+        let (values, rows) =
+            instant_residuals(&body, &Instant { t, motion: &motion, technique: &technique, q, h }, true);
+        let rows = rows.expect("joints past their strength");
+        let active: Vec<usize> = (0..values.len()).filter(|&j| values[j] > 0.0).collect();
+        assert!(!active.is_empty(), "{values:?}");
+        let step = 1e-6;
+        let check = |name: &str, plus: Vec<f64>, minus: Vec<f64>, exact: &dyn Fn(usize) -> f64| {
+            for &j in &active {
+                let want = (plus[j] - minus[j]) / (2.0 * step);
+                let got = exact(j);
+                assert!((got - want).abs() < 1e-5 * want.abs().max(1.0), "{name}, joint row {j}: {got} vs {want}");
+            }
+        };
+        for d in 0..3 {
+            let mut e = Vec3::zeros();
+            e[d] = step;
+            check("rotation", at(q * exp_rv(&e), h, &technique), at(q * exp_rv(&-e), h, &technique), &|j| rows[j][d]);
+            check("momentum", at(q, h + e, &technique), at(q, h - e, &technique), &|j| rows[j][3 + d]);
+        }
+        // A coefficient of the left shoulder's abduction whose basis function is nonzero at t.
+        let (axis, k) = (1, technique.intervals);
+        let (i, basis) = technique.basis(t).next().unwrap();
+        let moved = |d: f64| {
+            let mut x = technique.clone();
+            x.coefficients[axis * k + i] += d;
+            x
+        };
+        let exact = |j: usize| (0..3).map(|c| rows[j][6 + 3 * axis + c] * basis[c]).sum();
+        check("coefficient", at(q, h, &moved(step)), at(q, h, &moved(-step)), &exact);
+    }
 
     #[test]
     fn the_strength_term_samples_as_many_instants_whatever_the_grid() {
