@@ -1,6 +1,6 @@
 //! One instant of a motion: what inverse dynamics reads.
 
-use crate::math::{Quat, Real, Vec3};
+use crate::math::{c, Quat, Real, Vec3};
 use crate::model::NSEG;
 
 /// A ball joint's rotation and its rate. For the root: world orientation, and angular velocity and acceleration
@@ -16,6 +16,13 @@ pub struct JointState<T: Real> {
 impl<T: Real> JointState<T> {
     pub fn rest() -> Self {
         Self { q: Quat::identity(), omega: Vec3::zeros(), omega_dot: Vec3::zeros() }
+    }
+}
+
+impl JointState<f64> {
+    /// The same state over another scalar (dual numbers whose derivatives are zero: a constant).
+    pub fn cast<T: Real>(&self) -> JointState<T> {
+        JointState { q: Quat::from(self.q.coords.map(c)), omega: self.omega.map(c), omega_dot: self.omega_dot.map(c) }
     }
 }
 

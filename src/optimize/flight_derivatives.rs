@@ -11,6 +11,7 @@ use nalgebra::{DMatrix, SVector};
 use num_dual::{Derivative, Dual64, DualSVec64};
 
 use super::free_flight::JointGrid;
+use super::local::eps_of;
 use crate::dynamics::{JointState, RootInertia, Workspace};
 use crate::math::{rotation_matrix, Mat3, Quat, Vec3};
 use crate::model::{Body, NSEG};
@@ -19,21 +20,20 @@ use crate::motion::technique::{corrected, Technique};
 use crate::motion::trajectory::curve_states;
 use crate::motion::Motion;
 
-/// Variables one dual flight carries.
+/// Directions one dual number carries (the inertia's partials, the strength rows' derivatives).
 pub const DIRECTIONS: usize = 16;
 /// Technique axes whose partials one dual evaluation of the inertia carries (a correction and its rate each).
 const AXES_PER_PASS: usize = DIRECTIONS / 2;
 
-type D = DualSVec64<DIRECTIONS>;
+pub(crate) type D = DualSVec64<DIRECTIONS>;
 
-/// A dual number with value `re` and derivative `eps`.
-fn dual(re: f64, eps: SVector<f64, DIRECTIONS>) -> D {
-    D::new(re, Derivative::some(eps))
-}
-
-/// The derivative of `x` in direction `d`.
-fn eps(x: &D, d: usize) -> f64 {
-    x.eps.0.as_ref().map_or(0.0, |m| m[d])
+/// A dual number with value `re`, its derivative 1 in `direction` (none: a constant).
+pub(crate) fn seeded(re: f64, direction: Option<usize>) -> D {
+    let mut e = SVector::zeros();
+    if let Some(d) = direction {
+        e[d] = 1.0;
+    }
+    D::new(re, Derivative::some(e))
 }
 
 /// How a grid state's [`RootInertia`] moves with one technique axis's correction (`[0]`) and its rate (`[1]`).
@@ -61,17 +61,12 @@ pub fn inertia_partials(
                     .iter()
                     .enumerate()
                     .map(|(a, x)| {
-                        let seed = |k: usize| {
-                            let mut e = SVector::zeros();
-                            if (first..first + AXES_PER_PASS).contains(&a) {
-                                e[2 * (a - first) + k] = 1.0;
-                            }
-                            e
-                        };
-                        [dual(x[0], seed(0)), dual(x[1], seed(1)), D::from(x[2])]
+                        let direction =
+                            |k: usize| (first..first + AXES_PER_PASS).contains(&a).then(|| 2 * (a - first) + k);
+                        [seeded(x[0], direction(0)), seeded(x[1], direction(1)), D::from(x[2])]
                     })
                     .collect();
-                let mut states: [JointState<D>; NSEG] = std::array::from_fn(|j| cast_state(&curves[j]));
+                let mut states: [JointState<D>; NSEG] = curves.map(|s| s.cast());
                 corrected(&technique.axes, &seeded, &mut states);
                 if motion.stops {
                     for (j, s) in states.iter_mut().enumerate().skip(1) {
@@ -82,21 +77,14 @@ pub fn inertia_partials(
                 for (a, o) in out.iter_mut().enumerate().skip(first).take(AXES_PER_PASS) {
                     for (k, slot) in o.iter_mut().enumerate() {
                         let d = 2 * (a - first) + k;
-                        *slot = RootInertia { a: inertia.a.map(|x| eps(&x, d)), b: inertia.b.map(|x| eps(&x, d)) };
+                        *slot =
+                            RootInertia { a: inertia.a.map(|x| eps_of(&x, d)), b: inertia.b.map(|x| eps_of(&x, d)) };
                     }
                 }
             }
             out
         })
         .collect()
-}
-
-fn cast_state(s: &JointState<f64>) -> JointState<D> {
-    JointState {
-        q: Quat::from(s.q.coords.map(D::from)),
-        omega: s.omega.map(D::from),
-        omega_dot: s.omega_dot.map(D::from),
-    }
 }
 
 /// The variables of a flight's derivatives: the take-off momentum (3), then the technique's coefficients.

@@ -74,7 +74,8 @@ pub fn central_difference(
 }
 
 /// [`levenberg_marquardt`] with the Jacobian from `jac(x, r(x))` (`None`: none at x, the fit ends stationary),
-/// ending where `enough(x, gain)` says so after a step that lowered the squared residual by the share `gain`.
+/// ending where `enough(r, gain)` says so after a step to a point of residual `r` that lowered the squared
+/// residual by the share `gain`.
 pub fn levenberg_marquardt_with(
     x0: DVector<f64>,
     r: &impl Fn(&DVector<f64>) -> Option<DVector<f64>>,
@@ -110,7 +111,7 @@ pub fn levenberg_marquardt_with(
                     res = rt;
                     after_step(it + 1, res.norm_squared(), &x);
                     lambda = (lambda / 3.0).max(1e-12);
-                    if enough(&x, gain) || step_norm < STEP_TOLERANCE * (1.0 + x.norm()) {
+                    if enough(&res, gain) || step_norm < STEP_TOLERANCE * (1.0 + x.norm()) {
                         return Fit { x, residual: res, iterations: it + 1, end: FitEnd::Stationary };
                     }
                     break;

@@ -175,7 +175,7 @@ fn instant<T: Real>(times: &[T], at: At, parts: usize) -> (T, T) {
 }
 
 /// Derivative part `d` of a vector dual (none stored: a constant).
-fn eps_of<const N: usize>(x: &DualSVec64<N>, d: usize) -> f64 {
+pub(crate) fn eps_of<const N: usize>(x: &DualSVec64<N>, d: usize) -> f64 {
     x.eps.0.as_ref().map_or(0.0, |m| m[d])
 }
 

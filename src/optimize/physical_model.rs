@@ -410,8 +410,8 @@ impl Setup<'_> {
             let mut wanted: Vec<usize> = at.iter().chain(&samples).copied().collect();
             wanted.sort_unstable();
             wanted.dedup();
+            // No technique: no partials, and the tangents carry the momentum alone.
             let partials = if axes.is_empty() { Vec::new() } else { inertia_partials(body, motion, &technique, grid) };
-            let partials = if axes.is_empty() { vec![Vec::new(); grid.states.len()] } else { partials };
             let all_tangents = flight_tangents(grid, &partials, &technique, grid.takeoff(), h, &wanted);
             let tangent_at = |g: usize| &all_tangents[wanted.binary_search(&g).expect("asked for")];
             let tangents: Vec<&Vec<Quat<f64>>> = at.iter().map(|&g| tangent_at(g)).collect();
@@ -482,18 +482,17 @@ impl Setup<'_> {
         };
         // A technique's last steps shrink it by little once the keyframes are met: the fit ends sooner there.
         // Where every keyframe is met well within its tolerance, a step that gains little ends it too.
-        let met = |x: &DVector<f64>| {
-            let Some(r) = residual(x) else { return false };
+        let met = |r: &DVector<f64>| {
             let k = n - 1;
             let miss = |i: usize| Vec3::new(r[3 * i], r[3 * i + 1], r[3 * i + 2]).norm();
             (0..k - 1).all(|i| miss(i) <= 0.5 * KEYFRAME_TOLERANCE_DEG.to_radians())
                 && miss(k - 1) <= 0.5 * LANDING_WEIGHT * LANDING_TOLERANCE_DEG.to_radians()
         };
-        let enough = |x: &DVector<f64>, gain: f64| {
+        let enough = |r: &DVector<f64>, gain: f64| {
             if axes.is_empty() {
                 gain < DECREASE_TOLERANCE
             } else {
-                gain < TECHNIQUE_DECREASE_TOLERANCE || (gain < MET_DECREASE_TOLERANCE && met(x))
+                gain < TECHNIQUE_DECREASE_TOLERANCE || (gain < MET_DECREASE_TOLERANCE && met(r))
             }
         };
         let fit = levenberg_marquardt_with(x0, &residual, jacobian, &enough, options.max_iterations, stopper, report);

@@ -8,10 +8,9 @@
 //! acceleration as the directions. They are taken only at instants where some joint nears its strength: elsewhere
 //! the residual is zero with its derivatives.
 
-use nalgebra::SVector;
-use num_dual::{Derivative, DualSVec64};
-
-use super::flight_derivatives::DIRECTIONS;
+// The flight's own dual type: each dual type instantiates the whole inverse dynamics again in the worker's wasm.
+use super::flight_derivatives::{seeded, D, DIRECTIONS};
+use super::local::eps_of;
 use crate::dynamics::{rnea, root_acceleration_for_free_flight, JointState, RootInertia, Workspace};
 use crate::math::{c, Quat, Real, Vec3};
 use crate::model::capacity::{joint_capacity, mass_scale};
@@ -30,10 +29,6 @@ pub const STRENGTH_SHARE: f64 = 0.95;
 pub const STRENGTH_WEIGHT: f64 = 10.0;
 /// Derivatives are taken where some joint's combined share is above this.
 const ACTIVE_SHARE: f64 = 0.85;
-
-/// The dual numbers of one evaluation, as many directions as the flight's derivatives carry (one type for both:
-/// each dual type instantiates the whole inverse dynamics again in the worker's wasm).
-type D = DualSVec64<DIRECTIONS>;
 
 /// The grid steps at which strength is judged in a flight of `steps` grid times: `count` of them, every one from
 /// take-off, the last repeated where the grid is shorter (the keyframe times move the grid's length; the
@@ -63,11 +58,7 @@ fn moments<T: Real>(
     ws: &mut Workspace<T>,
 ) -> [[T; 3]; NSEG] {
     let curves = curve_states(&i.motion.knots, &i.motion.curves, i.t);
-    let mut states: [JointState<T>; NSEG] = std::array::from_fn(|j| JointState {
-        q: Quat::from(curves[j].q.coords.map(c)),
-        omega: curves[j].omega.map(c),
-        omega_dot: curves[j].omega_dot.map(c),
-    });
+    let mut states: [JointState<T>; NSEG] = curves.map(|s| s.cast());
     corrected(&i.technique.axes, tracks, &mut states);
     if i.motion.stops {
         for (j, s) in states.iter_mut().enumerate().skip(1) {
@@ -119,13 +110,7 @@ pub fn instant_residuals(body: &Body<f64>, i: &Instant, derivatives: bool) -> (V
     let body_d: Body<D> = body.cast();
     let mut by_input = vec![[[0.0; 3]; NSEG]; n];
     for first in (0..n).step_by(DIRECTIONS) {
-        let seed = |input: usize| {
-            let mut e = SVector::<f64, DIRECTIONS>::zeros();
-            if (first..first + DIRECTIONS).contains(&input) {
-                e[input - first] = 1.0;
-            }
-            D::new(0.0, Derivative::some(e))
-        };
+        let seed = |input: usize| seeded(0.0, (first..first + DIRECTIONS).contains(&input).then(|| input - first));
         let rotation = Vec3::new(seed(0), seed(1), seed(2));
         let h = Vec3::from_fn(|k, _| D::from(i.h[k]) + seed(3 + k));
         let tracks_d: Vec<[D; 3]> = tracks
@@ -137,7 +122,7 @@ pub fn instant_residuals(body: &Body<f64>, i: &Instant, derivatives: bool) -> (V
         for (input, slot) in by_input.iter_mut().enumerate().skip(first).take(DIRECTIONS) {
             for j in 1..NSEG {
                 for a in 0..3 {
-                    slot[j][a] = dual[j][a].eps.0.as_ref().map_or(0.0, |e| e[input - first]);
+                    slot[j][a] = eps_of(&dual[j][a], input - first);
                 }
             }
         }
