@@ -11,6 +11,8 @@ use serde::Serialize;
 use crate::dynamics::{centre_of_mass, centroidal_momentum, rnea, Workspace};
 use crate::finite::ensure_finite;
 use crate::math::{rotation_angle_between, Quat, Vec3};
+#[cfg(doc)]
+use crate::model::capacity::JointCapacity;
 use crate::model::capacity::{grip_limit, joint_capacity, mass_scale, AXES};
 use crate::model::{Body, JOINT_NAMES, NSEG};
 use crate::motion::angles::{joint_angles, range_reading, root_angles};
@@ -167,20 +169,24 @@ pub struct Contact {
     pub landing_clearance: f64,
 }
 
-/// A joint's largest moment against its strength.
+/// A joint's largest moment against its strength, judged on the whole moment: its axes' shares combined
+/// ([`JointCapacity::combined_share`]).
 #[derive(Clone, Debug, Serialize)]
 pub struct JointMoment {
     pub joint: &'static str,
     /// Largest |moment| over the flight (N m).
     pub peak: f64,
-    /// The axis and direction nearest its limit: the moment towards that direction (N m), the limit for this
-    /// body's mass, their ratio and when.
+    /// The largest combined share of strength over the flight (above 1 past it) and when.
+    pub ratio: f64,
+    pub time: f64,
+    /// Each axis's share at that instant ([flexion, abduction, rotation]).
+    pub shares: [f64; 3],
+    /// The axis with the largest share at that instant, the direction it drives, its moment towards that direction
+    /// (N m) and that direction's strength for this body's mass.
     pub axis: &'static str,
     pub direction: &'static str,
     pub moment: f64,
     pub limit: f64,
-    pub ratio: f64,
-    pub time: f64,
 }
 
 /// A hand's hold on its shin in a tuck ([`crate::motion::grip`]): how long the hand holds it, and the largest force
@@ -287,7 +293,8 @@ impl Finding {
                  (at most {limit_percent:.1} %)"
             ),
             Finding::JointMoment { joint, direction, moment, time, ratio, limit } => format!(
-                "{joint}: {direction} moment {:.0} N m at {time:.2} s, {ratio:.1} times its limit {limit:.0} N m",
+                "{joint}: {ratio:.2} times its strength at {time:.2} s, its axes combined (mostly {direction}: {:.0} N m, \
+                 strength {limit:.0} N m)",
                 moment.abs()
             ),
             Finding::Grip { hand, force, time, ratio, limit } => format!(
@@ -402,37 +409,33 @@ fn contact(m: &Move, at: &[Instant]) -> Contact {
     }
 }
 
-/// Each joint's largest moment and its axis and direction nearest the strength for a body of `mass_scale`.
+/// Each joint's largest combined share of strength for a body of `mass_scale`, and the axis that asks most then.
 fn joint_moments(at: &[Instant], mass_scale: f64) -> Vec<JointMoment> {
     (1..NSEG)
         .map(|j| {
             let cap = joint_capacity(j).expect("every joint has an envelope");
-            let mut entry = JointMoment {
+            // Components about the flexion (x), abduction (z) and rotation (y) axes, signed as the angles.
+            let along = |i: &Instant| i.loads.moments[j];
+            let peak = at.iter().map(|i| Vec3::from(along(i)).norm()).fold(0.0, f64::max);
+            let worst = at
+                .iter()
+                .map(|i| (i, cap.combined_share(along(i), mass_scale)))
+                .fold((&at[0], -1.0), |best, x| if x.1 > best.1 { x } else { best });
+            let (i, ratio) = worst;
+            let m = along(i);
+            let shares: [f64; 3] = std::array::from_fn(|a| cap.share(a, m[a], mass_scale));
+            let a = (0..3).fold(0, |b, a| if shares[a] > shares[b] { a } else { b });
+            JointMoment {
                 joint: JOINT_NAMES[j],
-                peak: 0.0,
-                axis: AXES[0],
-                direction: "",
-                moment: 0.0,
-                limit: 0.0,
-                ratio: -1.0,
-                time: at[0].t,
-            };
-            for i in at {
-                // Components about the flexion (x), abduction (z) and rotation (y) axes, signed as the angles.
-                let along = i.loads.moments[j];
-                entry.peak = entry.peak.max(Vec3::from(along).norm());
-                for a in 0..3 {
-                    let ratio = cap.share(a, along[a], mass_scale);
-                    if ratio > entry.ratio {
-                        entry.axis = AXES[a];
-                        entry.direction = direction_word(j, a, usize::from(along[a] > 0.0));
-                        (entry.moment, entry.limit, entry.ratio) =
-                            (along[a], cap.limit(a, along[a], mass_scale), ratio);
-                        entry.time = i.t;
-                    }
-                }
+                peak,
+                ratio,
+                time: i.t,
+                shares,
+                axis: AXES[a],
+                direction: direction_word(j, a, usize::from(m[a] > 0.0)),
+                moment: m[a],
+                limit: cap.limit(a, m[a], mass_scale),
             }
-            entry
         })
         .collect()
 }
@@ -725,16 +728,40 @@ mod tests {
         let joint = |joint, ratio| JointMoment {
             joint,
             peak: 0.0,
+            ratio,
+            time: 0.0,
+            shares: [ratio, 0.0, 0.0],
             axis: AXES[0],
             direction: "",
             moment: 0.0,
             limit: 1.0,
-            ratio,
-            time: 0.0,
         };
         let moments = [joint("lumbar", 0.2), joint("neck", 0.7), joint("hip_l", 0.7), joint("knee_l", 0.1)];
         assert_eq!(hardest(&moments).unwrap().joint, "neck");
         assert!(hardest(&[]).is_none());
+    }
+
+    #[test]
+    fn a_joint_within_strength_on_every_axis_can_be_past_it_in_all() {
+        let mut loads = JointLoads { moments: [[0.0; 3]; NSEG], grips: [Vec3::zeros(); 2] };
+        // The lumbar joint: 0.9 of its 150 N m flexion and 0.75 of its 80 N m rotation, 1.17 in all.
+        let lumbar = crate::model::segments::seg::PELVIS;
+        loads.moments[lumbar] = [135.0, 0.0, -60.0];
+        let instant = |t| Instant {
+            t,
+            rotations: [Quat::identity(); NSEG],
+            force: Vec3::zeros(),
+            moment: Vec3::zeros(),
+            wrench: 0.0,
+            momentum: Vec3::zeros(),
+            lowest: 0.0,
+            loads,
+        };
+        let moments = joint_moments(&[instant(0.0), instant(0.5)], 1.0);
+        let j = &moments[lumbar - 1];
+        assert!((j.ratio - 0.9f64.hypot(0.75)).abs() < 1e-12 && j.shares[0] < 1.0 && j.shares[2] < 1.0, "{j:?}");
+        assert_eq!((j.axis, j.moment, j.limit, j.time), ("flexion", 135.0, 150.0, 0.0));
+        assert!(moments.iter().enumerate().all(|(k, m)| k == lumbar - 1 || m.ratio == 0.0));
     }
 
     #[test]

@@ -106,7 +106,7 @@ export function findingText(f) {
         direction: word(f.direction),
         moment: Math.abs(f.moment).toFixed(0),
         time: f.time.toFixed(2),
-        ratio: f.ratio.toFixed(1),
+        ratio: f.ratio.toFixed(2),
         limit: f.limit.toFixed(0),
       });
     case "grip":

@@ -79,7 +79,7 @@ export const EN = {
   finding_momentum:
     "the spin (angular momentum) changes by {change} % in the air, where nothing can change it (at most {limit} %)",
   finding_joint_moment:
-    "{joint}: {direction} needs {moment} N m at {time} s, {ratio}× what a strong athlete has ({limit} N m)",
+    "{joint}: needs {ratio}× what a strong athlete has at {time} s, its axes combined (mostly {direction}: {moment} N m, strength {limit} N m)",
   finding_grip: "{hand} hand on its shin: pulls {force} N at {time} s, {ratio}× a firm grip ({limit} N)",
   finding_joint_range: "{joint} {axis}: {least}° to {greatest}°, {excess}° past its range {lo}° to {hi}°",
   finding_takeoff_speed:
@@ -108,7 +108,8 @@ export const EN = {
   newton_no: "Does not obey Newton's laws in flight",
   human_yes: "Humanly possible: every joint within its range and strength, take-off and landing on the surface",
   human_no: "Not humanly possible as it stands",
-  hardest_joint: "the hardest joint, {joint} {direction}, needs {moment} N m ({pct} % of a strong athlete's)",
+  hardest_joint:
+    "the hardest joint, {joint}, needs {pct} % of a strong athlete's strength, its axes combined (mostly {direction}: {moment} N m)",
   grip_held: "the hands hold the shins for {seconds} s, pulling up to {force} N",
   skill_yes: "The designed skill: kept",
   skill_no: "The designed skill: changed",

@@ -77,7 +77,7 @@ export const ZH = {
     "无从解释的力：最大 {force} N（体重的 {forcePct} %），力矩 {moment} N·m，在 {time} 秒；均方根为体重的 {rmsPct} %（至多 {limitPct} %）",
   finding_momentum: "空中角动量变化了 {change} %，而空中没有什么能改变它（至多 {limit} %）",
   finding_joint_moment:
-    "{joint}：{direction}需要 {moment} N·m（{time} 秒），是强壮运动员能力（{limit} N·m）的 {ratio} 倍",
+    "{joint}：{time} 秒时需要强壮运动员能力的 {ratio} 倍，各轴合计（主要为{direction}：{moment} N·m，能力 {limit} N·m）",
   finding_grip: "{hand}手抱小腿：{time} 秒时拉力 {force} N，是有力握持（{limit} N）的 {ratio} 倍",
   finding_joint_range: "{joint}{axis}：{least}° 至 {greatest}°，超出活动范围 {lo}° 至 {hi}° 达 {excess}°",
   finding_takeoff_speed: "起跳：重心以 {speed} 米/秒离开、升高 {rise} 米，快于人的起跳（至多 {limit} 米/秒）",
@@ -105,7 +105,7 @@ export const ZH = {
   newton_no: "腾空中不满足牛顿定律",
   human_yes: "人体可以完成：各关节在活动范围和力量之内，起跳与落地在支撑面上",
   human_no: "按现状人体无法完成",
-  hardest_joint: "最吃力的关节为{joint}{direction}，需要 {moment} N·m（强壮运动员能力的 {pct} %）",
+  hardest_joint: "最吃力的关节为{joint}，需要强壮运动员能力的 {pct} %，各轴合计（主要为{direction}：{moment} N·m）",
   grip_held: "双手抱小腿 {seconds} 秒，拉力至多 {force} N",
   skill_yes: "设计的动作：保持",
   skill_no: "设计的动作：已改变",

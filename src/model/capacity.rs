@@ -88,6 +88,15 @@ impl JointCapacity {
         along.abs() / self.limit(a, along, mass_scale)
     }
 
+    /// The share of its strength that a whole moment `along` (N m per axis, [flexion, abduction, rotation]) asks
+    /// of the joint of a body of `mass_scale` times the reference mass: the root of the axes' squared shares, each
+    /// against the strength of its own direction. Its level set at 1 is an ellipsoid per octant with the single-axis
+    /// strengths as semi-axes, the shape measured for moments between the principal directions
+    /// (docs/physics-check.md); where the other axes are zero it is one axis's share.
+    pub fn combined_share(&self, along: [f64; 3], mass_scale: f64) -> f64 {
+        (0..3).map(|a| self.share(a, along[a], mass_scale).powi(2)).sum::<f64>().sqrt()
+    }
+
     /// How far (degrees) angles from `least` to `greatest` on axis `a` reach past its range; 0 inside.
     pub fn excess(&self, a: usize, least: f64, greatest: f64) -> f64 {
         let [lo, hi] = self.range[a];
@@ -128,6 +137,17 @@ mod tests {
         assert!((hip.share(0, -200.0, 1.0) - 0.8).abs() < 1e-12);
         assert!((hip.share(0, 200.0, 1.0) - 200.0 / 150.0).abs() < 1e-12);
         assert!((hip.share(0, 200.0, 2.0) - 100.0 / 150.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_whole_moments_share_combines_the_axes_on_an_ellipsoid() {
+        let hip = joint_capacity(seg::THIGH_L).unwrap();
+        // One axis alone is that axis's share; 0.6 of flexion strength with 0.8 of adduction strength is all of it,
+        // each axis taken against its own direction (150 N m flexion, 150 N m adduction, 250 N m extension).
+        assert!((hip.combined_share([-200.0, 0.0, 0.0], 1.0) - 0.8).abs() < 1e-12);
+        assert!((hip.combined_share([90.0, -120.0, 0.0], 1.0) - 1.0).abs() < 1e-12);
+        assert!((hip.combined_share([-150.0, 120.0, 0.0], 1.0) - 1.0).abs() < 1e-12);
+        assert!((hip.combined_share([90.0, -120.0, 0.0], 2.0) - 0.5).abs() < 1e-12);
     }
 
     #[test]

@@ -53,10 +53,10 @@ pub struct JointLoads {
 }
 
 impl JointLoads {
-    /// The largest share of a strength: every joint's on each axis, and each hand's grip.
+    /// The largest share of a strength: every joint's, its axes combined, and each hand's grip.
     pub fn largest_share(&self, mass_scale: f64) -> f64 {
-        let joints = (1..NSEG).flat_map(|j| (0..3).map(move |a| (j, a))).map(|(j, a)| {
-            joint_capacity(j).expect("every joint has an envelope").share(a, self.moments[j][a], mass_scale)
+        let joints = (1..NSEG).map(|j| {
+            joint_capacity(j).expect("every joint has an envelope").combined_share(self.moments[j], mass_scale)
         });
         let grips = self.grips.iter().map(|g| g.norm() / grip_limit(mass_scale));
         joints.chain(grips).fold(0.0, f64::max)

@@ -1,6 +1,6 @@
 //! The joint moments a steered flight asks for, as residuals of the physical model's technique fit: every joint's
-//! moment past [`STRENGTH_SHARE`] of its strength, judged on the whole moment (the axes' shares combined as the root
-//! of their squares' sum), at the technique fit's grid times ([`strength_samples`]).
+//! moment past [`STRENGTH_SHARE`] of its strength, judged on the whole moment as the physics check judges it
+//! ([`JointCapacity::combined_share`]), at the technique fit's grid times ([`strength_samples`]).
 //!
 //! The value is the physics check's load (the hands' grip shared where they hold the shins); the derivatives are
 //! exact for the open chain, by dual numbers through the free flight's root rate and acceleration and full inverse
@@ -13,6 +13,8 @@ use super::flight_derivatives::{seeded, D, DIRECTIONS};
 use super::local::eps_of;
 use crate::dynamics::{rnea, root_acceleration_for_free_flight, JointState, RootInertia, Workspace};
 use crate::math::{c, Quat, Real, Vec3};
+#[cfg(doc)]
+use crate::model::capacity::JointCapacity;
 use crate::model::capacity::{joint_capacity, mass_scale};
 use crate::model::{Body, NSEG};
 use crate::motion::angles::signs;
@@ -86,7 +88,7 @@ fn moments<T: Real>(
 /// combined share past [`STRENGTH_SHARE`], and that share.
 fn excess(joint: usize, m: [f64; 3], scale: f64) -> (f64, f64) {
     let cap = joint_capacity(joint).expect("every joint has an envelope");
-    let share = (0..3).map(|a| cap.share(a, m[a], scale).powi(2)).sum::<f64>().sqrt();
+    let share = cap.combined_share(m, scale);
     (STRENGTH_WEIGHT * (share - STRENGTH_SHARE).max(0.0), share)
 }
 

@@ -126,12 +126,12 @@ test("a humanly possible verdict names the hardest joint and the hands' hold on 
   const human = () => verdictLines(check).lines[1].text;
   assert.match(
     human(),
-    /^Humanly possible: .*; the hardest joint, neck flexion, needs 26 N m \(64 % of a strong athlete's\); the hands hold the shins for 0\.24 s, pulling up to 149 N$/,
+    /^Humanly possible: .*; the hardest joint, neck, needs 64 % of a strong athlete's strength, its axes combined \(mostly flexion: 26 N m\); the hands hold the shins for 0\.24 s, pulling up to 149 N$/,
   );
   await inLanguage("zh", async () => {
     assert.match(
       human(),
-      /最吃力的关节为颈屈，需要 26 N·m（强壮运动员能力的 64 %）；?.*双手抱小腿 0\.24 秒，拉力至多 149 N$/,
+      /最吃力的关节为颈，需要强壮运动员能力的 64 %，各轴合计（主要为屈：26 N·m）；?.*双手抱小腿 0\.24 秒，拉力至多 149 N$/,
     );
   });
   check.grips = [{ hand: "left", held_seconds: 0, peak_force: 0 }];
@@ -153,7 +153,7 @@ test("each finding of the check is worded with its joint, direction and numbers,
   };
   assert.equal(
     findingText(hip),
-    "right hip: extension needs 378 N m at 0.02 s, 1.5× what a strong athlete has (250 N m)",
+    "right hip: needs 1.51× what a strong athlete has at 0.02 s, its axes combined (mostly extension: 378 N m, strength 250 N m)",
   );
   const knee = {
     kind: "joint_range",
@@ -176,7 +176,7 @@ test("each finding of the check is worded with its joint, direction and numbers,
   );
   await inLanguage("zh", async () => {
     assert.equal(findingText(jump), "起跳：重心以 25.0 米/秒离开、升高 31.9 米，快于人的起跳（至多 11 米/秒）");
-    assert.match(findingText(hip), /^右髋：伸需要 378 N·m/);
+    assert.match(findingText(hip), /^右髋：0\.02 秒时需要强壮运动员能力的 1\.51 倍，各轴合计（主要为伸：378 N·m/);
     assert.ok(!/[A-Za-z]{3,}/.test(findingText(bed)), findingText(bed));
     assert.equal(findingText(grip), "左手抱小腿：0.41 秒时拉力 512 N，是有力握持（400 N）的 1.3 倍");
   });

@@ -64,13 +64,14 @@ fn print_text(name: &str, r: &PhysicsCheck) {
     );
     let j = &r.hardest_joint;
     println!(
-        "  hardest joint         {} {} {:.0} N m of {:.0} N m ({:.2} of its strength) at {:.2} s",
+        "  hardest joint         {} at {:.2} of its strength, axes combined, at {:.2} s (mostly {}: {:.0} N m of \
+         {:.0} N m)",
         j.joint,
+        j.ratio,
+        j.time,
         j.direction,
         j.moment.abs(),
-        j.limit,
-        j.ratio,
-        j.time
+        j.limit
     );
     for g in r.grips.iter().filter(|g| g.held_seconds > 0.0) {
         println!(

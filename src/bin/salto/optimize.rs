@@ -83,7 +83,10 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         yes(check.skill_kept)
     );
     if let Some(j) = &check.hardest_joint {
-        println!("                   hardest joint {} {} at {:.2} of its strength", j.joint, j.direction, j.ratio);
+        println!(
+            "                   hardest joint {} at {:.2} of its strength, axes combined (mostly {})",
+            j.joint, j.ratio, j.direction
+        );
     }
     println!(
         "                   landing {:.1} degrees from the last keyframe's orientation, worst interior keyframe {:.1}",
