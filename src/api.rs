@@ -166,7 +166,7 @@ pub fn evaluate_request(request_json: &str) -> Result<EvalResponse, String> {
     Ok(EvalResponse {
         report: eval_report(&p.m, &p.body, &motion)?,
         check: check_motion(&p.body, &p.m, &motion)?,
-        view: view_data(&p.body, &motion, p.samples),
+        view: view_data(&p.body, &p.m, &motion, p.samples),
     })
 }
 
@@ -210,7 +210,7 @@ pub fn optimize_request_motion(
     let r = optimize_move(&p.m, &p.body, choice, options, &mut report_progress)?;
     let response = OptimizeResponse {
         check: check_motion(&p.body, &p.m, &r.after)?,
-        view: view_data(&p.body, &r.after, p.samples),
+        view: view_data(&p.body, &p.m, &r.after, p.samples),
         report: r.report,
     };
     Ok((response, r.after))
@@ -314,7 +314,7 @@ pub fn progress_json(s: &Progress<MotionState>, p: &Prepared, with_view: bool) -
         "elapsed": s.elapsed,
     });
     if with_view {
-        let view = view_data(&p.body, &s.state.motion(), PROGRESS_VIEW_SAMPLES);
+        let view = view_data(&p.body, &p.m, &s.state.motion(), PROGRESS_VIEW_SAMPLES);
         v["view"] = serde_json::to_value(view).unwrap_or(serde_json::Value::Null);
     }
     v.to_string()

@@ -1,19 +1,21 @@
 //! What the page's renderer draws, computed here so the browser repeats none of the kinematics: every segment's
-//! world pose per sample, the centre-of-mass path, the keyframe poses (ghosts), and a solid per segment sized from
-//! the body model. Single precision: it is for drawing only.
+//! world pose per sample, the centre-of-mass path, the design's keyframe poses (ghosts), and a solid per segment
+//! sized from the body model. Single precision: it is for drawing only.
 
 use serde::Serialize;
 
 use crate::capture::Capture;
 use crate::dynamics::kinematics::centre_of_mass;
-use crate::dynamics::{forward_pass, rnea, Gravity, Kinematics, MotionSample, Workspace};
+use crate::dynamics::{forward_pass, rnea, Gravity, JointState, Kinematics, MotionSample, Workspace};
 use crate::math::Quat;
+use crate::math::Vec3;
 use crate::model::capacity::mass_scale;
 use crate::model::{Body, NSEG, PARENT};
 use crate::motion::angles::{joint_angles, root_angles};
 use crate::motion::contact::{surfaces, PLATFORM_TOP};
 use crate::motion::grip::{joint_loads, shared_wrenches};
-use crate::motion::Motion;
+use crate::motion::trajectory::complete_sample;
+use crate::motion::{ComPath, Motion, Move};
 
 pub use salto_layout::{POSE_FLOATS, SHAPE_FLOATS};
 
@@ -42,7 +44,9 @@ pub struct ViewData {
     /// segments x [`SHAPE_FLOATS`].
     pub shapes: Vec<f32>,
     pub keyframe_times: Vec<f64>,
-    /// keyframes x segments x [`POSE_FLOATS`].
+    /// keyframes x segments x [`POSE_FLOATS`]: the design's keyframes as written (joints and root orientation),
+    /// each with its centre of mass where the motion's is at that keyframe's time, so that what the motion changes
+    /// (an orientation missed, a pose steered) shows as the athlete passes its ghost.
     pub keyframe_poses: Vec<f32>,
     /// The surroundings to draw: "dive" where the take-off leaves the platform, else "trampoline".
     pub scene: &'static str,
@@ -110,13 +114,27 @@ fn push_joint_angles(qs: &[Quat<f64>; NSEG], root: [f64; 3], near: &mut [[f64; 3
     out.extend(near.iter().flatten().map(|&v| v as f32));
 }
 
-/// The view of a motion sampled at `samples` (>= 2) evenly spaced times.
-pub fn view_data(body: &Body, motion: &Motion<f64>, samples: usize) -> ViewData {
+/// The design's keyframe poses (move `m`'s keyframes as written), each placed with its centre of mass where
+/// `motion`'s is at the motion's time of that keyframe.
+fn design_ghosts(body: &Body, m: &Move, motion: &Motion<f64>, ws: &mut Workspace<f64>) -> Vec<f32> {
+    let mut k = Kinematics::default();
+    let mut out = Vec::with_capacity(m.keys.len() * NSEG * POSE_FLOATS);
+    for (keys, &t) in m.keys.iter().zip(&motion.times) {
+        let flown = motion.sample(body, t, ws);
+        forward_pass(body, &flown, Gravity::Excluded, &mut k);
+        let here = ComPath { s0: centre_of_mass(body, &k)[0], v0: Vec3::zeros(), acceleration: Vec3::zeros() };
+        let joints = keys.map(|q| JointState { q, omega: Vec3::zeros(), omega_dot: Vec3::zeros() });
+        push_poses(body, &complete_sample(body, joints, &here, t, ws), &mut k, &mut out);
+    }
+    out
+}
+
+/// The view of `motion`, a motion of move `m` (its design), sampled at `samples` (>= 2) evenly spaced times.
+pub fn view_data(body: &Body, m: &Move, motion: &Motion<f64>, samples: usize) -> ViewData {
     let samples = samples.max(2);
     let (t0, t1) = (motion.times[0], motion.flight_time());
     let times: Vec<f64> = (0..samples).map(|k| t0 + (t1 - t0) * k as f64 / (samples - 1) as f64).collect();
     let mut ws = Workspace::default();
-    let mut k = Kinematics::default();
     let mut poses = Vec::with_capacity(samples * NSEG * POSE_FLOATS);
     let mut com = Vec::with_capacity(samples * 3);
     let mut angles = Vec::with_capacity(samples * 3);
@@ -133,11 +151,7 @@ pub fn view_data(body: &Body, motion: &Motion<f64>, samples: usize) -> ViewData 
         near = push_root_angles(&s.joints[0].q, near, &mut angles);
         push_joint_angles(&s.joints.map(|j| j.q), near, &mut near_joints, &mut joint_angle_values);
     }
-    let mut keyframe_poses = Vec::with_capacity(motion.times.len() * NSEG * POSE_FLOATS);
-    for &t in &motion.times {
-        let s = motion.sample(body, t, &mut ws);
-        push_poses(body, &s, &mut k, &mut keyframe_poses);
-    }
+    let keyframe_poses = design_ghosts(body, m, motion, &mut ws);
     ViewData {
         times,
         poses,

@@ -6,11 +6,11 @@
 mod common;
 
 use salto::api::evaluate_request;
-use salto::math::{rotation_matrix, Quat, Vec3};
+use salto::math::{axis_rotation, rotation_angle_between, rotation_matrix, Quat, Vec3};
 use salto::model::solids::ellipsoid_semi_axes;
 use salto::model::{Body, ParameterSet, NSEG, PARENT};
 use salto::motion::{library_move, Motion};
-use salto::view::{LOAD_FLOATS, POSE_FLOATS, SHAPE_FLOATS};
+use salto::view::{view_data, LOAD_FLOATS, POSE_FLOATS, SHAPE_FLOATS};
 
 #[test]
 fn segment_poses_match_independent_kinematics_and_rebuild_the_centre_of_mass() {
@@ -38,6 +38,46 @@ fn segment_poses_match_independent_kinematics_and_rebuild_the_centre_of_mass() {
         let c = &v.com[3 * k..3 * k + 3];
         let reported = Vec3::new(c[0], c[1], c[2]).cast::<f64>();
         assert!((com / body.total_mass - reported).norm() < 1e-5, "sample {k} centre of mass");
+    }
+}
+
+#[test]
+fn the_ghosts_are_the_designs_keyframes_where_the_motion_passes_them() {
+    // A motion flown from M4's keyframes shown against a design that asks for 40 degrees more twist at every
+    // keyframe and another left hip: each ghost has the design's orientation and joints, and its centre of mass
+    // where the motion's is at that keyframe's time.
+    let body = Body::new(&ParameterSet::default()).unwrap();
+    let m = library_move("M4").unwrap();
+    let motion = Motion::interpolate(&m, &body).unwrap();
+    let mut design = m.clone();
+    let hip = salto::model::joint_index("hip_l").unwrap();
+    for keys in &mut design.keys {
+        keys[0] = axis_rotation(1, 40f64.to_radians()) * keys[0];
+        keys[hip] = axis_rotation(0, 0.5) * keys[hip];
+    }
+    let v = view_data(&body, &design, &motion, 5);
+    assert_eq!(v.keyframe_poses.len(), m.keyframe_count() * NSEG * POSE_FLOATS);
+    let mut ws = salto::dynamics::Workspace::default();
+    for (k, &t) in motion.times.iter().enumerate() {
+        let pose = |i: usize| &v.keyframe_poses[(k * NSEG + i) * POSE_FLOATS..][..POSE_FLOATS];
+        let rotation = |i: usize| {
+            let p = pose(i);
+            Quat::new(p[3], p[4], p[5], p[6]).cast::<f64>()
+        };
+        assert!(rotation_angle_between(&rotation(0), &design.keys[k][0]) < 1e-5, "keyframe {k}: root");
+        let parent = PARENT[hip].unwrap();
+        let relative = rotation(parent).conjugate() * rotation(hip);
+        assert!(rotation_angle_between(&relative, &design.keys[k][hip]) < 1e-5, "keyframe {k}: left hip");
+        let mut com = Vec3::zeros();
+        for i in 0..NSEG {
+            let p = pose(i);
+            let origin = Vec3::new(p[0], p[1], p[2]).cast::<f64>();
+            com += (origin + rotation_matrix(&rotation(i)) * body.com[i]) * body.mass[i];
+        }
+        let flown = common::world_poses(&body, &motion.sample(&body, t, &mut ws));
+        let expected: Vec3<f64> =
+            (0..NSEG).map(|i| (flown[i].0 * body.com[i] + flown[i].1) * body.mass[i]).sum::<Vec3<f64>>();
+        assert!((com - expected).norm() / body.total_mass < 1e-5, "keyframe {k}: centre of mass");
     }
 }
 
