@@ -11,4 +11,4 @@ echo "== wasm in a dedicated worker"
 CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
 CHROMEDRIVER="$(command -v chromedriver)" \
 WASM_BINDGEN_TEST_TIMEOUT=1200 \
-  cargo test --release --target wasm32-unknown-unknown --test web_bench -- --nocapture 2>&1 | grep -E 'wasm-worker|test result'
+  cargo test --release --target wasm32-unknown-unknown --bench wasm_worker -- --nocapture 2>&1 | grep -E 'wasm-worker|test result'

@@ -1,5 +1,8 @@
-//! Benchmark, not a test: the paper and the physical model on every move inside a dedicated web worker in headless
-//! Chromium, printing each move's time and result (scripts/bench-wasm.sh runs it beside the native `salto table1`).
+//! The paper's and the physical model on every move inside a dedicated web worker in headless Chromium, printing
+//! each move's time and result (scripts/bench-wasm.sh runs it beside the native `salto table1`). It asserts
+//! nothing: a benchmark, so a bench target, run as a test by `cargo test --release --target
+//! wasm32-unknown-unknown --bench wasm_worker` (the wasm test runner runs only `#[wasm_bindgen_bench]` functions
+//! under `cargo bench`).
 #![cfg(target_arch = "wasm32")]
 
 use wasm_bindgen_test::*;
