@@ -195,6 +195,10 @@ fn the_dive_that_cannot_be_steered_within_strength_says_what_it_misses() {
                 }
                 Unmet::Landing { degrees, .. } => assert!(near(check.keyframes[n - 1].root_degrees, *degrees), "{u:?}"),
                 Unmet::Pose { .. } => {}
+                Unmet::Strength { joint, share, .. } => {
+                    assert!(*joint == check.hardest_joint.joint && (share - check.hardest_joint.ratio).abs() < 1e-12)
+                }
+                Unmet::Range { .. } => panic!("the dive stays in every joint's range: {u:?}"),
             }
         }
         assert!(!r.report.unmet.is_empty());

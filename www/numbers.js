@@ -53,7 +53,7 @@ export function techniqueText(c) {
 
 // A tolerance the physical model does not meet (optimize::physical_model::Unmet), in words.
 export function unmetText(u) {
-  const d = (x) => x.toFixed(1);
+  const d = (x) => (x ?? 0).toFixed(1);
   const values = {
     keyframe: u.keyframe,
     degrees: d(u.degrees),
@@ -61,6 +61,10 @@ export function unmetText(u) {
     s: d(u.somersault ?? 0),
     tilt: d(u.tilt ?? 0),
     twist: d(u.twist ?? 0),
+    joint: u.joint ? partName(u.joint) : "",
+    axis: u.axis ? word(u.axis) : "",
+    share: u.share?.toFixed(2),
+    time: u.time?.toFixed(2),
   };
   return fill(t(`unmet_${u.kind}`), values);
 }

@@ -98,6 +98,8 @@ export const EN = {
     "keyframe {keyframe}: orientation missed by {degrees}° (somersault {s}, tilt {tilt}, twist {twist}; within {tolerance}° asked)",
   unmet_landing: "landing orientation missed by {degrees}° (within {tolerance}° asked)",
   unmet_pose: "meeting the keyframes moves a keyframe's pose by {degrees}° (at most {tolerance}°)",
+  unmet_strength: "{joint} needs {share}× its strength at {time} s (its axes combined)",
+  unmet_range: "{joint} {axis} goes {degrees}° past its range",
   variables: "Variables",
   constraints: "Constraints",
   status: "Status",

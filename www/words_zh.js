@@ -95,6 +95,8 @@ export const ZH = {
     "第 {keyframe} 个关键帧：朝向偏差 {degrees}°（空翻 {s}，侧倾 {tilt}，转体 {twist}；要求 {tolerance}° 以内）",
   unmet_landing: "落地朝向偏差 {degrees}°（要求 {tolerance}° 以内）",
   unmet_pose: "为满足关键帧，某关键帧姿势需改变 {degrees}°（至多 {tolerance}°）",
+  unmet_strength: "{joint}在 {time} 秒时需要其力量的 {share} 倍（各轴合计）",
+  unmet_range: "{joint}{axis}超出活动范围 {degrees}°",
   variables: "变量数",
   constraints: "约束数",
   status: "状态",

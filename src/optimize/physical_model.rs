@@ -114,6 +114,10 @@ pub enum Unmet {
     Landing { degrees: f64, tolerance: f64 },
     /// The technique moves a keyframe's pose by `degrees` on one axis, more than `bound`.
     Pose { degrees: f64, bound: f64 },
+    /// The flight asks `joint` for `share` of its strength (its axes combined) at `time` s, more than all of it.
+    Strength { joint: &'static str, share: f64, time: f64 },
+    /// The flight takes `joint`'s `axis` `degrees` past its range.
+    Range { joint: &'static str, axis: &'static str, degrees: f64 },
 }
 
 #[derive(Clone, Debug)]
@@ -567,6 +571,20 @@ impl Setup<'_> {
     }
 }
 
+/// What a flight asks of the body past what a human has, as the physics check judges it: the joint furthest past
+/// its strength and the joint axis furthest past its range.
+fn beyond_the_body(c: &PhysicsCheck) -> Vec<Unmet> {
+    let mut out = Vec::new();
+    if let Some(j) = Some(&c.hardest_joint).filter(|j| j.ratio > 1.0) {
+        out.push(Unmet::Strength { joint: j.joint, share: j.ratio, time: j.time });
+    }
+    let furthest = c.joint_ranges.iter().filter(|r| r.excess > 0.0).max_by(|a, b| a.excess.total_cmp(&b.excess));
+    if let Some(r) = furthest {
+        out.push(Unmet::Range { joint: r.joint, axis: r.axis, degrees: r.excess });
+    }
+    out
+}
+
 /// Excursion past a joint's range (degrees) a technique may have although the design has none: the check's own
 /// allowance for reading an angle.
 const RANGE_SLACK_DEG: f64 = 1.0;
@@ -660,7 +678,8 @@ pub fn solve_physical(
     } else {
         plain
     };
-    let unmet = Setup::unmet(&chosen);
+    let mut unmet = Setup::unmet(&chosen);
+    unmet.extend(beyond_the_body(&check_motion(body, m, &chosen.motion)?));
     let status = match chosen.fit.end {
         FitEnd::Stopped if (options.cancel)() => Status::Cancelled,
         FitEnd::Stopped => Status::TimeLimit,

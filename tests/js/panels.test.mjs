@@ -11,7 +11,7 @@ import { initialSession } from "../../www/state.js";
 import { FLIGHT_RANGE, flightHeights, withTakeoff } from "../../www/takeoff.js";
 import { inLanguage } from "./support/language.mjs";
 
-test("the report shows the solver's rows only after an optimisation, with its status", () => {
+test("the report shows the solver's rows only after an optimisation, with its status", async () => {
   const before = {
     keyframes: 5,
     variables: 264,
@@ -47,6 +47,15 @@ test("the report shows the solver's rows only after an optimisation, with its st
   const words = steered.filter((r) => r[3] === "technique").map((r) => r[2]);
   assert.deepEqual(words, ["left shoulder: 24° more abduction at 0.62 s", "lower back: 8° less flexion at 1.30 s"]);
   assert.match(steered.find((r) => r[3] === "unmet")[2], /^keyframe 3: orientation missed by 4\.2°/);
+  const { unmetText } = await import("../../www/numbers.js");
+  const strength = { kind: "strength", joint: "lumbar", share: 1.184, time: 0.41 };
+  const range = { kind: "range", joint: "knee_l", axis: "abduction", degrees: 2.04 };
+  assert.equal(unmetText(strength), "lower back needs 1.18× its strength at 0.41 s (its axes combined)");
+  assert.equal(unmetText(range), "left knee abduction goes 2.0° past its range");
+  await inLanguage("zh", async () => {
+    assert.match(unmetText(strength), /1\.18 倍/);
+    assert.ok(!/[A-Za-z]{3,}/.test(unmetText(range)), unmetText(range));
+  });
 });
 
 test("every status the core reports has its own words, and only converged claims the tolerances", () => {

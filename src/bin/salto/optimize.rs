@@ -112,5 +112,9 @@ fn unmet_words(u: &Unmet) -> String {
             "the technique moves a keyframe's pose by {degrees:.1} degrees (at most {bound}): the keyframes cannot \
              be met without changing the design's poses"
         ),
+        Unmet::Strength { joint, share, time } => {
+            format!("{joint} needs {share:.2} times its strength at {time:.2} s (its axes combined)")
+        }
+        Unmet::Range { joint, axis, degrees } => format!("{joint} {axis} goes {degrees:.1} degrees past its range"),
     }
 }
