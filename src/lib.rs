@@ -22,6 +22,7 @@ pub mod model;
 pub mod motion;
 pub mod objective;
 pub mod optimize;
+pub mod skill;
 pub mod spatial;
 pub mod text;
 pub mod view;

@@ -13,6 +13,10 @@ pub const MAX_BVH_BYTES: usize = 200 << 20;
 /// Most keyframes a move may have: far more than any skill needs (the shipped moves have 5 to 13), few enough that
 /// one optimiser iteration stays within seconds.
 pub const MAX_KEYFRAMES: usize = 100;
+/// Longest skill notation read (characters): a quadruple somersault with a figure each and spaces takes 13.
+pub const MAX_NOTATION_CHARS: usize = 40;
+/// Most quarter somersaults a skill may have: a quadruple somersault, past anything done on a trampoline.
+pub const MAX_SKILL_QUARTERS: u32 = 16;
 /// Flight times a move may have (s), both ends included: a tenth of a second to ten seconds of flight.
 pub const FLIGHT_TIME_RANGE: (f64, f64) = (0.1, 10.0);
 /// Most samples of a motion a request may ask for.

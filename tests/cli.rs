@@ -356,11 +356,12 @@ fn check_reports_a_verdict_with_reasons_and_finite_numbers() {
 }
 
 /// Every command the README's table lists: its `--help` runs, exits 0 and names its usage.
-const COMMANDS: [&str; 11] = [
+const COMMANDS: [&str; 12] = [
     "moves",
     "eval",
     "export",
     "import-bvh",
+    "skill",
     "optimize",
     "table1",
     "robustness",

@@ -277,6 +277,7 @@ pub fn move_from_capture(
         takeoff: Takeoff { com_position: vec_to_array(&p), com_velocity: vec_to_array(&v) },
         keyframes,
         technique: Default::default(),
+        skill: None,
     };
     let m = Move::from_spec(spec).map_err(|e| CaptureProblem::Move { problem: e.problem })?;
     let errors = fit_errors(c, frames)?;

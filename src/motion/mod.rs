@@ -12,5 +12,5 @@ pub mod trajectory;
 
 pub use com_path::ComPath;
 pub use library::{library_move, move_ids, PAPER_MOVES};
-pub use move_file::{too_close, Move, MoveSpec, MIN_KEYFRAME_GAP};
+pub use move_file::{too_close, KeyframeSpec, Move, MoveSpec, RootAngles, SkillSpec, Takeoff, MIN_KEYFRAME_GAP};
 pub use trajectory::Motion;

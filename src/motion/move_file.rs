@@ -88,6 +88,19 @@ pub struct MoveSpec {
     /// Which joints the physical model may steer with beyond its defaults, and which it must leave as designed.
     #[serde(default, skip_serializing_if = "TechniqueSpec::is_default")]
     pub technique: TechniqueSpec,
+    /// The skill the move was designed from, where it was (`salto skill`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub skill: Option<SkillSpec>,
+}
+
+/// The skill a move was designed from: its FIG notation (written out), direction and tariff.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SkillSpec {
+    pub notation: String,
+    /// "back" or "front".
+    pub direction: String,
+    pub tariff: f64,
 }
 
 /// The joints a move lets the physical model steer with ([`crate::motion::technique`]), by joint name: `steer`

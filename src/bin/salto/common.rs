@@ -129,28 +129,42 @@ pub fn make_body(params: &ParameterSet) -> Result<Body, Failure> {
     Body::new(params).or_else(|e| fail(e.to_string()))
 }
 
-/// Whether a MOVE argument names a file rather than a library move.
+/// The MOVE argument that reads a move file from standard input.
+const STDIN: &str = "-";
+
+/// Whether a MOVE argument names a file (or standard input) rather than a library move.
 fn is_file(name: &str) -> bool {
-    name.ends_with(".json") || name.contains('/')
+    name == STDIN || name.ends_with(".json") || name.contains('/')
 }
 
 /// "'FILE': " before a message about a move file; nothing for a library move.
 pub fn file_prefix(name: &str) -> String {
-    if is_file(name) {
-        format!("'{name}': ")
-    } else {
-        String::new()
+    match name {
+        STDIN => "standard input: ".into(),
+        _ if is_file(name) => format!("'{name}': "),
+        _ => String::new(),
     }
 }
 
-/// A library move by id, or a move file by path.
-pub fn load_move(name: &str) -> Result<Move, Failure> {
-    if is_file(name) {
-        let text = read_text(Path::new(name), MAX_MOVE_FILE_BYTES, "move file")?;
-        Move::from_json(&text).or_else(|e| fail(format!("{}{e}", file_prefix(name))))
-    } else {
-        library_move(name).or_else(fail)
+/// The text of standard input, at most `max` bytes.
+fn read_stdin(max: usize, what: &str) -> Result<String, Failure> {
+    let mut bytes = Vec::new();
+    let cannot = |e: std::io::Error| Failure { message: format!("cannot read standard input: {e}"), usage: false };
+    std::io::stdin().lock().take(max as u64 + 1).read_to_end(&mut bytes).map_err(cannot)?;
+    if bytes.len() > max {
+        return fail(format!("standard input is larger than {max} bytes, the most a {what} may have"));
     }
+    String::from_utf8(bytes).or_else(|_| fail("standard input is not UTF-8 text"))
+}
+
+/// A library move by id, a move file by path, or a move file on standard input (`-`).
+pub fn load_move(name: &str) -> Result<Move, Failure> {
+    let text = match name {
+        STDIN => read_stdin(MAX_MOVE_FILE_BYTES, "move file")?,
+        _ if is_file(name) => read_text(Path::new(name), MAX_MOVE_FILE_BYTES, "move file")?,
+        _ => return library_move(name).or_else(fail),
+    };
+    Move::from_json(&text).or_else(|e| fail(format!("{}{e}", file_prefix(name))))
 }
 
 /// Body and keyframe-interpolated motion for a move.
@@ -174,4 +188,5 @@ pub fn print_progress(p: &Progress<MotionState>) {
 }
 
 /// The help text of a MOVE argument.
-pub const MOVE_HELP: &str = "A move id (M1..M7, dive5m) or the path of a move file (salto-move/1)";
+pub const MOVE_HELP: &str =
+    "A move id (M1..M7, dive5m), the path of a move file (salto-move/1), or - for a move file on standard input";

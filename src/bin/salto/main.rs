@@ -12,6 +12,7 @@ mod moves;
 mod optimize;
 mod params;
 mod robustness;
+mod skill;
 mod table1;
 
 use salto::text::printable;
@@ -40,6 +41,8 @@ enum Command {
     Export(export::Args),
     /// A motion capture (BVH) as a move file (salto-move/1 on stdout)
     ImportBvh(import_bvh::Args),
+    /// A skill in FIG notation ("4 2 /") as a move file (salto-move/1 on stdout), with its tariff
+    Skill(skill::Args),
     /// Optimise a move (paper model: Newton's law as the objective; classic: as a constraint; physical: exact)
     Optimize(optimize::Args),
     /// All seven moves optimised, beside the paper's Table 1
@@ -62,6 +65,7 @@ fn run(command: &Command) -> Result<(), Failure> {
         Command::Eval(a) => eval::run(a),
         Command::Export(a) => export::run(a),
         Command::ImportBvh(a) => import_bvh::run(a),
+        Command::Skill(a) => skill::run(a),
         Command::Optimize(a) => optimize::run(a),
         Command::Table1(a) => table1::run(a),
         Command::Robustness(a) => robustness::run(a),
