@@ -19,6 +19,8 @@ use crate::optimize::paper_model_size;
 use crate::optimize::run::{optimize_move, ModelChoice, OptimizeReport};
 use crate::optimize::sqp::{Options, Progress};
 use crate::optimize::MotionState;
+use crate::skill::design::{design, Direction, DEFAULT_FLIGHT_TIME};
+use crate::skill::{tariff, NotationError, Skill};
 use crate::view::{capture_view, view_data, ViewData};
 
 /// Default number of samples of the motion in a response (its view).
@@ -415,4 +417,42 @@ pub fn params_request(request_json: &str) -> Result<ParamsResponse, String> {
         _ => return Err("scaling needs both height and mass".into()),
     };
     Ok(params_outcome(scaled))
+}
+
+/// What the page asks of a skill: its notation, the direction and flight time (the usual ones where left out),
+/// and the body.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SkillRequest {
+    pub notation: String,
+    #[serde(default)]
+    pub direction: Option<String>,
+    #[serde(default)]
+    pub flight_time: Option<f64>,
+    #[serde(default)]
+    pub params: Option<serde_json::Value>,
+}
+
+/// A skill's move designed from its notation with its tariff, or the notation's problem as data (for the page's
+/// words) with the English message.
+#[derive(Clone, Debug, Serialize)]
+pub struct SkillDesign {
+    pub spec: Option<MoveSpec>,
+    pub tariff: Option<f64>,
+    pub problem: Option<NotationError>,
+    pub message: Option<String>,
+}
+
+/// The move of a skill typed in FIG notation; a request that is not one fails, a notation that does not read
+/// answers with its problem.
+pub fn skill_design(request_json: &str) -> Result<SkillDesign, String> {
+    let r: SkillRequest = serde_json::from_str(request_json).map_err(|e| format!("request: {e}"))?;
+    let skill = match Skill::parse(&r.notation) {
+        Ok(s) => s,
+        Err(e) => return Ok(SkillDesign { spec: None, tariff: None, message: Some(e.to_string()), problem: Some(e) }),
+    };
+    let direction = r.direction.as_deref().map_or(Ok(Direction::usual(&skill)), Direction::parse)?;
+    let body = Body::new(&params_or_default(&r.params)?).map_err(|e| e.to_string())?;
+    let spec = design(&skill, direction, r.flight_time.unwrap_or(DEFAULT_FLIGHT_TIME), &body)?;
+    Ok(SkillDesign { spec: Some(spec), tariff: Some(tariff(&skill)), problem: None, message: None })
 }

@@ -82,6 +82,12 @@ pub fn move_check(spec: &str) -> Result<String, JsError> {
     to_js(Ok(api::move_check(spec)))
 }
 
+/// A skill in FIG notation as a move with its tariff, or the notation's problem ([`api::skill_design`]).
+#[wasm_bindgen]
+pub fn skill(request: &str) -> Result<String, JsError> {
+    to_js(api::skill_design(request))
+}
+
 /// Optimised motions kept for export: bodies A and B.
 const OPTIMIZED_KEPT: usize = 2;
 

@@ -14,6 +14,7 @@ import { MediaPanel } from "./media.js";
 import { NumbersPanel } from "./numbers.js";
 import { Playback } from "./playback.js";
 import { onPlotSeek, setPlayhead } from "./plots.js";
+import { SkillBox } from "./skillbox.js";
 import { Stage } from "./stage.js";
 import { persist, Store, shownViews, startingDoc } from "./state.js";
 import { wireTabs } from "./tabs.js";
@@ -97,6 +98,7 @@ function earlyPanels() {
     editor,
   });
   page.topBar = new TopBar({ store, actions: page.actions, core, message, flushLink, storage: storage(), editor });
+  page.skillBox = new SkillBox({ store, core, actions: page.actions, message });
   wireTabs();
   page.stage = new Stage({
     store,

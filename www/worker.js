@@ -15,6 +15,7 @@ import init, {
   optimize,
   params,
   segments,
+  skill,
 } from "../pkg/salto.js";
 import { errorReply } from "./errors.js";
 
@@ -43,6 +44,8 @@ function run(op, request, id) {
       return [JSON.parse(segments()), transfer];
     case "move_check":
       return [JSON.parse(move_check(JSON.stringify(request))), transfer];
+    case "skill":
+      return [JSON.parse(skill(JSON.stringify(request))), transfer];
     case "move_spec":
       return [JSON.parse(move_spec(request)), transfer];
     case "params":

@@ -337,6 +337,39 @@ async function runBrowser(label, flags, full) {
       assert.equal(await page.isVisible("#epsilon-box"), false);
     });
 
+    await check(`${label}: a skill typed in FIG notation is checked as typed and made exact on Enter`, async () => {
+      await page.selectOption("#model", "physical");
+      await page.waitForFunction(() => salto.doc().options.model === "physical");
+      const note = () =>
+        page.$eval("#skill-note", (el) => ({ text: el.textContent, problem: el.classList.contains("problem") }));
+      await page.fill("#skill", "4 2 x");
+      await page.waitForFunction(() => document.querySelector("#skill-note").classList.contains("problem"));
+      assert.equal((await note()).text, "x is not a shape: use o, < or /");
+      await page.fill("#skill", "40o");
+      await page.waitForFunction(() => document.querySelector("#skill-note").textContent === "tariff 0.5");
+      assert.equal((await note()).problem, false);
+      await page.press("#skill", "Enter");
+      await page.waitForFunction(
+        () => !salto.running() && salto.report("after") && salto.doc().custom?.skill?.notation === "4 - o",
+        null,
+        { timeout: OPTIMISE_TIMEOUT },
+      );
+      const r = await page.evaluate(() => ({
+        status: salto.status(),
+        newton: document.querySelector("#verdict p[data-key=newton]").className,
+        picked: document.querySelector("#move").selectedOptions[0]?.textContent,
+      }));
+      console.log(`     ${JSON.stringify(r)}`);
+      assert.equal(r.status, "converged");
+      assert.equal(r.newton, "ok");
+      assert.match(r.picked, /skill 4 - o/);
+      await page.selectOption("#move", "M1");
+      await page.waitForFunction(() => salto.report("before")?.move === "M1" && !salto.doc().custom);
+      assert.equal(await page.inputValue("#skill"), "");
+      await page.selectOption("#model", "paper");
+      await page.waitForFunction(() => salto.doc().options.model === "paper");
+    });
+
     await check(`${label}: a worker that dies is reported and replaced`, async () => {
       await page.evaluate(() => salto.killWorker("test: the worker was killed"));
       assert.match(await page.$eval("#message", (el) => el.textContent), /restarted/);

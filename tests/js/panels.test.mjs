@@ -548,3 +548,22 @@ test("an edit with both sides alike sets the other side's joint to the same angl
   assert.deepEqual(spec.keyframes[0].joints, { hip_l: [10, 0, 0] }, "the design in use is not changed");
   assert.equal(withAngles(spec, 0, "root", { 0: 90 }, true).keyframes[0].root.somersault, 90);
 });
+
+test("a notation's problem is worded from the core's data beside the skill box, in either language", async () => {
+  const { notationProblemText } = await import("../../www/skillbox.js");
+  const shape = { kind: "not_a_shape", found: "x" };
+  const missing = { kind: "not_a_shape", found: "" };
+  const count = { kind: "figure_count", quarters: 8, least: 2, most: 2, found: 1 };
+  const partial = { kind: "figure_count", quarters: 5, least: 1, most: 2, found: 3 };
+  assert.equal(notationProblemText(shape), "x is not a shape: use o, < or /");
+  assert.match(notationProblemText(missing), /^end with the shape/);
+  assert.equal(notationProblemText(count), "8 quarter somersaults need 2 twist figures (one per somersault), got 1");
+  assert.match(notationProblemText(partial), /need 1 or 2 twist figures/);
+  await inLanguage("zh", async () => {
+    for (const p of [shape, missing, count, partial, { kind: "no_somersault" }]) {
+      const text = notationProblemText(p);
+      assert.ok(!/[A-Za-z]{3,}/.test(text) && !text.includes("notation_"), text);
+    }
+    assert.match(notationProblemText(partial), /1 或 2/);
+  });
+});
