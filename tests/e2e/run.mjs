@@ -795,9 +795,10 @@ async function runBrowser(label, flags, full) {
       await page.waitForTimeout(300); // the readout is rewritten on the next frames
       try {
         const leftovers = await page.evaluate(() => {
-          // Names that are the same in every language: products, formats, units, the adapter's own name.
+          // Names that are the same in every language: products, formats, the gymnastics federation, units, the
+          // adapter's own name.
           const same =
-            /\b(WebGPU|WebGL2|Salto|BVH|JSON|CSV|PNG|MP4|WebM|English|fps|ms|kg|Ix|Iy|Iz|bvh|thigh_l|LThigh|CMU|Mixamo)\b/g;
+            /\b(WebGPU|WebGL2|Salto|BVH|JSON|CSV|PNG|MP4|WebM|FIG|English|fps|ms|kg|Ix|Iy|Iz|bvh|thigh_l|LThigh|CMU|Mixamo)\b/g;
           const out = [];
           for (const tab of document.querySelectorAll("#tabs button")) {
             tab.click();
