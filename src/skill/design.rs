@@ -1,8 +1,8 @@
 //! A skill's keyframes from its notation, as a coach would sketch it: the take-off with the arms up, the shape
 //! (tuck: hips and knees flexed, hands on the shins; pike: hips flexed, knees straight, arms to the legs;
 //! straight: the body nearly straight, arms to the sides) held through the somersaults, the arms pulled in
-//! while a somersault's half twists are done (in its middle, tilted a little as twisting athletes are), an
-//! open-out to the landing. The somersault advances at the rate each pose's inertia gives one momentum, so that
+//! while a somersault's half twists are done (at a steady rate through it, tilted a little as twisting athletes
+//! are), an open-out to the landing. The somersault advances at the rate each pose's inertia gives one momentum, so that
 //! a tuck turns faster than a layout; the physical model then makes the flight exact.
 
 use std::collections::BTreeMap;
@@ -76,10 +76,9 @@ const MAX_STEP_DEG: f64 = 100.0;
 /// The share of the flight spent going from the take-off pose into the shape, and from it to the landing pose.
 const SHAPE_IN: f64 = 0.2;
 const OPEN_OUT: f64 = 0.2;
-/// A somersault's half twists are done from this far into it to this far (in turns) ...
-const TWIST_FROM: f64 = 0.05;
-const TWIST_TO: f64 = 0.95;
-/// ... and in the last somersault end this long (turns) before the landing, so that the body opens untwisting.
+/// A somersault's half twists are done at a steady rate through it (a flight twists at the rate its momentum and
+/// pose give, from the take-off on), and in the last somersault end this long (turns) before the landing, so that
+/// the body opens untwisting.
 const TWIST_LANDING_CLEARANCE: f64 = 0.2;
 /// The arms come in over this much somersault (turns) before a twist, and go out over as much after it.
 const ARMS_RAMP: f64 = 0.2;
@@ -171,14 +170,19 @@ fn pose(p: Pose) -> BTreeMap<String, [f64; 3]> {
 
 /// The turns (of somersault progress) over which somersault `i`'s half twists are done.
 fn twist_window(skill: &Skill, i: usize) -> (f64, f64) {
-    let start = i as f64 + TWIST_FROM;
-    let end = (i as f64 + TWIST_TO).min(skill.turns() - TWIST_LANDING_CLEARANCE);
+    let start = i as f64;
+    let end = (start + 1.0).min(skill.turns() - TWIST_LANDING_CLEARANCE);
     (start, end.max(start + 0.05))
 }
 
-/// How far (0 to 1) a twist done over `window` is at progress `p`, eased in and out.
+/// How far (0 to 1) progress `p` is through `window`.
+fn through(window: (f64, f64), p: f64) -> f64 {
+    ((p - window.0) / (window.1 - window.0)).clamp(0.0, 1.0)
+}
+
+/// [`through`], eased in and out.
 fn eased(window: (f64, f64), p: f64) -> f64 {
-    let x = ((p - window.0) / (window.1 - window.0)).clamp(0.0, 1.0);
+    let x = through(window, p);
     x * x * (3.0 - 2.0 * x)
 }
 
@@ -187,7 +191,7 @@ fn twist_at(skill: &Skill, p: f64) -> (f64, f64, f64) {
     let (mut twist, mut tilt, mut arms_in) = (0.0, 0.0, 0.0f64);
     for (i, &h) in skill.half_twists.iter().enumerate().filter(|(_, &h)| h > 0) {
         let w = twist_window(skill, i);
-        let done = eased(w, p);
+        let done = through(w, p);
         twist += 180.0 * f64::from(h) * done;
         tilt += TWIST_TILT_DEG * (std::f64::consts::PI * done).sin();
         let outside = (w.0 - p).max(p - w.1).max(0.0);
