@@ -258,6 +258,13 @@ fn the_physical_models_export_needs_no_root_wrench() {
     );
     assert!(check["hardest_joint"]["ratio"].as_f64().unwrap() < 1.0 && check["reasons"].as_array().unwrap().is_empty());
     assert!(t["takeoff_height_after"].as_f64().unwrap() > t["takeoff_height_before"].as_f64().unwrap());
+    // The spin it reports taking off with is the one the check's own momentum sum finds in the flight.
+    let full = json(&["check", "M1", "--model", "physical", "--json"]);
+    let found = &full["angular_momentum"]["takeoff"];
+    for k in 0..3 {
+        let (reported, summed) = (t["takeoff_momentum"][k].as_f64().unwrap(), found[k].as_f64().unwrap());
+        assert!((reported - summed).abs() < 1e-6 * (1.0 + summed.abs()), "{k}: {reported} against {summed}");
+    }
 }
 
 #[test]

@@ -52,6 +52,10 @@ pub struct OptimizeReport {
     pub takeoff_height_before: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub takeoff_height_after: Option<f64>,
+    /// Physical model only: the angular momentum about the centre of mass the flight takes off with and keeps
+    /// (kg m^2/s, world axes).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub takeoff_momentum: Option<[f64; 3]>,
     /// Physical model only, where the athlete must steer to meet the keyframes: per corrected joint axis its
     /// largest change from the design and when, largest first ([`TechniqueChange`]).
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -201,6 +205,7 @@ pub fn optimize_move(
         effort_after: effort.map(|e| e.1),
         takeoff_height_before: None,
         takeoff_height_after: None,
+        takeoff_momentum: None,
         technique: None,
         unmet: Vec::new(),
     };
@@ -241,6 +246,7 @@ fn optimize_physical(
         effort_after: None,
         takeoff_height_before: Some(out.takeoff_height_before),
         takeoff_height_after: Some(out.takeoff_height_after),
+        takeoff_momentum: Some(out.momentum.into()),
         technique: out.technique.as_ref().map(technique_changes),
         unmet: out.unmet,
     };

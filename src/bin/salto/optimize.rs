@@ -65,6 +65,9 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     if let (Some(before), Some(after)) = (r.takeoff_height_before, r.takeoff_height_after) {
         println!("  take-off height  {before:.3} -> {after:.3} m (the take-off pose standing on its surface)");
     }
+    if let Some([x, y, z]) = r.takeoff_momentum {
+        println!("  take-off spin    [{x:.2}, {y:.2}, {z:.2}] kg m^2/s (angular momentum about the centre of mass)");
+    }
     for u in &r.unmet {
         println!("  not met          {}", unmet_words(u));
     }
