@@ -575,7 +575,8 @@ impl Setup<'_> {
 /// its strength and the joint axis furthest past its range.
 fn beyond_the_body(c: &PhysicsCheck) -> Vec<Unmet> {
     let mut out = Vec::new();
-    if let Some(j) = Some(&c.hardest_joint).filter(|j| j.ratio > 1.0) {
+    let j = &c.hardest_joint;
+    if j.ratio > 1.0 {
         out.push(Unmet::Strength { joint: j.joint, share: j.ratio, time: j.time });
     }
     let furthest = c.joint_ranges.iter().filter(|r| r.excess > 0.0).max_by(|a, b| a.excess.total_cmp(&b.excess));
