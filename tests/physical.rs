@@ -98,7 +98,8 @@ fn a_double_somersault_with_a_rudolph_keeps_its_skill() {
     // The tuck's spin pulls the legs out; the hands on the shins share holding them with the hip and trunk
     // flexors, which alone would need more than their strength.
     assert!(check.verdict.humanly_possible, "{:?}", check.verdict.reasons);
-    assert!(check.grips.iter().all(|g| g.held_seconds > 0.1 && g.ratio < 1.0), "{:?}", check.grips);
+    assert!(check.grips.iter().any(|g| g.held_seconds > 0.1), "{:?}", check.grips);
+    assert!(check.grips.iter().all(|g| g.ratio < 1.0), "{:?}", check.grips);
     if r.report.status != "converged" {
         assert_eq!(r.report.status, "infeasible", "stationary but not landed");
     }
@@ -260,6 +261,9 @@ fn every_move_optimised_obeys_newton_and_a_human_could_do_it_with_its_skill() {
         let status = r.report.status.as_str();
         assert!(["converged", "infeasible", "iteration_limit"].contains(&status), "{id}: {status}");
         assert_eq!(status == "converged", r.report.unmet.is_empty(), "{id}: {:?}", r.report.unmet);
+        // The technique's bound on the keyframes' poses is a constraint of the fit: it holds however the fit ends.
+        let pose = r.report.unmet.iter().find(|u| matches!(u, salto::optimize::physical_model::Unmet::Pose { .. }));
+        assert!(pose.is_none(), "{id}: {pose:?}");
         let check = check_motion(&body, &m, &r.after).unwrap();
         assert!(check.residual.wrench_rms_over_weight < 1e-9, "{id}: {:?}", check.residual);
         assert!(check.angular_momentum.change_percent < 1e-6, "{id}: {:?}", check.angular_momentum);

@@ -8,6 +8,7 @@ pub mod local;
 pub mod paper_model;
 pub mod paper_table;
 pub mod physical_model;
+pub mod physical_problem;
 pub mod robustness;
 pub mod run;
 pub mod size;

@@ -22,7 +22,8 @@ use super::free_flight::{
     design_angles, flight_misses, flight_times_at, fly_on, free_motion, land, mean_momentum, twisting_start,
     weighted_misses, JointGrid, FIT_STEPS_PER_SECOND, LANDING_WEIGHT, STEPS_PER_SECOND,
 };
-use super::least_squares::{central_difference, levenberg_marquardt_with, Fit, FitEnd, DECREASE_TOLERANCE};
+use super::least_squares::{central_difference, Fit, FitEnd};
+use super::physical_problem::{self, PhysicalProblem};
 use super::sqp::{Options, Progress, Status};
 use super::state::MotionState;
 use super::strength_terms::{instant_residuals, strength_samples, Instant};
@@ -78,18 +79,20 @@ const TECHNIQUE_WEIGHT: f64 = 0.05;
 /// missed: the joint moments a technique asks for grow with how fast it moves the limbs.
 const ACCELERATION_WEIGHT: f64 = 0.03;
 /// How far the technique may move a keyframe's pose, per axis (degrees): the keyframes stay the design, the
-/// technique acts between them.
+/// technique acts between them. A constraint of the fit ([`physical_problem`]).
 pub const POSE_BOUND_DEG: f64 = 5.0;
-/// Weight of a correction at a keyframe (rad) against a keyframe's orientation missed: a quadratic penalty (a
-/// hinge at the bound made the fit crawl, its slope jumping where it starts).
-const POSE_WEIGHT: f64 = 0.3;
 /// Runge-Kutta steps per second of the technique fit's flights: their keyframe misses differ from those at
 /// [`STEPS_PER_SECOND`] by far less than the keyframes' tolerance, and the landing is flown at the full rate.
 const TECHNIQUE_STEPS_PER_SECOND: f64 = 50.0;
-/// The technique's fit ends where a step lowers its squared residual by less than this share.
-const TECHNIQUE_DECREASE_TOLERANCE: f64 = 1e-4;
-/// ... or by less than this where every keyframe is already met within half its tolerance.
+/// A fit ends where a step lowers its squared residual by less than this share while every keyframe is already
+/// met within half its tolerance (elsewhere at the SQP's own relative decrease, [`super::sqp::F_TOL`]) ...
 const MET_DECREASE_TOLERANCE: f64 = 1e-2;
+/// ... or where its squared residual is below this (rad^2): a technique whose size term is this small corrects by
+/// about a degree's root mean square over the flight ([`TECHNIQUE_WEIGHT`]), and shrinking it further changes
+/// nothing one sees.
+const MET_RESIDUAL: f64 = 1e-6;
+/// ... and without a technique where it is below this (rad^2): every keyframe met within 6e-5 degrees.
+const EXACT_RESIDUAL: f64 = 1e-12;
 /// A keyframe's root orientation counts as met within this (degrees) ...
 pub const KEYFRAME_TOLERANCE_DEG: f64 = 3.0;
 /// ... and the landing's within this.
@@ -262,18 +265,14 @@ fn size_samples(flight_time: f64) -> Vec<(f64, f64)> {
     (1..=n).map(|k| (dt * (k as f64 - 0.5), TECHNIQUE_WEIGHT * dt.sqrt())).collect()
 }
 
-/// The technique's residuals: its size ([`size_samples`]), then every axis's correction at every keyframe after
-/// take-off (`times`), weighted [`POSE_WEIGHT`].
-fn technique_residuals(technique: &Technique, times: &[f64]) -> Vec<f64> {
+/// The technique's residuals: its size and its accelerations ([`size_samples`]).
+fn technique_residuals(technique: &Technique) -> Vec<f64> {
     let mut out = Vec::new();
     let accel = ACCELERATION_WEIGHT / TECHNIQUE_WEIGHT;
     for (t, w) in size_samples(technique.flight_time) {
         let c = technique.corrections(t);
         out.extend(c.iter().map(|x| w * x[0]));
         out.extend(c.iter().map(|x| accel * w * x[2]));
-    }
-    for &t in &times[1..] {
-        out.extend(technique.corrections(t).iter().map(|x| POSE_WEIGHT * x[0]));
     }
     out
 }
@@ -284,7 +283,7 @@ fn pose_change(technique: &Technique, times: &[f64]) -> f64 {
 }
 
 /// The Jacobian of [`technique_residuals`] by the coefficients (linear in them).
-fn technique_jacobian(technique: &Technique, times: &[f64]) -> Vec<Vec<(usize, f64)>> {
+fn technique_jacobian(technique: &Technique) -> Vec<Vec<(usize, f64)>> {
     let k = technique.intervals;
     let mut rows = Vec::new();
     let accel = ACCELERATION_WEIGHT / TECHNIQUE_WEIGHT;
@@ -294,12 +293,6 @@ fn technique_jacobian(technique: &Technique, times: &[f64]) -> Vec<Vec<(usize, f
         rows.extend(
             (0..technique.axes.len()).map(|a| basis.iter().map(|&(i, b)| (a * k + i, accel * w * b[2])).collect()),
         );
-    }
-    for &t in &times[1..] {
-        let basis: Vec<_> = technique.basis(t).collect();
-        for a in 0..technique.axes.len() {
-            rows.push(basis.iter().map(|&(i, b)| (a * k + i, POSE_WEIGHT * b[0])).collect());
-        }
     }
     rows
 }
@@ -340,7 +333,7 @@ impl Setup<'_> {
         x0: DVector<f64>,
         axes: &[(usize, usize)],
         options: &Options,
-        stopper: &dyn Fn() -> bool,
+        deadline: f64,
         report: &mut dyn FnMut(usize, f64, &DVector<f64>),
     ) -> Stage {
         let (m, body, design, lift) = (self.m, self.body, &self.design, self.lift);
@@ -387,7 +380,7 @@ impl Setup<'_> {
             let technique = technique_of(axes, flight_time, coefficients);
             let mut steering = Vec::new();
             if !axes.is_empty() {
-                steering = technique_residuals(&technique, &times);
+                steering = technique_residuals(&technique);
                 for g in strength_samples(grid.times.len(), strength_count) {
                     let (t, q) = (grid.times[g], flight.orientations[g]);
                     let i = Instant { t, motion, technique: &technique, q, h: flight.momentum };
@@ -439,7 +432,7 @@ impl Setup<'_> {
             // The technique's own rows (its size and bounds) by its coefficients.
             let offset = 3 * at.len() + range.len();
             if !axes.is_empty() {
-                let own = technique_jacobian(&technique, &times);
+                let own = technique_jacobian(&technique);
                 let strength_offset = offset + own.len();
                 for (r, row) in own.into_iter().enumerate() {
                     for (v, d) in row {
@@ -492,14 +485,30 @@ impl Setup<'_> {
             (0..k - 1).all(|i| miss(i) <= 0.5 * KEYFRAME_TOLERANCE_DEG.to_radians())
                 && miss(k - 1) <= 0.5 * LANDING_WEIGHT * LANDING_TOLERANCE_DEG.to_radians()
         };
-        let enough = |r: &DVector<f64>, gain: f64| {
-            if axes.is_empty() {
-                gain < DECREASE_TOLERANCE
-            } else {
-                gain < TECHNIQUE_DECREASE_TOLERANCE || (gain < MET_DECREASE_TOLERANCE && met(r))
-            }
+        // Once the keyframes are met, a fit that gains little ends; so does one whose misses are exact to rounding
+        // (no technique) or whose technique is too small to see.
+        // The landing pose's centre of mass above its lowest point, with a technique against as designed.
+        let standing = |motion: &Motion<f64>| {
+            let (lowest, com) = heights(body, motion, flight_time);
+            com - lowest
         };
-        let fit = levenberg_marquardt_with(x0, &residual, jacobian, &enough, options.max_iterations, stopper, report);
+        let designed = standing(&self.joints0);
+        let landing_rise = |technique: &Technique| standing(&steered(self.joints0.clone(), technique)) - designed;
+        let enough = |r: &DVector<f64>, gain: f64| {
+            let floor = if axes.is_empty() { EXACT_RESIDUAL } else { MET_RESIDUAL };
+            met(r) && (gain < MET_DECREASE_TOLERANCE || r.norm_squared() < floor)
+        };
+        let problem = PhysicalProblem {
+            residual: &residual,
+            jacobian: &jacobian,
+            enough: &enough,
+            times: &m.times,
+            technique: technique_of(axes, flight_time, coefficients_of(m, &x0)),
+            pose_bound: POSE_BOUND_DEG.to_radians(),
+            landing_rise: &landing_rise,
+        };
+        let budget = Options { time_budget: deadline - (options.clock)(), ..options.clone() };
+        let fit = physical_problem::solve(&problem, x0, &budget, report);
         let times = times_of(m, &fit.x);
         let curves = retimed(m, body, &times, lift).expect("the fit keeps its times allowed");
         let technique = technique_of(axes, flight_time, coefficients_of(m, &fit.x));
@@ -643,7 +652,7 @@ pub fn solve_physical(
     x0.as_mut_slice()[..3].copy_from_slice(h0.as_slice());
     x0.as_mut_slice()[3..].copy_from_slice(&m.times[1..n - 1]);
     let setup = Setup { m, body, design, lift, joints0 };
-    let stopper = options.stopper(started + options.time_budget);
+    let deadline = started + options.time_budget;
     let done = std::cell::Cell::new(0);
     let mut report = |iteration: usize, objective: f64, x: &DVector<f64>| {
         let Some(curves) = retimed(m, body, &times_of(m, x), lift) else { return };
@@ -659,17 +668,17 @@ pub fn solve_physical(
             state: &state,
         });
     };
-    let plain = setup.stage(x0.clone(), &[], options, &*stopper, &mut report);
+    let plain = setup.stage(x0.clone(), &[], options, deadline, &mut report);
     let mut iterations = plain.fit.iterations + plain.landing_iterations;
     // Where the design's joints do not meet the keyframes, the athlete steers: the technique fit starts where this
     // one ended, with no correction.
-    let chosen = if plain.fit.end == FitEnd::Stationary && !Setup::meets(&plain) {
+    let chosen = if plain.fit.end != FitEnd::Stopped && !Setup::meets(&plain) {
         done.set(iterations);
         let mut x = plain.fit.x.as_slice().to_vec();
         x[..3].copy_from_slice(plain.momentum.as_slice());
         let axes = m.spec.technique_axes();
         x.resize(x.len() + Technique::zero(&axes, m.flight_time()).coefficients.len(), 0.0);
-        let steered = setup.stage(DVector::from_vec(x), &axes, options, &*stopper, &mut report);
+        let steered = setup.stage(DVector::from_vec(x), &axes, options, deadline, &mut report);
         iterations += steered.fit.iterations + steered.landing_iterations;
         if setup.technique_helps(&plain, &steered) {
             steered

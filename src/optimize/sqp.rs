@@ -12,7 +12,7 @@
 //! a new subproblem; mu shrinks and the box grows after good full steps, the reverse after poor or shortened ones.
 //!
 //! Stops, each with its own status: converged when an accepted step lowers the objective by less than `F_TOL`
-//! relative or it reaches the model's objective target, with all constraints met to `VIOLATION_TOL`, or when no
+//! relative, reaches the model's objective target or meets the model's own tolerances, with all constraints met to `VIOLATION_TOL`, or when no
 //! damping or box lets a step lower the objective (box below `MIN_RADIUS` or mu above `MU_MAX`) and the
 //! constraints hold (a point left within the slack first gets a feasibility-restoration step); stalled when the last
 //! `STALL_WINDOW` steps lowered it by less than `STALL_TOL` together, constraints met; infeasible when no step helps
@@ -104,6 +104,11 @@ pub trait Model {
     /// An objective value at or below which the problem counts as solved (0: none).
     fn objective_target(&self) -> f64 {
         0.0
+    }
+    /// Whether `s`, reached by a step that lowered the objective by the share `decrease` with every constraint
+    /// met, is good enough to stop at (converged) by the model's own tolerances.
+    fn good_enough(&self, _s: &Self::State, _decrease: f64) -> bool {
+        false
     }
 }
 
@@ -311,7 +316,7 @@ pub fn solve<M: Model>(
         }
         let stalled = recent.len() == STALL_WINDOW + 1 && recent[0] - f < STALL_TOL * recent[0];
         if viol <= VIOLATION_TOL {
-            if decrease < F_TOL || f <= model.objective_target() {
+            if decrease < F_TOL || f <= model.objective_target() || model.good_enough(&state, decrease) {
                 return finish(state, Status::Converged, iteration, f, viol, elapsed());
             }
             if stalled {
