@@ -162,7 +162,8 @@ impl Model for PhysicalProblem<'_> {
         if interrupt() {
             return None;
         }
-        Some(Subproblem { hessian: j.tr_mul(&j), gradient: j.tr_mul(&r), linear: self.rows(x), cones: Vec::new() })
+        let (hessian, gradient) = normal_equations(&j, &r);
+        Some(Subproblem { hessian, gradient, linear: self.rows(x), cones: Vec::new() })
     }
 
     fn retract(&self, x: &DVector<f64>, d: &[f64]) -> DVector<f64> {
@@ -180,6 +181,32 @@ impl Model for PhysicalProblem<'_> {
     fn good_enough(&self, x: &DVector<f64>, decrease: f64) -> bool {
         (self.residual)(x).is_some_and(|r| (self.enough)(&r, decrease))
     }
+}
+
+/// J^T J and J^T r, row by row over each row's nonzero entries: most rows are the technique's size (four basis
+/// functions each) or strength rows of joints far from their strength (all zero), and the dense product spent
+/// most of its time on zeros.
+fn normal_equations(j: &DMatrix<f64>, r: &DVector<f64>) -> (DMatrix<f64>, DVector<f64>) {
+    let n = j.ncols();
+    let (mut jtj, mut jtr) = (DMatrix::zeros(n, n), DVector::zeros(n));
+    let mut entries = Vec::with_capacity(n);
+    for i in 0..j.nrows() {
+        entries.clear();
+        entries.extend((0..n).filter_map(|c| Some((c, j[(i, c)])).filter(|e| e.1 != 0.0)));
+        for (a, &(ca, va)) in entries.iter().enumerate() {
+            jtr[ca] += va * r[i];
+            for &(cb, vb) in &entries[a..] {
+                jtj[(ca, cb)] += va * vb;
+            }
+        }
+    }
+    // The upper triangle was summed; mirror it.
+    for c in 0..n {
+        for d in c + 1..n {
+            jtj[(d, c)] = jtj[(c, d)];
+        }
+    }
+    (jtj, jtr)
 }
 
 /// Solves `problem` from `x0` (allowed, within every row); `report` hears of every step (iteration, squared
