@@ -177,3 +177,19 @@ fn the_library_the_page_lists_designs_each_skill_as_listed_and_names_it_in_chine
         assert!(!s.name_zh.is_empty() && !s.name_zh.chars().any(|c| c.is_ascii_alphabetic()), "{}", s.name_zh);
     }
 }
+
+#[test]
+fn a_fit_that_draws_keyframes_to_their_least_gap_ends_by_its_own_tolerances() {
+    // A back somersault piked: its fit draws keyframes together as close as a move allows. Each keyframe time's
+    // column of the Jacobian is a central difference, which needs room on both sides; the fit keeps it, and ends
+    // on its own tolerances, never as if a deadline had stopped it (the options have none).
+    use salto::optimize::run::{optimize_move, ModelChoice};
+    let body = body();
+    let m = designed("4 - <", Some(Direction::Back));
+    let r = optimize_move(&m, &body, ModelChoice::Physical, &common::solver_options(), &mut |_| {}).unwrap();
+    let status = r.report.status.as_str();
+    assert!(["converged", "infeasible", "iteration_limit"].contains(&status), "{status}");
+    let times = &r.report.keyframe_times_after;
+    let least = times.windows(2).map(|w| w[1] - w[0]).fold(f64::INFINITY, f64::min);
+    assert!(least >= salto::motion::MIN_KEYFRAME_GAP, "{times:?}");
+}

@@ -66,7 +66,8 @@ fn range_excursions(motion: &Motion<f64>) -> impl Iterator<Item = f64> + '_ {
     })
 }
 
-/// Difference step of a keyframe time (s).
+/// Difference step of a keyframe time (s): below the fit's margin on every gap
+/// ([`physical_problem::GAP_MARGIN`]).
 const TIME_STEP: f64 = 1e-5;
 /// The technique's size in the fit: each axis's correction (rad) at this many instants a second, each weighted
 /// by the root of its share of the flight (so that the squares sum to the integral of the squared correction over
@@ -473,7 +474,10 @@ impl Setup<'_> {
             }
             // The keyframe times move the curves' fits: central differences.
             for c in 3..n + 1 {
-                jac.set_column(c, &central_difference(&residual, x, c, TIME_STEP)?);
+                // A time pinned between two least gaps (a move written so) cannot move: no column.
+                if let Some(column) = central_difference(&residual, x, c, TIME_STEP) {
+                    jac.set_column(c, &column);
+                }
             }
             Some(jac)
         };

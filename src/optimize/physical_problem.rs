@@ -26,9 +26,9 @@ const COEFFICIENT_SCALE: f64 = 0.5;
 pub const LANDING_RISE_BOUND: f64 = 0.02;
 /// Central-difference step of the landing's rise by a coefficient (rad).
 const RISE_STEP: f64 = 1e-6;
-/// Share of the least gap kept free of the keyframes' order rows, so that a step the rows allow is never refused
-/// by the curves' own gap test for rounding.
-const GAP_MARGIN: f64 = 1e-6;
+/// How much wider than [`MIN_KEYFRAME_GAP`] the keyframes' order rows keep every gap (s): more than the keyframe
+/// times' difference step, so that a time's column can always be differenced on both sides.
+pub const GAP_MARGIN: f64 = 1e-4;
 
 /// Residual of a point (`None`: not allowed).
 pub type Residual<'a> = &'a dyn Fn(&DVector<f64>) -> Option<DVector<f64>>;
@@ -119,7 +119,7 @@ impl PhysicalProblem<'_> {
                 .into_iter()
                 .filter_map(|(c, v)| c.map(|c| (c, v)))
                 .collect();
-            let room = times[k + 1] - times[k] - MIN_KEYFRAME_GAP * (1.0 + GAP_MARGIN);
+            let room = times[k + 1] - times[k] - MIN_KEYFRAME_GAP - GAP_MARGIN;
             rows.push(LinearRow { entries, bound: room.max(0.0) });
         }
         let (offset, intervals) = (self.offset(), technique.intervals);
