@@ -53,7 +53,7 @@ fn a_body_spinning_stiffly_about_a_principal_axis_obeys_newton() {
         .map(|k| {
             let f = k as f64 / (n - 1) as f64;
             let root = RootAngles { somersault: -360.0 * f, ..RootAngles::default() };
-            KeyframeSpec { t: s.flight_time * f, root, joints: Default::default() }
+            KeyframeSpec { t: s.flight_time * f, root, joints: Default::default(), locked: false }
         })
         .collect();
     let (r, _, _) = check(s);

@@ -131,3 +131,27 @@ fn a_technique_naming_no_joint_is_refused_naming_it() {
     let e = Move::from_spec(spec).unwrap_err();
     assert!(e.to_string().contains("'tail'"), "{e}");
 }
+
+#[test]
+fn a_keyframe_the_move_locks_keeps_its_pose_exactly() {
+    // M4's technique moves its keyframes' poses by up to the pose bound; with its keyframes 3 and 4 locked the
+    // corrections vanish there (every joint's pose as written, to the fit's constraint tolerance) and steer
+    // elsewhere.
+    let body = body();
+    let mut spec = library_move("M4").unwrap().spec;
+    for k in [2, 3] {
+        spec.keyframes[k].locked = true;
+    }
+    let m = Move::from_spec(spec).unwrap();
+    let r = optimize_move(&m, &body, ModelChoice::Physical, &options(), &mut |_| {}).unwrap();
+    let technique = r.after.technique.as_ref().expect("M4 is steered");
+    let times = &r.report.keyframe_times_after;
+    let largest = |k: usize| technique.corrections(times[k]).iter().map(|c| c[0].abs()).fold(0.0, f64::max);
+    for k in [2, 3] {
+        assert!(largest(k).to_degrees() < 1e-3, "keyframe {}: {} degrees", k + 1, largest(k).to_degrees());
+    }
+    let elsewhere = (1..times.len()).filter(|k| ![2, 3].contains(k)).map(largest).fold(0.0, f64::max);
+    assert!(elsewhere.to_degrees() > 0.5, "the technique moves no other keyframe: {elsewhere}");
+    let unmet_pose = r.report.unmet.iter().any(|u| matches!(u, salto::optimize::physical_model::Unmet::Pose { .. }));
+    assert!(!unmet_pose, "{:?}", r.report.unmet);
+}

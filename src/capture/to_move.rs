@@ -263,6 +263,7 @@ pub fn move_from_capture(
                 t: time(f),
                 root: RootAngles { somersault: a[0][0], tilt: a[0][1], twist: a[0][2] },
                 joints: (1..NSEG).map(|j| (JOINT_NAMES[j].to_owned(), a[j])).collect(),
+                locked: false,
             }
         })
         .collect();

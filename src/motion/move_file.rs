@@ -51,6 +51,10 @@ pub struct KeyframeSpec {
     /// [flexion, abduction, rotation] in degrees by joint name; joints left out stay in the reference pose.
     #[serde(default, deserialize_with = "json::three_by_name")]
     pub joints: BTreeMap<String, [f64; 3]>,
+    /// Whether the physical model's technique must leave this pose exactly as written (by default it may move each
+    /// axis by a few degrees, its pose bound).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub locked: bool,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]

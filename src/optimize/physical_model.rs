@@ -82,6 +82,9 @@ const ACCELERATION_WEIGHT: f64 = 0.03;
 /// How far the technique may move a keyframe's pose, per axis (degrees): the keyframes stay the design, the
 /// technique acts between them. A constraint of the fit ([`physical_problem`]).
 pub const POSE_BOUND_DEG: f64 = 5.0;
+/// A correction at a keyframe the move locks counts as none within this (degrees): the fit's own constraint
+/// tolerance is a thousandth of that.
+const LOCKED_TOLERANCE_DEG: f64 = 1e-3;
 /// Runge-Kutta steps per second of the technique fit's flights: their keyframe misses differ from those at
 /// [`STEPS_PER_SECOND`] by far less than the keyframes' tolerance, and the landing is flown at the full rate.
 const TECHNIQUE_STEPS_PER_SECOND: f64 = 50.0;
@@ -283,6 +286,12 @@ fn pose_change(technique: &Technique, times: &[f64]) -> f64 {
     times[1..].iter().flat_map(|&t| technique.corrections(t)).map(|x| x[0].abs()).fold(0.0, f64::max)
 }
 
+/// The technique's largest correction at a keyframe the move locks (rad; 0 where it locks none).
+fn locked_change(technique: &Technique, times: &[f64], m: &Move) -> f64 {
+    let locked = times.iter().zip(&m.spec.keyframes).filter(|(_, k)| k.locked);
+    locked.flat_map(|(&t, _)| technique.corrections(t)).map(|x| x[0].abs()).fold(0.0, f64::max)
+}
+
 /// The Jacobian of [`technique_residuals`] by the coefficients (linear in them).
 fn technique_jacobian(technique: &Technique) -> Vec<Vec<(usize, f64)>> {
     let k = technique.intervals;
@@ -324,6 +333,8 @@ struct Stage {
     technique: Option<Technique>,
     /// The technique's largest correction at a keyframe after take-off (rad).
     pose_change: f64,
+    /// ... and at a keyframe the move locks (rad).
+    locked_change: f64,
 }
 
 impl Setup<'_> {
@@ -509,6 +520,7 @@ impl Setup<'_> {
             times: &m.times,
             technique: technique_of(axes, flight_time, coefficients_of(m, &x0)),
             pose_bound: POSE_BOUND_DEG.to_radians(),
+            locked: m.spec.keyframes.iter().map(|k| k.locked).collect(),
             landing_rise: &landing_rise,
         };
         let budget = Options { time_budget: deadline - (options.clock)(), ..options.clone() };
@@ -533,6 +545,7 @@ impl Setup<'_> {
             landed,
             landing_iterations,
             pose_change: pose_change(&technique, &joints.times),
+            locked_change: locked_change(&technique, &joints.times, m),
             technique: (!axes.is_empty()).then_some(technique),
         }
     }
@@ -579,6 +592,8 @@ impl Setup<'_> {
         }
         if s.pose_change.to_degrees() > POSE_BOUND_DEG {
             out.push(Unmet::Pose { degrees: s.pose_change.to_degrees(), bound: POSE_BOUND_DEG });
+        } else if s.locked_change.to_degrees() > LOCKED_TOLERANCE_DEG {
+            out.push(Unmet::Pose { degrees: s.locked_change.to_degrees(), bound: 0.0 });
         }
         out
     }

@@ -48,8 +48,10 @@ pub struct PhysicalProblem<'a> {
     pub times: &'a [f64],
     /// The technique (its coefficients are the point's; no axes: none).
     pub technique: Technique,
-    /// The largest correction of any axis at a keyframe after take-off (rad).
+    /// The largest correction of any axis at a keyframe after take-off (rad) ...
     pub pose_bound: f64,
+    /// ... but none at the keyframes the move locks (by keyframe, take-off included).
+    pub locked: Vec<bool>,
     /// The landing pose's rise: held within [`LANDING_RISE_BOUND`], for the flight lasts until the landing pose
     /// as designed reaches its surface.
     pub landing_rise: LandingRise<'a>,
@@ -70,12 +72,23 @@ impl PhysicalProblem<'_> {
         (times, technique)
     }
 
-    /// The largest correction at a keyframe past the pose bound and the landing's rise past its own, each as a
-    /// share of its bound (0 within).
+    /// The bound of every correction at keyframe `k` (rad).
+    fn bound(&self, k: usize) -> f64 {
+        if self.locked[k] {
+            0.0
+        } else {
+            self.pose_bound
+        }
+    }
+
+    /// The largest correction at a keyframe past its bound and the landing's rise past its own, each as a share of
+    /// its bound (the pose bound for a locked keyframe; 0 within).
     fn violation(&self, x: &DVector<f64>) -> f64 {
         let (times, technique) = self.at(x);
-        let worst = times[1..].iter().flat_map(|&t| technique.corrections(t)).map(|c| c[0].abs()).fold(0.0, f64::max);
-        let pose = (worst - self.pose_bound).max(0.0) / self.pose_bound;
+        let past = |(k, &t): (usize, &f64)| {
+            technique.corrections(t).iter().map(|c| c[0].abs() - self.bound(k)).fold(0.0, f64::max)
+        };
+        let pose = times.iter().enumerate().skip(1).map(past).fold(0.0, f64::max) / self.pose_bound;
         if technique.axes.is_empty() {
             return pose;
         }
@@ -130,7 +143,7 @@ impl PhysicalProblem<'_> {
                     basis.iter().map(|&(i, b)| (offset + a * intervals + i, b[0])).collect();
                 entries.extend(time_column(k).map(|c| (c, track[1])));
                 let negated = entries.iter().map(|&(c, v)| (c, -v)).collect();
-                let bound = sqp::tightened(self.pose_bound);
+                let bound = sqp::tightened(self.bound(k));
                 rows.push(LinearRow { entries, bound: bound - track[0] });
                 rows.push(LinearRow { entries: negated, bound: bound + track[0] });
             }

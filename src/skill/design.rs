@@ -323,6 +323,7 @@ fn keyframes(skill: &Skill, direction: Direction, times: &[f64], p: &[f64], flig
                 t: if t == flight_time { t } else { rounded(t, 4) },
                 root: RootAngles { somersault: deg(direction.sign() * 360.0 * p), tilt: deg(tilt), twist: deg(twist) },
                 joints: joints_at(skill, t, flight_time, p).into_iter().map(|(n, a)| (n, a.map(deg))).collect(),
+                locked: false,
             }
         })
         .collect()
