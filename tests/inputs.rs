@@ -208,7 +208,7 @@ fn objects_and_triples_are_required_where_the_format_says_so() {
     let variants = [
         ("{somersault, tilt, twist}", "/keyframes/1/root", json!([0, 10, 0])),
         ("{com_position, com_velocity}", "/takeoff", json!([[0, 1, 0], [0, 10, 0]])),
-        ("{t, root, joints}", "/keyframes/1", json!([0.5, {}, {}])),
+        ("{t, root, joints, locked}", "/keyframes/1", json!([0.5, {}, {}])),
         ("4 numbers where three", "/keyframes/1/joints/lumbar", json!([1, 2, 3, 4])),
         ("2 numbers where three", "/takeoff/com_velocity", json!([0, 10])),
     ];
