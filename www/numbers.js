@@ -66,7 +66,39 @@ export function unmetText(u) {
     share: u.share?.toFixed(2),
     time: u.time?.toFixed(2),
   };
-  return fill(t(`unmet_${u.kind}`), values);
+  const text = fill(t(`unmet_${u.kind}`), values);
+  return u.kind === "keyframe" && u.held ? `${text}; ${heldText(u.held)}` : text;
+}
+
+// What holds a fit from its keyframes (optimize::physical_problem::Held), in words: the constraints at their
+// bounds, the keyframes whose poses are held written as runs ("3-9").
+export function heldText(held) {
+  if (held.length === 0) return t("held_none");
+  const poses = (locked) => held.filter((h) => h.kind === "pose" && (h.bound === 0) === locked).map((h) => h.keyframe);
+  const parts = [];
+  const free = poses(false);
+  if (free.length > 0) {
+    const bound = held.find((h) => h.kind === "pose" && h.bound > 0).bound;
+    parts.push(fill(t("held_poses"), { keyframes: runs(free), bound: fixed(bound, 0) }));
+  }
+  if (poses(true).length > 0) parts.push(fill(t("held_locked"), { keyframes: runs(poses(true)) }));
+  for (const h of held) {
+    if (h.kind === "gap") parts.push(fill(t("held_gap"), { a: h.keyframe, b: h.keyframe + 1, seconds: h.seconds }));
+    if (h.kind === "landing_rise") parts.push(fill(t("held_landing"), { bound: h.bound }));
+  }
+  return fill(t("held_by"), { what: parts.join(t("list_joiner")) });
+}
+
+// Increasing numbers as runs: [3, 4, 5, 8] is "3-5, 8".
+export function runs(numbers) {
+  const out = [];
+  for (let i = 0; i < numbers.length; ) {
+    let j = i;
+    while (j + 1 < numbers.length && numbers[j + 1] === numbers[j] + 1) j++;
+    out.push(j > i ? `${numbers[i]}-${numbers[j]}` : `${numbers[i]}`);
+    i = j + 1;
+  }
+  return out.join(", ");
 }
 
 // The turns done beside the design's, in turns with two decimals.

@@ -132,6 +132,13 @@ export const EN = {
   unmet: "Not met",
   unmet_keyframe:
     "keyframe {keyframe}: orientation missed by {degrees}° (somersault {s}, tilt {tilt}, twist {twist}; within {tolerance}° asked)",
+  list_joiner: ", ",
+  held_by: "held by {what}",
+  held_none: "no bound holds it: no flight of these variables passes nearer",
+  held_poses: "the poses at keyframes {keyframes} at their {bound}° bound",
+  held_locked: "the poses at keyframes {keyframes}, locked",
+  held_gap: "keyframes {a} and {b} at the {seconds} s least gap",
+  held_landing: "the landing pose's height at its {bound} m bound",
   unmet_landing: "landing orientation missed by {degrees}° (within {tolerance}° asked)",
   unmet_pose: "meeting the keyframes moves a keyframe's pose by {degrees}° (at most {tolerance}°)",
   unmet_strength: "{joint} needs {share}× its strength at {time} s (its axes combined)",

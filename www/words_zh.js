@@ -127,6 +127,13 @@ export const ZH = {
   unmet: "未满足",
   unmet_keyframe:
     "第 {keyframe} 个关键帧：朝向偏差 {degrees}°（空翻 {s}，侧倾 {tilt}，转体 {twist}；要求 {tolerance}° 以内）",
+  list_joiner: "，",
+  held_by: "受限于{what}",
+  held_none: "没有约束在边界上：这些变量所能飞出的轨迹无法更接近",
+  held_poses: "第 {keyframes} 个关键帧的姿势已达 {bound}° 上限",
+  held_locked: "第 {keyframes} 个关键帧的姿势已锁定",
+  held_gap: "第 {a} 与第 {b} 个关键帧间隔已为最小的 {seconds} 秒",
+  held_landing: "落地姿势的高度已达 {bound} 米上限",
   unmet_landing: "落地朝向偏差 {degrees}°（要求 {tolerance}° 以内）",
   unmet_pose: "为满足关键帧，某关键帧姿势需改变 {degrees}°（至多 {tolerance}°）",
   unmet_strength: "{joint}在 {time} 秒时需要其力量的 {share} 倍（各轴合计）",

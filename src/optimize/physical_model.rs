@@ -23,7 +23,7 @@ use super::free_flight::{
     weighted_misses, JointGrid, FIT_STEPS_PER_SECOND, LANDING_WEIGHT, STEPS_PER_SECOND,
 };
 use super::least_squares::{central_difference, Fit, FitEnd};
-use super::physical_problem::{self, PhysicalProblem};
+use super::physical_problem::{self, Held, PhysicalProblem};
 use super::sqp::{Options, Progress, Status};
 use super::state::MotionState;
 use super::strength_terms::{instant_residuals, strength_samples, Instant};
@@ -115,8 +115,10 @@ type SteeredMemo = Option<(Vec<f64>, Vec<f64>, Option<Steered>)>;
 #[derive(Clone, Debug, PartialEq, Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Unmet {
-    /// An interior keyframe's root orientation is missed by `degrees` ([somersault, tilt, twist] apart).
-    Keyframe { keyframe: usize, degrees: f64, somersault: f64, tilt: f64, twist: f64, tolerance: f64 },
+    /// An interior keyframe's root orientation is missed by `degrees` ([somersault, tilt, twist] apart), with the
+    /// constraints at their bounds where the fit ended (none: no bound holds it, the flight these variables reach
+    /// passes no nearer).
+    Keyframe { keyframe: usize, degrees: f64, somersault: f64, tilt: f64, twist: f64, tolerance: f64, held: Vec<Held> },
     /// The landing's orientation is missed by `degrees`.
     Landing { degrees: f64, tolerance: f64 },
     /// The technique moves a keyframe's pose by `degrees` on one axis, more than `bound`.
@@ -335,6 +337,8 @@ struct Stage {
     pose_change: f64,
     /// ... and at a keyframe the move locks (rad).
     locked_change: f64,
+    /// The fit's constraints at their bounds where it ended.
+    held: Vec<Held>,
 }
 
 impl Setup<'_> {
@@ -525,6 +529,7 @@ impl Setup<'_> {
         };
         let budget = Options { time_budget: deadline - (options.clock)(), ..options.clone() };
         let fit = physical_problem::solve(&problem, x0, &budget, report);
+        let held = problem.held(&fit.x);
         let times = times_of(m, &fit.x);
         let curves = retimed(m, body, &times, lift).expect("the fit keeps its times allowed");
         let technique = technique_of(axes, flight_time, coefficients_of(m, &fit.x));
@@ -546,6 +551,7 @@ impl Setup<'_> {
             landing_iterations,
             pose_change: pose_change(&technique, &joints.times),
             locked_change: locked_change(&technique, &joints.times, m),
+            held,
             technique: (!axes.is_empty()).then_some(technique),
         }
     }
@@ -585,6 +591,7 @@ impl Setup<'_> {
                 tilt: d[1],
                 twist: d[2],
                 tolerance: KEYFRAME_TOLERANCE_DEG,
+                held: s.held.clone(),
             });
         }
         if s.landing_miss.to_degrees() > LANDING_TOLERANCE_DEG {

@@ -9,6 +9,7 @@
 //! The point: the take-off momentum (3), the interior keyframe times, then the technique's coefficients.
 
 use nalgebra::{DMatrix, DVector};
+use serde::Serialize;
 
 use super::least_squares::{Fit, FitEnd};
 use super::sqp::{self, LinearRow, Model, Options, Progress, Status, Subproblem};
@@ -29,6 +30,22 @@ const RISE_STEP: f64 = 1e-6;
 /// How much wider than [`MIN_KEYFRAME_GAP`] the keyframes' order rows keep every gap (s): more than the keyframe
 /// times' difference step, so that a time's column can always be differenced on both sides.
 pub const GAP_MARGIN: f64 = 1e-4;
+
+/// A constraint at its bound where a fit ends: what holds the fit from coming nearer the keyframes (keyframes
+/// counted from 1).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Held {
+    /// The technique's correction at `keyframe` is at its bound (none, where the move locks that pose).
+    Pose { keyframe: usize, bound: f64 },
+    /// `keyframe` and the next are the least gap apart.
+    Gap { keyframe: usize, seconds: f64 },
+    /// The landing pose's centre of mass is as far above or below its designed height as allowed (m).
+    LandingRise { bound: f64 },
+}
+
+/// Share of a bound at which a constraint counts as holding the fit (the rows themselves keep 2 % inside it).
+pub const HELD_SHARE: f64 = 0.95;
 
 /// Residual of a point (`None`: not allowed).
 pub type Residual<'a> = &'a dyn Fn(&DVector<f64>) -> Option<DVector<f64>>;
@@ -94,6 +111,30 @@ impl PhysicalProblem<'_> {
         }
         let rise = ((self.landing_rise)(&technique).abs() - LANDING_RISE_BOUND).max(0.0) / LANDING_RISE_BOUND;
         pose.max(rise)
+    }
+
+    /// The constraints at their bounds at point `x` ([`Held`]).
+    pub fn held(&self, x: &DVector<f64>) -> Vec<Held> {
+        let (times, technique) = self.at(x);
+        let mut out = Vec::new();
+        for (k, w) in times.windows(2).enumerate() {
+            if w[1] - w[0] <= MIN_KEYFRAME_GAP + 2.0 * GAP_MARGIN {
+                out.push(Held::Gap { keyframe: k + 1, seconds: MIN_KEYFRAME_GAP });
+            }
+        }
+        if technique.axes.is_empty() {
+            return out;
+        }
+        for (k, &t) in times.iter().enumerate().skip(1) {
+            let largest = technique.corrections(t).iter().map(|c| c[0].abs()).fold(0.0, f64::max);
+            if self.locked[k] || largest >= HELD_SHARE * self.pose_bound {
+                out.push(Held::Pose { keyframe: k + 1, bound: self.bound(k).to_degrees() });
+            }
+        }
+        if (self.landing_rise)(&technique).abs() >= HELD_SHARE * LANDING_RISE_BOUND {
+            out.push(Held::LandingRise { bound: LANDING_RISE_BOUND });
+        }
+        out
     }
 
     /// The landing's rise bound as two rows, by the coefficients whose basis functions reach the landing.

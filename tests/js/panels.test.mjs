@@ -52,9 +52,24 @@ test("the report shows the solver's rows only after an optimisation, with its st
   const range = { kind: "range", joint: "knee_l", axis: "abduction", degrees: 2.04 };
   assert.equal(unmetText(strength), "lower back needs 1.18× its strength at 0.41 s (its axes combined)");
   assert.equal(unmetText(range), "left knee abduction goes 2.0° past its range");
+  // What holds a keyframe missed: the poses at their bound as runs of keyframes, a gap, the landing's height.
+  const held = [
+    { kind: "gap", keyframe: 1, seconds: 0.04 },
+    ...[3, 4, 5, 6, 8].map((keyframe) => ({ kind: "pose", keyframe, bound: 5 })),
+    { kind: "pose", keyframe: 10, bound: 0 },
+    { kind: "landing_rise", bound: 0.02 },
+  ];
+  const missed = { ...unmet[0], held };
+  assert.equal(
+    unmetText(missed).split("; ").pop(),
+    "held by the poses at keyframes 3-6, 8 at their 5° bound, the poses at keyframes 10, locked, " +
+      "keyframes 1 and 2 at the 0.04 s least gap, the landing pose's height at its 0.02 m bound",
+  );
+  assert.match(unmetText({ ...unmet[0], held: [] }), /no bound holds it/);
   await inLanguage("zh", async () => {
     assert.match(unmetText(strength), /1\.18 倍/);
     assert.ok(!/[A-Za-z]{3,}/.test(unmetText(range)), unmetText(range));
+    assert.ok(!/[A-Za-z]{3,}/.test(unmetText(missed)), unmetText(missed));
   });
 });
 

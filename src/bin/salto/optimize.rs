@@ -3,6 +3,7 @@
 
 use salto::check::{check_motion, CheckSummary};
 use salto::optimize::physical_model::Unmet;
+use salto::optimize::physical_problem::Held;
 use salto::optimize::run::{optimize_move, OptimizeReport};
 use salto::text::printable;
 use serde::Serialize;
@@ -101,12 +102,65 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     Ok(())
 }
 
+/// What holds a fit from the keyframes, in words: the constraints at their bounds, the keyframes whose poses are
+/// held written as runs ("3-9").
+fn held_words(held: &[Held]) -> String {
+    if held.is_empty() {
+        return "no bound holds it: no flight of these variables passes nearer".into();
+    }
+    let poses = |locked: bool| -> Vec<usize> {
+        held.iter()
+            .filter_map(|h| match h {
+                Held::Pose { keyframe, bound } if (*bound == 0.0) == locked => Some(*keyframe),
+                _ => None,
+            })
+            .collect()
+    };
+    let mut words = Vec::new();
+    let bound = held.iter().find_map(|h| match h {
+        Held::Pose { bound, .. } if *bound > 0.0 => Some(*bound),
+        _ => None,
+    });
+    if let Some(bound) = bound {
+        words.push(format!("the poses at keyframes {} at their {bound}-degree bound", runs(&poses(false))));
+    }
+    if !poses(true).is_empty() {
+        words.push(format!("the poses at keyframes {}, locked", runs(&poses(true))));
+    }
+    for h in held {
+        match h {
+            Held::Gap { keyframe, seconds } => {
+                words.push(format!("keyframes {keyframe} and {} at the {seconds} s least gap", keyframe + 1))
+            }
+            Held::LandingRise { bound } => words.push(format!("the landing pose's height at its {bound} m bound")),
+            Held::Pose { .. } => {}
+        }
+    }
+    format!("held by {}", words.join(", "))
+}
+
+/// Increasing numbers as runs: [3, 4, 5, 8] is "3-5, 8".
+fn runs(numbers: &[usize]) -> String {
+    let mut out: Vec<String> = Vec::new();
+    let mut i = 0;
+    while i < numbers.len() {
+        let mut j = i;
+        while j + 1 < numbers.len() && numbers[j + 1] == numbers[j] + 1 {
+            j += 1;
+        }
+        out.push(if j > i { format!("{}-{}", numbers[i], numbers[j]) } else { numbers[i].to_string() });
+        i = j + 1;
+    }
+    out.join(", ")
+}
+
 /// A tolerance the physical model did not meet, in words.
 fn unmet_words(u: &Unmet) -> String {
     match u {
-        Unmet::Keyframe { keyframe, degrees, somersault, tilt, twist, tolerance } => format!(
+        Unmet::Keyframe { keyframe, degrees, somersault, tilt, twist, tolerance, held } => format!(
             "keyframe {keyframe}: the root's orientation missed by {degrees:.1} degrees (somersault {somersault:+.1}, \
-             tilt {tilt:+.1}, twist {twist:+.1}; within {tolerance} asked)"
+             tilt {tilt:+.1}, twist {twist:+.1}; within {tolerance} asked); {}",
+            held_words(held)
         ),
         Unmet::Landing { degrees, tolerance } => {
             format!("the landing's orientation missed by {degrees:.1} degrees (within {tolerance} asked)")
