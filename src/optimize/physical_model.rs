@@ -3,12 +3,13 @@
 //! ([`Technique`]); the root flies freely under its conserved angular momentum ([`super::free_flight`]).
 //! Variables: the take-off angular momentum, the interior keyframe times and, in a second pass where the first
 //! does not meet the keyframes, the technique's coefficients. Objective: the keyframes' root orientations missed,
-//! squared (the landing weighted), with the technique's size, its accelerations, its moves of the keyframes'
-//! poses and the joints' moments past their strength ([`super::strength_terms`]). Last, Newton's method on the
-//! momentum lands the flight in the last keyframe's orientation where that is near enough; the second pass's
-//! motion is kept where the physics check finds it better. The take-off is raised or lowered until the take-off pose stands on its surface
-//! (the bed, or the platform), and the flight lasts until the landing pose reaches its surface (the keyframe times
-//! scaled to fit), unless the move keeps its flight time.
+//! squared (the landing weighted), with the technique's size, its accelerations and the joints' moments past their
+//! strength ([`super::strength_terms`]); constraints: the keyframes' order and gaps, their poses within the
+//! technique's bound and the landing pose's height ([`super::physical_problem`], solved by the SQP). Last,
+//! Newton's method on the momentum lands the flight in the last keyframe's orientation where that is near enough;
+//! the second pass's motion is kept where the physics check finds it better. The take-off is raised or lowered
+//! until the take-off pose stands on its surface (the bed, or the platform), and the flight lasts until the landing
+//! pose reaches its surface (the keyframe times scaled to fit), unless the move keeps its flight time.
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -445,7 +446,7 @@ impl Setup<'_> {
                     next += 1;
                 }
             }
-            // The technique's own rows (its size and bounds) by its coefficients.
+            // The technique's own rows (its size and accelerations) by its coefficients.
             let offset = 3 * at.len() + range.len();
             if !axes.is_empty() {
                 let own = technique_jacobian(&technique);
