@@ -158,19 +158,19 @@ fn a_keyframe_the_move_locks_keeps_its_pose_exactly() {
 
 #[test]
 fn a_keyframe_missed_names_the_bounds_that_hold_it_and_they_are_at_them() {
-    // M4 misses its second keyframe with its technique's corrections at their bound at the later keyframes: the
-    // report names those, and each named pose is at its bound in the motion itself; the poses not named are not.
+    // M5 misses a keyframe with its technique's corrections at their bound at other keyframes: the report names
+    // those, and each named pose is at its bound in the motion itself; the poses not named are not.
     use salto::optimize::physical_model::{Unmet, POSE_BOUND_DEG};
     use salto::optimize::physical_problem::{Held, HELD_SHARE};
     let body = body();
-    let m = library_move("M4").unwrap();
+    let m = library_move("M5").unwrap();
     let r = optimize_move(&m, &body, ModelChoice::Physical, &options(), &mut |_| {}).unwrap();
     let held = r.report.unmet.iter().find_map(|u| match u {
         Unmet::Keyframe { held, .. } => Some(held.clone()),
         _ => None,
     });
-    let held = held.expect("M4 misses a keyframe");
-    let technique = r.after.technique.as_ref().expect("M4 is steered");
+    let held = held.expect("M5 misses a keyframe");
+    let technique = r.after.technique.as_ref().expect("M5 is steered");
     let times = &r.report.keyframe_times_after;
     let largest = |k: usize| technique.corrections(times[k]).iter().map(|c| c[0].abs()).fold(0.0, f64::max);
     let named: Vec<usize> = held

@@ -78,8 +78,10 @@ const TECHNIQUE_SAMPLES_PER_SECOND: f64 = 20.0;
 /// and takes the smallest technique that does.
 const TECHNIQUE_WEIGHT: f64 = 0.05;
 /// The weight of each correction's acceleration (rad/s^2) at the same instants, against a keyframe's orientation
-/// missed: the joint moments a technique asks for grow with how fast it moves the limbs.
-const ACCELERATION_WEIGHT: f64 = 0.03;
+/// missed: the joint moments a technique asks for grow with how fast it moves the limbs, but the strength rows
+/// hold those moments themselves, and at 0.03 the fit's keyframe misses on M4 and M7 (3.8 and 7.9 degrees) were
+/// this term's price, not the poses' bound's (0.6 and 1.6 degrees at 0.003, every joint within its strength).
+const ACCELERATION_WEIGHT: f64 = 0.003;
 /// How far the technique may move a keyframe's pose, per axis (degrees): the keyframes stay the design, the
 /// technique acts between them. A constraint of the fit ([`physical_problem`]).
 pub const POSE_BOUND_DEG: f64 = 5.0;
