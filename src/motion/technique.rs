@@ -121,6 +121,11 @@ impl Technique {
         out
     }
 
+    /// The largest correction of any axis at time t (rad, unsigned).
+    pub fn largest(&self, t: f64) -> f64 {
+        self.corrections(t).iter().map(|x| x[0].abs()).fold(0.0, f64::max)
+    }
+
     /// The joints' states at time t with the corrections added to their curves' states.
     pub fn apply<T: Real>(&self, t: T, states: &mut [JointState<T>; NSEG]) {
         let tracks = self.corrections(t.to_subset().unwrap_or(0.0));

@@ -24,7 +24,7 @@ use super::free_flight::{
     weighted_misses, JointGrid, FIT_STEPS_PER_SECOND, LANDING_WEIGHT, STEPS_PER_SECOND,
 };
 use super::least_squares::{central_difference, Fit, FitEnd};
-use super::physical_problem::{self, Held, PhysicalProblem};
+use super::physical_problem::{self, coefficients_of, times_of, Held, PhysicalProblem};
 use super::sqp::{Options, Progress, Status};
 use super::state::MotionState;
 use super::strength_terms::{instant_residuals, strength_samples, Instant};
@@ -240,19 +240,6 @@ fn retimed_near(
     Some(motion)
 }
 
-/// Keyframe times with the interior ones from `x` (after the three momentum components).
-fn times_of(m: &Move, x: &DVector<f64>) -> Vec<f64> {
-    let n = m.times.len();
-    let mut t = m.times.clone();
-    t[1..n - 1].copy_from_slice(&x.as_slice()[3..n + 1]);
-    t
-}
-
-/// The technique's coefficients in `x` (after the momentum and the interior times).
-fn coefficients_of(m: &Move, x: &DVector<f64>) -> Vec<f64> {
-    x.as_slice()[m.times.len() + 1..].to_vec()
-}
-
 /// The technique on `axes` with these coefficients over a flight of `flight_time`.
 fn technique_of(axes: &[(usize, usize)], flight_time: f64, coefficients: Vec<f64>) -> Technique {
     Technique { coefficients, ..Technique::zero(axes, flight_time) }
@@ -288,13 +275,13 @@ fn technique_residuals(technique: &Technique) -> Vec<f64> {
 
 /// The technique's largest correction at a keyframe after take-off (rad).
 fn pose_change(technique: &Technique, times: &[f64]) -> f64 {
-    times[1..].iter().flat_map(|&t| technique.corrections(t)).map(|x| x[0].abs()).fold(0.0, f64::max)
+    times[1..].iter().map(|&t| technique.largest(t)).fold(0.0, f64::max)
 }
 
 /// The technique's largest correction at a keyframe the move locks (rad; 0 where it locks none).
 fn locked_change(technique: &Technique, times: &[f64], m: &Move) -> f64 {
     let locked = times.iter().zip(&m.spec.keyframes).filter(|(_, k)| k.locked);
-    locked.flat_map(|(&t, _)| technique.corrections(t)).map(|x| x[0].abs()).fold(0.0, f64::max)
+    locked.map(|(&t, _)| technique.largest(t)).fold(0.0, f64::max)
 }
 
 /// The Jacobian of [`technique_residuals`] by the coefficients (linear in them).
@@ -359,7 +346,7 @@ impl Setup<'_> {
         let flight_time = m.flight_time();
         let n = m.times.len();
         // As many strength samples in every flight of the fit as in its first.
-        let strength_count = flight_times_at(&times_of(m, &x0), TECHNIQUE_STEPS_PER_SECOND).len();
+        let strength_count = flight_times_at(&times_of(&m.times, &x0), TECHNIQUE_STEPS_PER_SECOND).len();
         // The curves (and range excursions) of the last times asked for, and the steered motion and its grid of
         // the last times and technique: the momentum's columns and the trial steps that keep them reuse these
         // instead of refitting the curves and re-evaluating the joints (each as costly as a flight).
@@ -391,7 +378,7 @@ impl Setup<'_> {
             memo.as_ref().and_then(|(.., f)| f.clone()).map(|s| (s, retimed))
         };
         let residual = |x: &DVector<f64>| {
-            let (times, coefficients) = (times_of(m, x), coefficients_of(m, x));
+            let (times, coefficients) = (times_of(&m.times, x), coefficients_of(&m.times, x));
             let (steered, retimed) = steered_at(&times, &coefficients)?;
             let ((motion, grid), range) = (&*steered, &retimed.1);
             let flight = fly_on(grid, grid.takeoff(), Vec3::new(x[0], x[1], x[2]));
@@ -410,7 +397,7 @@ impl Setup<'_> {
             Some(DVector::from_iterator(size, misses.iter().chain(range).chain(&steering).copied()))
         };
         let jacobian = |x: &DVector<f64>, res: &DVector<f64>| {
-            let (times, coefficients) = (times_of(m, x), coefficients_of(m, x));
+            let (times, coefficients) = (times_of(&m.times, x), coefficients_of(&m.times, x));
             let (steered, retimed) = steered_at(&times, &coefficients)?;
             let ((motion, grid), range) = (&*steered, &retimed.1);
             let technique = technique_of(axes, flight_time, coefficients);
@@ -507,8 +494,6 @@ impl Setup<'_> {
             (0..k - 1).all(|i| miss(i) <= 0.5 * KEYFRAME_TOLERANCE_DEG.to_radians())
                 && miss(k - 1) <= 0.5 * LANDING_WEIGHT * LANDING_TOLERANCE_DEG.to_radians()
         };
-        // Once the keyframes are met, a fit that gains little ends; so does one whose misses are exact to rounding
-        // (no technique) or whose technique is too small to see.
         // The landing pose's centre of mass above its lowest point, with a technique against as designed.
         let standing = |motion: &Motion<f64>| {
             let (lowest, com) = heights(body, motion, flight_time);
@@ -516,6 +501,8 @@ impl Setup<'_> {
         };
         let designed = standing(&self.joints0);
         let landing_rise = |technique: &Technique| standing(&steered(self.joints0.clone(), technique)) - designed;
+        // Once the keyframes are met, a fit that gains little ends; so does one whose misses are exact to rounding
+        // (no technique) or whose technique is too small to see.
         let enough = |r: &DVector<f64>, gain: f64| {
             let floor = if axes.is_empty() { EXACT_RESIDUAL } else { MET_RESIDUAL };
             met(r) && (gain < MET_DECREASE_TOLERANCE || r.norm_squared() < floor)
@@ -525,7 +512,7 @@ impl Setup<'_> {
             jacobian: &jacobian,
             enough: &enough,
             times: &m.times,
-            technique: technique_of(axes, flight_time, coefficients_of(m, &x0)),
+            technique: technique_of(axes, flight_time, coefficients_of(&m.times, &x0)),
             pose_bound: POSE_BOUND_DEG.to_radians(),
             locked: m.spec.keyframes.iter().map(|k| k.locked).collect(),
             landing_rise: &landing_rise,
@@ -533,9 +520,9 @@ impl Setup<'_> {
         let budget = Options { time_budget: deadline - (options.clock)(), ..options.clone() };
         let fit = physical_problem::solve(&problem, x0, &budget, report);
         let held = problem.held(&fit.x);
-        let times = times_of(m, &fit.x);
+        let times = times_of(&m.times, &fit.x);
         let curves = retimed(m, body, &times, lift).expect("the fit keeps its times allowed");
-        let technique = technique_of(axes, flight_time, coefficients_of(m, &fit.x));
+        let technique = technique_of(axes, flight_time, coefficients_of(&m.times, &fit.x));
         let joints = steered(curves, &technique);
         let h_fit = Vec3::new(fit.x[0], fit.x[1], fit.x[2]);
         let (momentum, landed, landing_iterations) = land(body, &joints, design, h_fit);
@@ -684,7 +671,7 @@ pub fn solve_physical(
     let deadline = started + options.time_budget;
     let done = std::cell::Cell::new(0);
     let mut report = |iteration: usize, objective: f64, x: &DVector<f64>| {
-        let Some(curves) = retimed(m, body, &times_of(m, x), lift) else { return };
+        let Some(curves) = retimed(m, body, &times_of(&m.times, x), lift) else { return };
         let state = MotionState::from_motion(&curves);
         let elapsed = (options.clock)() - started;
         progress(&Progress {

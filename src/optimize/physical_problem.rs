@@ -57,6 +57,19 @@ pub type LandingRise<'a> = &'a dyn Fn(&Technique) -> f64;
 /// Whether a residual reached after a step that lowered its square by the share `gain` is good enough to stop.
 pub type Enough<'a> = &'a dyn Fn(&DVector<f64>, f64) -> bool;
 
+/// The keyframe times at point `x`: the move's `times` with the interior ones from `x` (after the momentum).
+pub fn times_of(times: &[f64], x: &DVector<f64>) -> Vec<f64> {
+    let n = times.len();
+    let mut out = times.to_vec();
+    out[1..n - 1].copy_from_slice(&x.as_slice()[3..n + 1]);
+    out
+}
+
+/// The technique's coefficients at point `x` (after the momentum and the interior keyframe times).
+pub fn coefficients_of(times: &[f64], x: &DVector<f64>) -> Vec<f64> {
+    x.as_slice()[times.len() + 1..].to_vec()
+}
+
 pub struct PhysicalProblem<'a> {
     pub residual: Residual<'a>,
     pub jacobian: Jacobian<'a>,
@@ -82,11 +95,8 @@ impl PhysicalProblem<'_> {
 
     /// The keyframe times and the technique at point `x`.
     fn at(&self, x: &DVector<f64>) -> (Vec<f64>, Technique) {
-        let n = self.times.len();
-        let mut times = self.times.to_vec();
-        times[1..n - 1].copy_from_slice(&x.as_slice()[3..n + 1]);
-        let technique = Technique { coefficients: x.as_slice()[self.offset()..].to_vec(), ..self.technique.clone() };
-        (times, technique)
+        let technique = Technique { coefficients: coefficients_of(self.times, x), ..self.technique.clone() };
+        (times_of(self.times, x), technique)
     }
 
     /// The bound of every correction at keyframe `k` (rad).
@@ -102,9 +112,7 @@ impl PhysicalProblem<'_> {
     /// its bound (the pose bound for a locked keyframe; 0 within).
     fn violation(&self, x: &DVector<f64>) -> f64 {
         let (times, technique) = self.at(x);
-        let past = |(k, &t): (usize, &f64)| {
-            technique.corrections(t).iter().map(|c| c[0].abs() - self.bound(k)).fold(0.0, f64::max)
-        };
+        let past = |(k, &t): (usize, &f64)| (technique.largest(t) - self.bound(k)).max(0.0);
         let pose = times.iter().enumerate().skip(1).map(past).fold(0.0, f64::max) / self.pose_bound;
         if technique.axes.is_empty() {
             return pose;
@@ -126,8 +134,7 @@ impl PhysicalProblem<'_> {
             return out;
         }
         for (k, &t) in times.iter().enumerate().skip(1) {
-            let largest = technique.corrections(t).iter().map(|c| c[0].abs()).fold(0.0, f64::max);
-            if self.locked[k] || largest >= HELD_SHARE * self.pose_bound {
+            if self.locked[k] || technique.largest(t) >= HELD_SHARE * self.pose_bound {
                 out.push(Held::Pose { keyframe: k + 1, bound: self.bound(k).to_degrees() });
             }
         }
