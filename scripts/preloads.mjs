@@ -7,8 +7,11 @@ import { dirname, join, normalize, relative } from "node:path";
 
 const MARKER = "<!-- preloads -->";
 const ENTRY = "www/app.js";
-// The renderer's wasm, which its glue (pkg/salto_render.js) fetches when the 3-D view opens.
-const WASM = ["pkg/salto_render_bg.wasm"];
+// The renderer's WebGPU build, which the page's first script fetches while WebGPU is asked for an adapter
+// (www/early.js), and its glue, imported when the 3-D view opens; a browser without a WebGPU adapter fetches the
+// WebGL2 build then.
+const WASM = ["pkg/salto_render_webgpu_bg.wasm"];
+const LAZY_MODULES = ["pkg/salto_render_webgpu.js"];
 
 // Static imports of one module, as paths relative to the page.
 export function importsOf(text, path) {
@@ -43,6 +46,7 @@ if (import.meta.url === `file://${process.argv[1]}`) {
   const links = [
     ...moduleGraph(dist)
       .filter((p) => p !== ENTRY)
+      .concat(LAZY_MODULES)
       .map((p) => `<link rel="modulepreload" href="${p}">`),
     ...WASM.map((p) => `<link rel="preload" href="${p}" as="fetch" type="application/wasm" crossorigin>`),
   ];

@@ -42,7 +42,8 @@ if [ "$fast" = 1 ]; then
   exit 0
 fi
 echo "== cargo clippy, wasm32"
-cargo clippy --release --target wasm32-unknown-unknown -p salto --lib -p salto-render -- -D warnings
+cargo clippy --release --target wasm32-unknown-unknown -p salto --lib -p salto-render \
+  --features salto-render/webgpu,salto-render/webgl -- -D warnings
 echo "== cargo test --workspace (the renderer's golden image on lavapipe included: no skipping here)"
 SALTO_REQUIRE_GPU_TEST=1 cargo test --workspace
 echo "== the wasm core in headless Chromium"

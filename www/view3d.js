@@ -1,7 +1,6 @@
-// The 3-D view: the renderer's wasm module (wgpu: WebGPU, or WebGL2), the orbit camera and the pose of the
-// current playback time, interpolated between the core's samples.
-import initRender, { poseFloats, poseRotation, Renderer, shapeFloats } from "../pkg/salto_render.js";
-import { rendererWasm } from "./early.js";
+// The 3-D view: the renderer's wasm module (wgpu: WebGPU, or WebGL2, each its own build, www/early.js), the orbit
+// camera and the pose of the current playback time, interpolated between the core's samples.
+import { rendererBuildsHere } from "./early.js";
 import { sampleAt } from "./samples.js";
 
 // The view data's float layout, read from the renderer's module (one definition, in the layout crate): floats per
@@ -80,11 +79,21 @@ function shifted(records, [dx, dz], stride = POSE) {
 }
 
 export class View3D {
-  static async open(canvas) {
-    await initRender(rendererWasm ? { module_or_path: rendererWasm } : undefined);
-    [POSE, ROT, SHAPE] = [poseFloats(), poseRotation(), shapeFloats()];
-    const renderer = await Renderer.create(canvas);
-    return new View3D(canvas, renderer);
+  // The first of the renderer's builds that starts on the canvas (WebGPU's, then WebGL2's; www/early.js). A build
+  // that cannot start leaves the canvas untouched for the next; the last one's error is the view's.
+  static async open(canvas, builds = rendererBuildsHere) {
+    for (const [i, build] of builds.entries()) {
+      const { name, wasm } = build();
+      try {
+        const glue = await import(`../pkg/${name}.js`);
+        await glue.default({ module_or_path: wasm });
+        [POSE, ROT, SHAPE] = [glue.poseFloats(), glue.poseRotation(), glue.shapeFloats()];
+        return new View3D(canvas, await glue.Renderer.create(canvas));
+      } catch (e) {
+        if (i === builds.length - 1) throw e;
+      }
+    }
+    throw new Error("no renderer build for this page");
   }
 
   constructor(canvas, renderer) {

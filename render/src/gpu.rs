@@ -1,5 +1,6 @@
 //! The page's GPU side (wasm32 only): a wgpu surface on the canvas, WebGPU when the browser gives an adapter and
-//! WebGL2 otherwise; the drawing itself is the shared painter's.
+//! WebGL2 otherwise, each where the build has it (features `webgpu`, `webgl`); the drawing itself is the shared
+//! painter's.
 
 use crate::camera::Orbit;
 use crate::painter::{depth_view, Painter};
@@ -21,10 +22,35 @@ pub struct Gpu {
 /// Linux can show `navigator.gpu` without one), and the start pays for one adapter request, not a probe and a
 /// second request (each 100-300 ms on a fresh browser's software WebGPU).
 /// Without `navigator.gpu` the instance has no backend at all and the request fails at once.
+#[cfg(feature = "webgpu")]
 async fn webgpu_adapter() -> Option<(wgpu::Instance, wgpu::Adapter)> {
     let instance = wgpu::Instance::new(instance_descriptor(wgpu::Backends::BROWSER_WEBGPU));
     let adapter = instance.request_adapter(&wgpu::RequestAdapterOptions::default()).await.ok()?;
     Some((instance, adapter))
+}
+
+/// A build without WebGPU (the page loads it where WebGPU gives no adapter) goes to WebGL2 at once.
+#[cfg(not(feature = "webgpu"))]
+async fn webgpu_adapter() -> Option<(wgpu::Instance, wgpu::Adapter)> {
+    None
+}
+
+/// WebGL2's surface on the canvas and its adapter.
+#[cfg(feature = "webgl")]
+async fn webgl_adapter(canvas: web_sys::HtmlCanvasElement) -> Result<(wgpu::Surface<'static>, wgpu::Adapter), String> {
+    let instance = wgpu::Instance::new(instance_descriptor(wgpu::Backends::GL));
+    let surface = canvas_surface(&instance, canvas)?;
+    let adapter = instance
+        .request_adapter(&wgpu::RequestAdapterOptions { compatible_surface: Some(&surface), ..Default::default() })
+        .await
+        .map_err(|e| format!("no graphics adapter (neither WebGPU nor WebGL2): {e}"))?;
+    Ok((surface, adapter))
+}
+
+/// A build without WebGL2 has nothing to fall back on; the page then loads the WebGL2 build.
+#[cfg(not(feature = "webgl"))]
+async fn webgl_adapter(_: web_sys::HtmlCanvasElement) -> Result<(wgpu::Surface<'static>, wgpu::Adapter), String> {
+    Err("WebGPU gives no adapter, and this build of the renderer draws with WebGPU only".to_owned())
 }
 
 fn instance_descriptor(backends: wgpu::Backends) -> wgpu::InstanceDescriptor {
@@ -45,18 +71,7 @@ impl Gpu {
         let (width, height) = (canvas.width().max(1), canvas.height().max(1));
         let (surface, adapter) = match webgpu_adapter().await {
             Some((instance, adapter)) => (canvas_surface(&instance, canvas)?, adapter),
-            None => {
-                let instance = wgpu::Instance::new(instance_descriptor(wgpu::Backends::GL));
-                let surface = canvas_surface(&instance, canvas)?;
-                let adapter = instance
-                    .request_adapter(&wgpu::RequestAdapterOptions {
-                        compatible_surface: Some(&surface),
-                        ..Default::default()
-                    })
-                    .await
-                    .map_err(|e| format!("no graphics adapter (neither WebGPU nor WebGL2): {e}"))?;
-                (surface, adapter)
-            }
+            None => webgl_adapter(canvas).await?,
         };
         let info = adapter.get_info();
         let backend = if info.backend == wgpu::Backend::BrowserWebGpu { "WebGPU" } else { "WebGL2" };

@@ -11,6 +11,9 @@ pub mod scene;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod offscreen;
 
+#[cfg(all(target_arch = "wasm32", not(any(feature = "webgpu", feature = "webgl"))))]
+compile_error!("the page's renderer needs a backend: build it with the feature webgpu, webgl or both");
+
 #[cfg(target_arch = "wasm32")]
 mod gpu;
 #[cfg(target_arch = "wasm32")]
