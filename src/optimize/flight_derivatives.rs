@@ -4,8 +4,9 @@
 //! The root turns at w = a R^T H - b, with a and b fixed by the joints' pose and rates ([`RootInertia`]). A
 //! technique coefficient moves a and b only where its basis function is nonzero, through one joint's correction and
 //! its rate; so the partials of a and b by every axis's correction and rate are computed once per grid state (dual
-//! numbers through the corrections, the stops and the composite inertia), and the flight's tangent then carries
-//! every variable through the Runge-Kutta steps at once, chained with the basis functions.
+//! numbers through the corrections, the stops and the composite inertia; the rates' in closed form, b being linear
+//! in them), and the flight's tangent then carries every variable through the Runge-Kutta steps at once, chained
+//! with the basis functions.
 
 use nalgebra::{DMatrix, SVector};
 use num_dual::{Derivative, Dual64, DualSVec64};
@@ -20,10 +21,9 @@ use crate::motion::technique::{corrected, Technique};
 use crate::motion::trajectory::curve_states;
 use crate::motion::Motion;
 
-/// Directions one dual number carries (the inertia's partials, the strength rows' derivatives).
+/// Directions one dual number carries (the inertia's partials by this many axes' corrections at once, the strength
+/// rows' derivatives).
 pub const DIRECTIONS: usize = 16;
-/// Technique axes whose partials one dual evaluation of the inertia carries (a correction and its rate each).
-const AXES_PER_PASS: usize = DIRECTIONS / 2;
 
 pub(crate) type D = DualSVec64<DIRECTIONS>;
 
@@ -49,21 +49,23 @@ pub fn inertia_partials(
 ) -> Vec<Vec<AxisPartials>> {
     let body_d: Body<D> = body.cast();
     let mut ws = Workspace::default();
+    let mut ws_f64 = Workspace::default();
     let zero = RootInertia { a: Mat3::zeros(), b: Vec3::zeros() };
     (0..grid.states.len())
         .map(|p| {
             let t = grid.state_time(p);
             let curves = curve_states(&motion.knots, &motion.curves, t);
             let tracks = technique.corrections(t);
-            let mut out = vec![[zero; 2]; technique.axes.len()];
-            for first in (0..technique.axes.len()).step_by(AXES_PER_PASS) {
+            let axes = technique.axes.len();
+            let mut out = vec![[zero; 2]; axes];
+            // By the corrections: dual numbers, DIRECTIONS axes a pass.
+            for first in (0..axes).step_by(DIRECTIONS) {
                 let seeded: Vec<[D; 3]> = tracks
                     .iter()
                     .enumerate()
                     .map(|(a, x)| {
-                        let direction =
-                            |k: usize| (first..first + AXES_PER_PASS).contains(&a).then(|| 2 * (a - first) + k);
-                        [seeded(x[0], direction(0)), seeded(x[1], direction(1)), D::from(x[2])]
+                        let direction = (first..first + DIRECTIONS).contains(&a).then(|| a - first);
+                        [seeded(x[0], direction), D::from(x[1]), D::from(x[2])]
                     })
                     .collect();
                 let mut states: [JointState<D>; NSEG] = curves.map(|s| s.cast());
@@ -74,13 +76,30 @@ pub fn inertia_partials(
                     }
                 }
                 let inertia = RootInertia::of(&body_d, states, &mut ws);
-                for (a, o) in out.iter_mut().enumerate().skip(first).take(AXES_PER_PASS) {
-                    for (k, slot) in o.iter_mut().enumerate() {
-                        let d = 2 * (a - first) + k;
-                        *slot =
-                            RootInertia { a: inertia.a.map(|x| eps_of(&x, d)), b: inertia.b.map(|x| eps_of(&x, d)) };
+                for (a, o) in out.iter_mut().enumerate().skip(first).take(DIRECTIONS) {
+                    let d = a - first;
+                    o[0] = RootInertia { a: inertia.a.map(|x| eps_of(&x, d)), b: inertia.b.map(|x| eps_of(&x, d)) };
+                }
+            }
+            // By the rates: at a given pose a does not depend on the joints' rates and b = a h is linear in them
+            // (the corrections add to the joints' angular velocities linearly, the stops map them linearly, and the
+            // momentum h is linear in the velocities), so b's change for a unit rate is its partial, exactly: plain
+            // evaluations, far cheaper than a second pass of the wide dual numbers.
+            let mut inertia_with = |tracks: &[[f64; 3]]| {
+                let mut states = curves;
+                corrected(&technique.axes, tracks, &mut states);
+                if motion.stops {
+                    for (j, s) in states.iter_mut().enumerate().skip(1) {
+                        *s = held_by_stops(j, s);
                     }
                 }
+                RootInertia::of(body, states, &mut ws_f64)
+            };
+            let here = inertia_with(&tracks);
+            for (a, o) in out.iter_mut().enumerate() {
+                let mut moved = tracks.clone();
+                moved[a][1] += 1.0;
+                o[1] = RootInertia { a: Mat3::zeros(), b: inertia_with(&moved).b - here.b };
             }
             out
         })
