@@ -122,13 +122,13 @@ fn the_renderer_uses_the_layout_crate_and_never_the_core() {
     assert!(!deps.contains("\nsalto ="), "the renderer's build depends on the core");
 }
 
-/// `import ... from "./x.js"` targets of a page module, and the paths named in a dynamic `import(...)`, as table
-/// names (`www/x.js`, `pkg/...`, `vendor/...`).
+/// `import ... from "./x.js"` targets of a page module, and the paths named in a dynamic `import(...)` (in double
+/// quotes or a template literal), as table names (`www/x.js`, `pkg/...`, `vendor/...`).
 fn js_imports(text: &str) -> BTreeSet<String> {
     let mut out = BTreeSet::new();
     for (i, _) in text.match_indices("import(") {
         let call = &text[i..text[i..].find(')').map_or(text.len(), |k| i + k)];
-        for quoted in call.split('"').skip(1).step_by(2) {
+        for quoted in call.split(['"', '`']).skip(1).step_by(2) {
             if let Some(up) = quoted.strip_prefix("../") {
                 out.insert(up.split('/').next().unwrap().to_owned());
             } else if let Some(local) = quoted.strip_prefix("./") {
@@ -205,5 +205,7 @@ fn the_scanners_see_what_they_must() {
          const m = await import(\n  mp4 ? \"../vendor/a.mjs\" : \"../vendor/b.mjs\"\n);",
     );
     assert_eq!(imports.into_iter().collect::<Vec<_>>(), ["pkg", "vendor", "www/state.js", "www/x.js"]);
+    let templated = js_imports("const glue = await import(`../pkg/${name}.js`);");
+    assert_eq!(templated.into_iter().collect::<Vec<_>>(), ["pkg"]);
     assert!(crate_paths("use salto_layout::seg;").contains("layout"));
 }
