@@ -17,7 +17,7 @@ use crate::math::{c, rotation_matrix, Real};
 use crate::model::segments::seg;
 use crate::model::NSEG;
 use crate::motion::angles::signs;
-use crate::motion::joint_stops::composed;
+use crate::motion::joint_stops::{composed, held_by_stops};
 
 /// The joints' axes athletes steer with in the air, by default: the shoulders (3 axes), the hips (flexion,
 /// abduction), the lower back and the thoracic spine (3 axes). Axes: 0 flexion, 1 abduction, 2 rotation.
@@ -176,6 +176,25 @@ pub fn corrected<T: Real>(axes: &[(usize, usize)], tracks: &[[T; 3]], states: &m
             omega_dot: s.omega_dot + r_t * w_e_dot - s.omega.cross(&spin),
         };
     }
+}
+
+/// The joints' `curves` states, over any scalar, turned by the corrections `tracks` on `axes` and then, where `stops`,
+/// held by the joints' stops: a steered motion's joint states, as [`crate::motion::Motion::joint_states`] gives
+/// them, with the corrections (or their dual numbers) chosen by the caller.
+pub fn steered_states<T: Real>(
+    curves: &[JointState<f64>; NSEG],
+    axes: &[(usize, usize)],
+    tracks: &[[T; 3]],
+    stops: bool,
+) -> [JointState<T>; NSEG] {
+    let mut states: [JointState<T>; NSEG] = curves.map(|s| s.cast());
+    corrected(axes, tracks, &mut states);
+    if stops {
+        for (j, s) in states.iter_mut().enumerate().skip(1) {
+            *s = held_by_stops(j, s);
+        }
+    }
+    states
 }
 
 #[cfg(test)]

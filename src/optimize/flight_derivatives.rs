@@ -13,11 +13,10 @@ use num_dual::{Derivative, Dual64, DualSVec64};
 
 use super::free_flight::JointGrid;
 use super::local::eps_of;
-use crate::dynamics::{JointState, RootInertia, Workspace};
+use crate::dynamics::{RootInertia, Workspace};
 use crate::math::{rotation_matrix, Mat3, Quat, Vec3};
-use crate::model::{Body, NSEG};
-use crate::motion::joint_stops::held_by_stops;
-use crate::motion::technique::{corrected, Technique};
+use crate::model::Body;
+use crate::motion::technique::{steered_states, Technique};
 use crate::motion::trajectory::curve_states;
 use crate::motion::Motion;
 
@@ -68,13 +67,7 @@ pub fn inertia_partials(
                         [seeded(x[0], direction), D::from(x[1]), D::from(x[2])]
                     })
                     .collect();
-                let mut states: [JointState<D>; NSEG] = curves.map(|s| s.cast());
-                corrected(&technique.axes, &seeded, &mut states);
-                if motion.stops {
-                    for (j, s) in states.iter_mut().enumerate().skip(1) {
-                        *s = held_by_stops(j, s);
-                    }
-                }
+                let states = steered_states(&curves, &technique.axes, &seeded, motion.stops);
                 let inertia = RootInertia::of(&body_d, states, &mut ws);
                 for (a, o) in out.iter_mut().enumerate().skip(first).take(DIRECTIONS) {
                     let d = a - first;
@@ -84,22 +77,16 @@ pub fn inertia_partials(
             // By the rates: at a given pose a does not depend on the joints' rates and b = a h is linear in them
             // (the corrections add to the joints' angular velocities linearly, the stops map them linearly, and the
             // momentum h is linear in the velocities), so b's change for a unit rate is its partial, exactly: plain
-            // evaluations, far cheaper than a second pass of the wide dual numbers.
-            let mut inertia_with = |tracks: &[[f64; 3]]| {
-                let mut states = curves;
-                corrected(&technique.axes, tracks, &mut states);
-                if motion.stops {
-                    for (j, s) in states.iter_mut().enumerate().skip(1) {
-                        *s = held_by_stops(j, s);
-                    }
-                }
-                RootInertia::of(body, states, &mut ws_f64)
-            };
-            let here = inertia_with(&tracks);
+            // evaluations, far cheaper than a second pass of the wide dual numbers. The grid holds b at the rates
+            // as they are.
             for (a, o) in out.iter_mut().enumerate() {
                 let mut moved = tracks.clone();
                 moved[a][1] += 1.0;
-                o[1] = RootInertia { a: Mat3::zeros(), b: inertia_with(&moved).b - here.b };
+                let states = steered_states(&curves, &technique.axes, &moved, motion.stops);
+                o[1] = RootInertia {
+                    a: Mat3::zeros(),
+                    b: RootInertia::of(body, states, &mut ws_f64).b - grid.inertia[p].b,
+                };
             }
             out
         })

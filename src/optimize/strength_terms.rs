@@ -11,7 +11,7 @@
 // The flight's own dual type: each dual type instantiates the whole inverse dynamics again in the worker's wasm.
 use super::flight_derivatives::{seeded, D, DIRECTIONS};
 use super::local::eps_of;
-use crate::dynamics::{rnea, root_acceleration_for_free_flight, JointState, RootInertia, Workspace};
+use crate::dynamics::{rnea, root_acceleration_for_free_flight, RootInertia, Workspace};
 use crate::math::{c, Quat, Real, Vec3};
 #[cfg(doc)]
 use crate::model::capacity::JointCapacity;
@@ -19,8 +19,7 @@ use crate::model::capacity::{joint_capacity, mass_scale};
 use crate::model::{Body, NSEG};
 use crate::motion::angles::signs;
 use crate::motion::grip::joint_loads;
-use crate::motion::joint_stops::held_by_stops;
-use crate::motion::technique::{corrected, Technique};
+use crate::motion::technique::{steered_states, Technique};
 use crate::motion::trajectory::{complete_sample, curve_states};
 use crate::motion::ComPath;
 use crate::motion::Motion;
@@ -60,13 +59,7 @@ fn moments<T: Real>(
     ws: &mut Workspace<T>,
 ) -> [[T; 3]; NSEG] {
     let curves = curve_states(&i.motion.knots, &i.motion.curves, i.t);
-    let mut states: [JointState<T>; NSEG] = curves.map(|s| s.cast());
-    corrected(&i.technique.axes, tracks, &mut states);
-    if i.motion.stops {
-        for (j, s) in states.iter_mut().enumerate().skip(1) {
-            *s = held_by_stops(j, s);
-        }
-    }
+    let mut states = steered_states(&curves, &i.technique.axes, tracks, i.motion.stops);
     let q = Quat::from(i.q.coords.map(c::<T>));
     states[0].q = q * Quat::new(T::one(), rotation.x * c(0.5), rotation.y * c(0.5), rotation.z * c(0.5));
     states[0].omega = RootInertia::of(body, states, ws).rate(&states[0].q, &h);
