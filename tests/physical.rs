@@ -174,9 +174,8 @@ fn only_the_dives_arm_swing(check: &salto::check::PhysicsCheck) -> bool {
 #[test]
 fn the_dive_that_cannot_be_steered_within_strength_says_what_it_misses() {
     // The dive's keyframes move both arms alike: from its take-off's contact twist alone it twists a tenth of a
-    // turn too far and lands 53 degrees from its last keyframe's orientation. A technique that meets it asks a
-    // joint for more than its strength, so the flight shown is the design's joints, and the report says which
-    // keyframe and the landing it misses, by how much.
+    // turn too far and lands 53 degrees from its last keyframe's orientation. The technique the fit finds within
+    // the body's strength still misses a keyframe and the landing, and the report says which, by how much.
     let body = Body::new(&ParameterSet::default()).unwrap();
     let m = library_move("dive5m").unwrap();
     let r = optimize_move(&m, &body, ModelChoice::Physical, &options(), &mut |_| {}).unwrap();

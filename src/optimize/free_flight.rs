@@ -32,8 +32,10 @@ pub const FIT_STEPS_PER_SECOND: f64 = 100.0;
 pub const LANDING_TOLERANCE: f64 = 1e-8;
 /// ... or after this many Newton steps.
 pub const MAX_SHOOTING_STEPS: usize = 40;
-/// The landing's weight against each other keyframe in the fit of the take-off momentum.
-pub const LANDING_WEIGHT: f64 = 10.0;
+/// The landing's weight against each other keyframe in the fits: enough to bring the flight near its last keyframe,
+/// where Newton's method on the momentum then lands it exactly. At 10 the landing's twist, the flight's least
+/// linear residual, held the technique fit's steps short (M4 40 iterations against 30, M7 60 against 44).
+pub const LANDING_WEIGHT: f64 = 5.0;
 /// Central-difference step of the shooting Jacobian (kg m^2/s).
 pub const JACOBIAN_STEP: f64 = 1e-4;
 /// Samples of the keyframe motion averaged for the first guess of the take-off momentum.
