@@ -172,7 +172,7 @@ fn only_the_dives_arm_swing(check: &salto::check::PhysicsCheck) -> bool {
 }
 
 #[test]
-fn the_dive_that_cannot_be_steered_within_strength_says_what_it_misses() {
+fn the_dive_says_which_keyframe_and_landing_it_misses() {
     // The dive's keyframes move both arms alike: from its take-off's contact twist alone it twists a tenth of a
     // turn too far and lands 53 degrees from its last keyframe's orientation. The technique the fit finds within
     // the body's strength still misses a keyframe and the landing, and the report says which, by how much.
